@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(SareStudio VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Operator, trial and analysis software for the SARE soft spine exosuit")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_AUTOMOC ON)
+
+# CI sets CI=true: there every warning fails the build.
+if(DEFINED ENV{CI} AND "$ENV{CI}")
+  set(_sare_werror_default ON)
+else()
+  set(_sare_werror_default OFF)
+endif()
+option(SARE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ${_sare_werror_default})
+option(SARE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SARE_BUILD_GUI "Build the sare_ui library and the sare-studio GUI" ON)
+option(SARE_BUILD_TESTS "Build the QtTest suites" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Network SerialBus Test)
+if(SARE_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets PrintSupport)
+  find_package(QCustomPlotQt6 REQUIRED)
+endif()
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_library(EDFLIB_LIBRARY NAMES edf REQUIRED)
+find_path(EDFLIB_INCLUDE_DIR edflib.h REQUIRED)
+add_library(edflib::edflib UNKNOWN IMPORTED)
+set_target_properties(edflib::edflib PROPERTIES IMPORTED_LOCATION "${EDFLIB_LIBRARY}"
+                                                INTERFACE_INCLUDE_DIRECTORIES "${EDFLIB_INCLUDE_DIR}")
+
+# Warnings and sanitizers apply to the project's own targets through this interface.
+add_library(sare_build_flags INTERFACE)
+target_compile_options(sare_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(SARE_WARNINGS_AS_ERRORS)
+  target_compile_options(sare_build_flags INTERFACE -Werror)
+endif()
+if(SARE_SANITIZE)
+  target_compile_options(sare_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined)
+  target_link_options(sare_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(sare_build_flags INTERFACE
+                                                      SARE_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(resources)
+add_subdirectory(core)
+add_subdirectory(devices)
+if(SARE_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+add_subdirectory(benchmarks)
+
+if(SARE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(packaging/CPackConfig.cmake)

@@ -1,0 +1,23 @@
+# Composition roots only: build the objects, parse the command line, print.
+add_library(sare_cli_support STATIC cli/CommandLine.h cli/CommandLine.cpp cli/Output.h cli/Output.cpp)
+target_include_directories(sare_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sare_cli_support PUBLIC Qt6::Core PRIVATE sare_build_flags)
+
+add_executable(sare
+  cli/main.cpp
+  cli/Commands.h
+  cli/ModelCommands.cpp
+  cli/EmgCommands.cpp
+  cli/EmgSummaryCommand.cpp
+  cli/ImportCommands.cpp
+  cli/CanCommands.cpp
+  cli/SimulateCommand.cpp
+  cli/RecoverCommand.cpp)
+target_link_libraries(sare PRIVATE sare_cli_support sare_core sare_sim sare_build_flags)
+
+if(SARE_BUILD_GUI)
+  add_executable(sare-studio studio/main.cpp)
+  target_link_libraries(sare-studio PRIVATE sare_ui sare_sim sare_build_flags)
+  install(TARGETS sare-studio RUNTIME DESTINATION bin)
+endif()
+install(TARGETS sare RUNTIME DESTINATION bin)

@@ -1,0 +1,11 @@
+#include "app/cli/Commands.h"
+#include "app/cli/Output.h"
+
+namespace sare::cli {
+
+int runCan(const QStringList &)
+{
+    return runtimeFailure(QStringLiteral("this command is not built yet"));
+}
+
+} // namespace sare::cli

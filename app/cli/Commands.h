@@ -1,0 +1,21 @@
+#pragma once
+// Entry points of the `sare` subcommands. Each takes the arguments after its
+// own name (`sare emg filter --input x` -> runEmg({"filter", "--input", "x"}))
+// and returns the process exit code (see ExitCode in CommandLine.h).
+
+#include <QStringList>
+
+namespace sare::cli {
+
+int runModel(const QStringList &args);        // ModelCommands.cpp: sare model sks|msam|lift
+int runEmg(const QStringList &args);          // EmgCommands.cpp: sare emg filter|summary|channels (dispatch)
+int runBenchEmg(const QStringList &args);     // EmgCommands.cpp: sare bench emg
+int runEmgSummary(const QStringList &args);   // EmgSummaryCommand.cpp: sare emg summary
+int runEmgChannels(const QStringList &args);  // ImportCommands.cpp: sare emg channels FILE
+int runBenchImport(const QStringList &args);  // ImportCommands.cpp: sare bench import
+int runCan(const QStringList &args);          // CanCommands.cpp: sare can dbc
+int runSimulate(const QStringList &args);     // SimulateCommand.cpp: sare simulate
+int runBenchControl(const QStringList &args); // SimulateCommand.cpp: sare bench control
+int runRecover(const QStringList &args);      // RecoverCommand.cpp: sare recover FILE.edf
+
+} // namespace sare::cli

@@ -1,0 +1,98 @@
+// sare: the command-line face of SARE Studio (DESIGN §10). Dispatches to the
+// subcommands; each parses its own options and prints text or --json.
+
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "app/cli/Output.h"
+
+#include <QCoreApplication>
+#include <cstdio>
+#include <exception>
+
+namespace {
+
+const char *const kUsage = R"(usage: sare COMMAND [OPTIONS]
+
+Commands:
+  model sks|msam|lift     evaluate the paper's physical models (sare model --help)
+  emg filter|summary|channels
+                          EMG analysis of LabChart text, EDF/EDF+ or CSV files
+  simulate                run the closed loop on the simulated suit, record EDF+
+  recover FILE.edf        repair an EDF+ recording cut short by a crash
+  can dbc                 print the suit's CAN frame table
+  bench emg|import|control
+                          measure EMG pipeline, importer and controller speed
+
+Options:
+  --help                  this text (after a command: that command's help)
+  --version               program version
+
+Every command accepts --json where it prints results; errors go to stderr and
+the exit code is 0 on success, 1 on a failure, 2 on a usage error.)";
+
+int runBench(const QStringList &args)
+{
+    using namespace sare::cli;
+    const QString what = args.value(0);
+    if (what == QLatin1String("emg"))
+        return runBenchEmg(args.mid(1));
+    if (what == QLatin1String("import"))
+        return runBenchImport(args.mid(1));
+    if (what == QLatin1String("control"))
+        return runBenchControl(args.mid(1));
+    const QString usage = QStringLiteral("usage: sare bench emg|import|control [OPTIONS] [--json]");
+    if (what == QLatin1String("--help")) {
+        printText(usage);
+        return ExitOk;
+    }
+    return usageFailure(what.isEmpty() ? QStringLiteral("bench needs a target")
+                                       : QStringLiteral("unknown bench target '%1'").arg(what),
+                        usage);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("sare"));
+    QCoreApplication::setOrganizationName(QStringLiteral("SARE Studio"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SARE_VERSION));
+
+    using namespace sare::cli;
+    const QStringList args = QCoreApplication::arguments().mid(1);
+    const QString usage = QString::fromUtf8(kUsage);
+    if (args.isEmpty())
+        return usageFailure(QStringLiteral("no command given"), usage);
+
+    const QString command = args.first();
+    const QStringList rest = args.mid(1);
+    try {
+        if (command == QLatin1String("--help") || command == QLatin1String("-h") || command == QLatin1String("help")) {
+            printText(usage);
+            return ExitOk;
+        }
+        if (command == QLatin1String("--version")) {
+            printText(QStringLiteral("sare %1 (Qt %2)").arg(QStringLiteral(SARE_VERSION), QString::fromLatin1(qVersion())));
+            return ExitOk;
+        }
+        if (command == QLatin1String("model"))
+            return runModel(rest);
+        if (command == QLatin1String("emg"))
+            return runEmg(rest);
+        if (command == QLatin1String("bench"))
+            return runBench(rest);
+        if (command == QLatin1String("can"))
+            return runCan(rest);
+        if (command == QLatin1String("simulate"))
+            return runSimulate(rest);
+        if (command == QLatin1String("recover"))
+            return runRecover(rest);
+        return usageFailure(QStringLiteral("unknown command '%1'").arg(command), usage);
+    } catch (const UsageError &e) {
+        // Commands normally catch their own usage errors to print their own usage.
+        return usageFailure(e.message(), usage);
+    } catch (const std::exception &e) {
+        return runtimeFailure(QString::fromUtf8(e.what()));
+    }
+}

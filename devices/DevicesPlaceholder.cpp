@@ -1,0 +1,1 @@
+// Replaced by the CAN codec and link sources.

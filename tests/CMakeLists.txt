@@ -1,0 +1,36 @@
+# One QtTest executable per test class, registered with CTest.
+# Label "core" marks the suites the sanitizer preset runs (target core_tests builds them).
+add_custom_target(core_tests)
+
+# sare_add_qtest(NAME SOURCES a.cpp ... LIBS lib ... [LABEL core|devices|ui|app] [TIMEOUT s])
+function(sare_add_qtest name)
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL core)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE Qt6::Test sare_build_flags ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    SARE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    SARE_CLI_PATH="$<TARGET_FILE:sare>")
+  add_dependencies(${name} sare)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+                                          ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  if(T_LABEL STREQUAL "core")
+    add_dependencies(core_tests ${name})
+  endif()
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(emg)
+add_subdirectory(storage)
+add_subdirectory(control)
+add_subdirectory(devices)
+add_subdirectory(app)
+if(SARE_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

@@ -1,0 +1,68 @@
+#include "ui/AboutDialog.h"
+#include "ui/BuildInfo.h"
+#include "ui/MainWindow.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QMenuBar>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTest>
+#include <QTimer>
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void testHasMenusAndStatus()
+    {
+        sare::ui::MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QStringList menus;
+        for (QAction *a : w.menuBar()->actions())
+            menus << a->text().remove('&');
+        QCOMPARE(menus, (QStringList{"File", "View", "Help"}));
+        auto *status = w.findChild<QLabel *>("connectionStatus");
+        QVERIFY(status);
+        QVERIFY(status->text().contains("not connected"));
+        w.setConnectionText("Suit: simulated", true);
+        QCOMPARE(status->text(), QString("Suit: simulated"));
+    }
+    void testAboutListsLibraryVersions()
+    {
+        sare::ui::AboutDialog dialog;
+        auto *table = dialog.findChild<QTableWidget *>("libraryVersions");
+        QVERIFY(table);
+        QStringList libs;
+        for (int r = 0; r < table->rowCount(); ++r) {
+            libs << table->item(r, 0)->text();
+            QVERIFY2(!table->item(r, 1)->text().isEmpty(), qPrintable(libs.last()));
+        }
+        for (const char *lib : {"Qt", "QCustomPlot", "Eigen", "EDFlib"})
+            QVERIFY2(libs.contains(QString::fromLatin1(lib)), lib);
+        const auto versions = sare::ui::buildLibraryVersions();
+        for (const auto &v : versions) {
+            if (v.library == "Eigen")
+                QVERIFY(v.version.startsWith("3."));
+            if (v.library == "QCustomPlot")
+                QVERIFY(v.version.startsWith("2.1"));
+        }
+    }
+    void testNextScreenShortcutCycles()
+    {
+        sare::ui::MainWindow w;
+        auto *extra = new QWidget;
+        w.addScreen(extra, "Extra");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto *tabs = w.findChild<QTabWidget *>("screens");
+        QCOMPARE(tabs->currentIndex(), 0);
+        QTest::keyClick(&w, Qt::Key_PageDown, Qt::ControlModifier);
+        QCOMPARE(tabs->currentIndex(), 1);
+        QTest::keyClick(&w, Qt::Key_PageDown, Qt::ControlModifier);
+        QCOMPARE(tabs->currentIndex(), 0);
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"
