@@ -1,0 +1,21 @@
+#pragma once
+// The set of live signals the link thread publishes for display, one
+// lock-free buffer each (see LiveSignalBuffer). Owned by the composition
+// root; the producer writes, the GUI drains.
+
+#include "devices/LiveSignalBuffer.h"
+
+namespace sare::devices {
+
+struct LiveSignals {
+    LiveSignalBuffer pressureKpa;
+    LiveSignalBuffer strainPct;
+    LiveSignalBuffer curvaturePerM;
+    LiveSignalBuffer lumbarFlexionDeg;
+    LiveSignalBuffer strokeMm;
+    LiveSignalBuffer commandedStrokeMm;
+    LiveSignalBuffer thrustN;
+    LiveSignalBuffer linePressureMpa;
+};
+
+} // namespace sare::devices
