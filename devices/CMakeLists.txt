@@ -1,7 +1,18 @@
 # devices: Qt SerialBus. CAN codec and suit link (sare_devices), simulated
 # suit and virtual subject (sare_sim). Never includes a widget.
 add_library(sare_devices STATIC
-  DevicesPlaceholder.cpp)
+  Crc8J1850.h Crc8J1850.cpp
+  SuitMessages.h SuitMessages.cpp
+  SuitProtocol.h SuitProtocol.cpp
+  FrameLayout.h FrameLayout.cpp
+  FrameCodec.h FrameCodec.cpp
+  DbcParser.h DbcParser.cpp
+  MonotonicClock.h MonotonicClock.cpp
+  LinkSettings.h LinkSettings.cpp
+  LinkStatistics.h LinkStatistics.cpp
+  SampleSink.h
+  SuitLink.h SuitLink.cpp
+  SuitLinkThread.h SuitLinkThread.cpp)
 target_include_directories(sare_devices PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sare_devices PUBLIC sare_core sare_resources Qt6::SerialBus Qt6::Network
                                    PRIVATE sare_build_flags)

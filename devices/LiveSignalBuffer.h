@@ -7,10 +7,10 @@
 // capacity behind, the oldest samples are dropped for the consumer (and
 // counted), so a frozen GUI can never stall control.
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
 #include <vector>
 
 namespace sare::devices {
@@ -59,7 +59,8 @@ public:
         const std::size_t first = out.size();
         for (std::uint64_t i = tail; i < head; ++i) {
             const Slot &slot = m_slots[i & m_mask];
-            out.push_back({slot.timeS.load(std::memory_order_relaxed), slot.value.load(std::memory_order_relaxed)});
+            out.push_back(
+                {slot.timeS.load(std::memory_order_relaxed), slot.value.load(std::memory_order_relaxed)});
         }
         // Anything the producer overwrote while we copied is no longer valid.
         const std::uint64_t headAfter = m_head.load(std::memory_order_acquire);

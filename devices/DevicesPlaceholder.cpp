@@ -1,1 +1,0 @@
-// Replaced by the CAN codec and link sources.
