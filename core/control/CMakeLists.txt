@@ -1,4 +1,13 @@
 sare_core_library(sare_control
   SOURCES
     SuitSignals.h SuitSignals.cpp
+    FaultCode.h FaultCode.cpp
+    ControllerState.h ControllerState.cpp
+    ControllerSettings.h
+    StrainFunction.h
+    StrainTracker.h StrainTracker.cpp
+    SafetyMonitor.h SafetyMonitor.cpp
+    AssistController.h AssistController.cpp
+    ControllerParameters.h ControllerParameters.cpp
+    ParameterChangeSet.h ParameterChangeSet.cpp
   LIBS sare_model sare_resources)

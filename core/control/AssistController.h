@@ -1,0 +1,118 @@
+#pragma once
+// The assist controller of DESIGN §6: a pure state machine stepped with each
+// SKS sample and the time, returning the actuator command. No I/O, no event
+// loop and no allocation after construction, so it runs on the CAN thread at
+// the sensor rate and is tested exhaustively without a bus.
+//
+//   Disarmed --arm--> Armed --pressure < activation--> Following
+//   Following --extension (rate or drop from peak) or upright--> Assisting
+//   Assisting --upright and stroke released--> Armed;  --re-flexion--> Following
+//   any --fault--> Fault --acknowledge, conditions gone--> ReturningHome --home--> Disarmed
+//   any --e-stop--> EStop --released + acknowledge--> ReturningHome
+//   Armed/Following/Assisting --disarm--> ReturningHome (or Disarmed when already home)
+//
+// Stroke mapping: the MSAM is pre-elongated by pushing the syringe, so while
+// Following the stroke is follow_gain × strain (36.1 mm ≈ 20 %), clamped to the
+// maximum stroke and rate-limited; Assisting withdraws it at the assist speed
+// and the MSAM contracts, in parallel with the erector spinae.
+//
+// Callers feed step() with every sample, onActuatorStatus() with every status,
+// onFrameRejected() with every dropped frame, and call tick() once per control
+// period when no sample arrived; they send the command step()/tick() return.
+
+#include "core/control/ControllerSettings.h"
+#include "core/control/ControllerState.h"
+#include "core/control/SafetyMonitor.h"
+#include "core/control/StrainFunction.h"
+#include "core/control/StrainTracker.h"
+#include "core/control/SuitSignals.h"
+
+namespace sare::control {
+
+enum class OperatorRefusal : std::uint8_t {
+    None = 0,
+    NotDisarmed,       // arm: only from Disarmed
+    FaultLatched,      // disarm/arm: a fault must be acknowledged first
+    EStopActive,       // an E-stop is pressed or latched
+    NoSensorSample,    // arm: no recent SKS sample
+    NoActuatorStatus,  // arm: no recent actuator status
+    NotAtHome,         // arm: actuator stroke above the home tolerance
+    SubjectNotUpright, // arm: pressure not above activation + hysteresis
+    NotFaulted,        // acknowledge: nothing to acknowledge
+    ConditionPersists, // acknowledge: a latched condition is still present
+};
+const char *toString(OperatorRefusal refusal);
+
+struct OperatorResult {
+    bool accepted = false;
+    OperatorRefusal refusal = OperatorRefusal::None;
+    FaultMask persisting = 0; // for ConditionPersists: which conditions
+};
+
+class AssistController {
+public:
+    explicit AssistController(const ControllerSettings &settings = {},
+                              StrainFunction strain = linearStrain());
+
+    ActuatorCommand step(const SksSample &sample, TimeUs now);
+    void onActuatorStatus(const ActuatorStatus &status);
+    void onFrameRejected(FrameRejectReason reason, TimeUs now);
+    ActuatorCommand tick(TimeUs now);
+
+    OperatorResult arm(TimeUs now);
+    OperatorResult disarm(TimeUs now);
+    OperatorResult acknowledgeFault(TimeUs now);
+    // E-stop from any node (call for every E-stop frame: a node's stop counts as pressed while its
+    // frames repeat) or the operator; returns the Hold command to send at once.
+    ActuatorCommand estop(EStopSource source, TimeUs now);
+    // The source released its stop (required for the operator's; a node's also ages out).
+    void clearEStop(EStopSource source, TimeUs now);
+
+    // Settings are validated by ControllerParameters; a change that contains a
+    // requiresDisarmed parameter is refused unless Disarmed.
+    bool applySettings(const ControllerSettings &settings, bool requiresDisarmed);
+    bool setStrainFunction(StrainFunction strain); // Disarmed only
+    const ControllerSettings &settings() const { return m_settings; }
+
+    ControllerState state() const { return m_state; }
+    const ActuatorCommand &lastCommand() const { return m_command; }
+    double setpointMm() const { return m_setpointMm; }
+    double targetStrokeMm() const { return m_targetMm; }
+    double strainPct() const { return m_strain.strainPct(); }
+    double strainRatePctPerS() const { return m_strain.ratePctPerS(); }
+    const SafetyMonitor &safety() const { return m_safety; }
+    const TransitionLog &transitions() const { return m_transitions; }
+
+private:
+    void enter(ControllerState to, TimeUs now, TransitionReason reason, FaultCode fault = FaultCode::None);
+    void syncFaults(TimeUs now);
+    void runStateMachine(double pressureKpa, TimeUs now);
+    void updateFollowing(double pressureKpa, TimeUs now);
+    void updateAssisting(double pressureKpa, TimeUs now);
+    ActuatorCommand makeCommand(TimeUs now);
+    void rampSetpoint(double goalMm, double speedMmPerS, TimeUs now);
+    double holdPositionMm() const;
+    double strokeLimitMm() const;
+    bool atHome() const;
+    double releasePressureKpa() const
+    {
+        return m_settings.activationPressureKpa + m_settings.activationHysteresisKpa;
+    }
+
+    ControllerSettings m_settings;
+    StrainFunction m_strainOf;
+    SafetyMonitor m_safety;
+    StrainTracker m_strain;
+    TransitionLog m_transitions;
+
+    ControllerState m_state = ControllerState::Disarmed;
+    ActuatorCommand m_command;
+    double m_setpointMm = 0.0; // rate-limited stroke sent to the actuator
+    double m_targetMm = 0.0;   // unlimited stroke the state asks for
+    TimeUs m_lastUpdateUs = 0;
+    bool m_updated = false;
+    bool m_extending = false;      // strain rate below -extension_rate...
+    TimeUs m_extendingSinceUs = 0; // ...since this time
+};
+
+} // namespace sare::control
