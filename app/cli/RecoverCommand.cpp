@@ -1,11 +1,102 @@
+// sare recover FILE.edf [--json]: repairs an EDF+ recording cut short by a crash.
+#include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
 
+#include "core/storage/EdfRecovery.h"
+
+#include <QJsonObject>
+
 namespace sare::cli {
 
-int runRecover(const QStringList &)
+namespace {
+
+const char *const kRecoverUsage = R"(usage: sare recover FILE.edf [--json]
+
+Repairs an EDF+ recording whose writer died: keeps every complete data record,
+drops a partial last one, writes the true record count, restores annotations
+from FILE.edf.events and checks that the file reopens. An intact file is left
+as it is. Exit 0 on success, 1 if the file cannot be read or is not EDF.)";
+
+QJsonObject toJson(const storage::EdfRepairReport &r)
 {
-    return runtimeFailure(QStringLiteral("this command is not built yet"));
+    return {
+        {QStringLiteral("file"), r.path},
+        {QStringLiteral("repaired"), r.repaired},
+        {QStringLiteral("header_records_before"), double(r.headerRecordsBefore)},
+        {QStringLiteral("records_kept"), double(r.recordsKept)},
+        {QStringLiteral("duration_kept_s"), r.durationKeptS},
+        {QStringLiteral("bytes_dropped"), double(r.bytesDropped)},
+        {QStringLiteral("samples_dropped"), double(r.samplesDropped)},
+        {QStringLiteral("annotations_in_file"), r.annotationsInFile},
+        {QStringLiteral("annotations_restored"), r.annotationsRestored},
+        {QStringLiteral("annotations_not_restored"), r.annotationsNotRestored},
+        {QStringLiteral("journal_lines_rejected"), r.journalLinesRejected},
+        {QStringLiteral("journal_removed"), r.journalRemoved},
+    };
+}
+
+QString toText(const storage::EdfRepairReport &r)
+{
+    if (!r.repaired)
+        return QStringLiteral("%1: intact, nothing to repair (%2 data records, %3 s, %4 annotations)")
+            .arg(r.path)
+            .arg(r.recordsKept)
+            .arg(r.durationKeptS)
+            .arg(r.annotationsInFile);
+    QString text = QStringLiteral("%1: repaired\n").arg(r.path);
+    text += QStringLiteral("  data records kept:   %1 (%2 s); header said %3\n")
+                .arg(r.recordsKept)
+                .arg(r.durationKeptS)
+                .arg(r.headerRecordsBefore);
+    text += QStringLiteral("  partial record:      %1 bytes dropped (%2 samples)\n")
+                .arg(r.bytesDropped)
+                .arg(r.samplesDropped);
+    text += QStringLiteral("  annotations:         %1 restored from the journal, %2 in the file")
+                .arg(r.annotationsRestored)
+                .arg(r.annotationsInFile);
+    if (r.annotationsNotRestored > 0)
+        text += QStringLiteral("\n  not restored:        %1 annotations (beyond EDFlib's capacity)")
+                    .arg(r.annotationsNotRestored);
+    if (r.journalLinesRejected > 0)
+        text += QStringLiteral("\n  journal:             %1 malformed or cut-short lines ignored")
+                    .arg(r.journalLinesRejected);
+    return text;
+}
+
+} // namespace
+
+int runRecover(const QStringList &args)
+{
+    const QString usage = QString::fromUtf8(kRecoverUsage);
+    QString path;
+    bool json = false;
+    try {
+        const CommandLine cl(args, {}, {QStringLiteral("json"), QStringLiteral("help")});
+        if (cl.flag(QStringLiteral("help"))) {
+            printText(usage);
+            return ExitOk;
+        }
+        if (cl.positional().size() != 1)
+            throw UsageError(
+                cl.positional().isEmpty()
+                    ? QStringLiteral("recover needs one FILE.edf")
+                    : QStringLiteral("recover takes one file, got %1").arg(cl.positional().size()));
+        path = cl.positional().first();
+        json = cl.flag(QStringLiteral("json"));
+    } catch (const UsageError &e) {
+        return usageFailure(e.message(), usage);
+    }
+    try {
+        const storage::EdfRepairReport report = storage::EdfRecovery::repair(path);
+        if (json)
+            printJson(toJson(report));
+        else
+            printText(toText(report));
+        return ExitOk;
+    } catch (const storage::EdfFileError &e) {
+        return runtimeFailure(e.message());
+    }
 }
 
 } // namespace sare::cli

@@ -1,0 +1,42 @@
+#pragma once
+// Repairs an EDF+ file whose writer died (kill, crash, power loss): EDFlib
+// writes the header's record count (-1 until then) and the annotations only
+// at close. Repair keeps every complete data record, drops a partial trailing
+// one, writes the true record count, merges the annotation journal
+// (EdfAnnotationJournal) into the file and checks that EDFlib reopens it.
+// Repairing an intact file is a no-op, so it is safe to run on every open.
+
+#include "core/storage/EdfFileLayout.h"
+
+#include <QString>
+#include <QtGlobal>
+
+namespace sare::storage {
+
+struct EdfRepairReport {
+    QString path;
+    bool repaired = false;          // anything changed
+    qint64 headerRecordsBefore = 0; // the header's count before repair (-1: writer never closed)
+    qint64 recordsKept = 0;
+    double durationKeptS = 0.0;
+    qint64 bytesDropped = 0;        // partial trailing record
+    qint64 samplesDropped = 0;      // ordinary samples in that partial record
+    int annotationsInFile = 0;      // after repair
+    int annotationsRestored = 0;    // merged from the journal
+    int annotationsNotRestored = 0; // beyond EDFlib's 64 annotation signals x records
+    int journalLinesRejected = 0;   // malformed or cut-short journal lines
+    bool journalRemoved = false;
+};
+
+class EdfRecovery {
+public:
+    // True when the header disagrees with the records on disk or a journal is left;
+    // false for an intact file, one a live recorder is writing, and one that is not
+    // EDF at all (opening it reports that).
+    static bool needsRepair(const QString &path);
+    // Throws EdfFileError (message names the file) for an unreadable or non-EDF file,
+    // or one with no complete data record to keep.
+    static EdfRepairReport repair(const QString &path);
+};
+
+} // namespace sare::storage
