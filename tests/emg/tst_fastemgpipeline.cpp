@@ -1,0 +1,150 @@
+// The fast EMG pipeline against the plain one (<= 1e-9 x RMS) on many
+// settings, rates, lengths and channel layouts, and against SciPy's golden output.
+
+#include "GoldenData.h"
+#include "core/emg/EmgMeasures.h"
+#include "core/emg/EmgPipeline.h"
+#include "core/emg/FastEmgPipeline.h"
+
+#include <QtTest>
+#include <cmath>
+
+using namespace sare::emg;
+
+namespace {
+
+double maxAbsDifference(const std::vector<double> &a, const std::vector<double> &b)
+{
+    if (a.size() != b.size())
+        return INFINITY;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        worst = std::max(worst, std::abs(a[i] - b[i]));
+    return worst;
+}
+
+// Fails the test unless fast and plain agree within 1e-9 x RMS of the plain outputs.
+void compare(const EmgChannelResult &fast, const EmgChannelResult &plain, const QString &what)
+{
+    const double bpTol = 1e-9 * rootMeanSquare(plain.bandpassed);
+    const double envTol = 1e-9 * rootMeanSquare(plain.envelope);
+    QVERIFY2(maxAbsDifference(fast.bandpassed, plain.bandpassed) <= bpTol,
+             qPrintable(what + QStringLiteral(" bp")));
+    QVERIFY2(maxAbsDifference(fast.rectified, plain.rectified) <= bpTol,
+             qPrintable(what + QStringLiteral(" rect")));
+    QVERIFY2(maxAbsDifference(fast.envelope, plain.envelope) <= envTol,
+             qPrintable(what + QStringLiteral(" env")));
+    QVERIFY2(maxAbsDifference(fast.movingRms, plain.movingRms) <= bpTol,
+             qPrintable(what + QStringLiteral(" rms")));
+    QVERIFY2(std::abs(fast.iemg - plain.iemg) <= 1e-9 * std::abs(plain.iemg),
+             qPrintable(what + QStringLiteral(" iemg")));
+    QVERIFY2(std::abs(fast.peak.value - plain.peak.value) <= envTol,
+             qPrintable(what + QStringLiteral(" peak")));
+    QVERIFY2(std::abs(fast.envelope[plain.peak.index] - plain.peak.value) <= envTol,
+             qPrintable(what + QStringLiteral(" peak index")));
+    QCOMPARE(fast.peak.timeS, double(fast.peak.index) / plain.sampleRateHz);
+    QCOMPARE(fast.sampleRateHz, plain.sampleRateHz);
+}
+
+std::vector<double> emg(std::size_t n, double fs, std::uint64_t seed)
+{
+    SyntheticEmgSpec spec;
+    spec.sampleRateHz = fs;
+    spec.seed = seed;
+    spec.offset = 0.2;
+    spec.burstPeriodS = 1.5;
+    spec.sines = {{0.3, 50.0, 0.0}, {1.0, 0.5, 0.2}};
+    return SyntheticEmg::generate(spec, n);
+}
+
+} // namespace
+
+class TestFastEmgPipeline : public QObject {
+    Q_OBJECT
+
+private slots:
+    void testMatchesPlainPipelineForSettingsAndRates_data()
+    {
+        QTest::addColumn<double>("fs");
+        QTest::addColumn<int>("bandOrder");
+        QTest::addColumn<int>("envelopeOrder");
+        QTest::addColumn<bool>("notch");
+        QTest::addColumn<int>("samples");
+        QTest::newRow("defaults 10 kHz") << 10000.0 << 4 << 4 << false << 50000;
+        QTest::newRow("notch 10 kHz") << 10000.0 << 4 << 4 << true << 20000;
+        QTest::newRow("odd orders 2 kHz") << 2000.0 << 3 << 5 << false << 9001;
+        QTest::newRow("order 10 / 1 1 kHz") << 1000.0 << 10 << 1 << true << 5000;
+        QTest::newRow("order 1 / 10 2 kHz") << 2000.0 << 1 << 10 << false << 7000;
+        QTest::newRow("just above the pad length") << 10000.0 << 4 << 4 << false << 28;
+        QTest::newRow("pad length + 2") << 1000.0 << 4 << 4 << false << 29;
+    }
+
+    void testMatchesPlainPipelineForSettingsAndRates()
+    {
+        QFETCH(double, fs);
+        QFETCH(int, bandOrder);
+        QFETCH(int, envelopeOrder);
+        QFETCH(bool, notch);
+        QFETCH(int, samples);
+        EmgPipelineSettings s;
+        s.bandPassOrder = bandOrder;
+        s.envelopeOrder = envelopeOrder;
+        s.bandPassLowHz = 30.0;
+        s.bandPassHighHz = std::min(400.0, 0.4 * fs);
+        s.notchEnabled = notch;
+        s.movingRmsWindowMs = 50.0;
+        const EmgPipeline plain(s, fs);
+        FastEmgPipeline fast(s, fs);
+        const std::vector<double> a = emg(std::size_t(samples), fs, 11),
+                                  b = emg(std::size_t(samples), fs, 12);
+        const std::vector<EmgChannelResult> pair = fast.process({a, b});
+        compare(pair[0], plain.process(a), QStringLiteral("lane a"));
+        compare(pair[1], plain.process(b), QStringLiteral("lane b"));
+        compare(fast.process(a), plain.process(a), QStringLiteral("single"));
+    }
+
+    void testPairsChannelsOfEqualLengthAndHandlesOddOnes()
+    {
+        const double fs = 2000.0;
+        FastEmgPipeline fast(EmgPipelineSettings{}, fs);
+        const EmgPipeline plain(EmgPipelineSettings{}, fs);
+        const std::vector<double> a = emg(4000, fs, 1), b = emg(3000, fs, 2), c = emg(4000, fs, 3);
+        const std::vector<EmgChannelResult> r = fast.process({a, b, c});
+        QCOMPARE(r.size(), std::size_t(3));
+        compare(r[0], plain.process(a), QStringLiteral("a"));
+        compare(r[1], plain.process(b), QStringLiteral("b"));
+        compare(r[2], plain.process(c), QStringLiteral("c"));
+    }
+
+    void testMatchesScipyOnLongRecording()
+    {
+        for (const golden::FilterCase &c : golden::readFilterCases()) {
+            if (c.name != QLatin1String("pipeline_10k_long"))
+                continue;
+            const std::vector<double> x = c.input();
+            const EmgChannelResult r = FastEmgPipeline(EmgPipelineSettings{}, c.fs).process(x);
+            const double bp =
+                golden::maxDifference(c.series.value(QStringLiteral("bandpassed")), r.bandpassed) /
+                c.scalar(QStringLiteral("rms_bandpassed"));
+            const double env = golden::maxDifference(c.series.value(QStringLiteral("envelope")), r.envelope) /
+                               c.scalar(QStringLiteral("rms_envelope"));
+            QVERIFY(bp <= 1e-9);
+            QVERIFY(env <= 1e-9);
+            QVERIFY(std::abs(r.iemg - c.scalar(QStringLiteral("iemg"))) <=
+                    1e-9 * c.scalar(QStringLiteral("iemg")));
+            qInfo("fast pipeline vs SciPy, %zu samples: band-pass %.3g x RMS, envelope %.3g x RMS", x.size(),
+                  bp, env);
+            return;
+        }
+        QFAIL("golden case pipeline_10k_long missing");
+    }
+
+    void testRejectsTooShortInput()
+    {
+        FastEmgPipeline fast(EmgPipelineSettings{}, 10000.0);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, fast.process(std::vector<double>(27, 0.5)));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFastEmgPipeline)
+#include "tst_fastemgpipeline.moc"
