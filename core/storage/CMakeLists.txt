@@ -1,7 +1,26 @@
 # Importers (LabChart text, EDF/EDF+, CSV), the EDF+ recorder and its recovery.
 set(SARE_STORAGE_IMPORT_SOURCES
-  Recording.h Recording.cpp)
-set(SARE_STORAGE_RECORDER_SOURCES)
+  Recording.h Recording.cpp
+  ImportError.h ImportError.cpp
+  ImportOptions.h ImportOptions.cpp
+  TextFile.h TextFile.cpp
+  TextFields.h TextFields.cpp
+  LabChartHeader.h LabChartHeader.cpp
+  LabChartTextReader.h LabChartTextReader.cpp
+  CsvReader.h CsvReader.cpp
+  EdfHeader.h EdfHeader.cpp
+  EdfReader.h EdfReader.cpp
+  EdfDiscontinuousReader.h EdfDiscontinuousReader.cpp
+  RecordingReader.h RecordingReader.cpp
+  ImportBenchmark.h ImportBenchmark.cpp)
+set(SARE_STORAGE_RECORDER_SOURCES
+  EdfChannelSpec.h SuitRecordingChannels.cpp
+  EdfFileLayout.h EdfFileLayout.cpp
+  EdfAnnotationJournal.h EdfAnnotationJournal.cpp
+  EdfRecorderSetup.h EdfRecorderSetup.cpp
+  EdfRecorder.h EdfRecorder.cpp
+  EdfRewriter.h EdfRewriter.cpp
+  EdfRecovery.h EdfRecovery.cpp)
 
 sare_core_library(sare_storage
   SOURCES ${SARE_STORAGE_IMPORT_SOURCES} ${SARE_STORAGE_RECORDER_SOURCES}

@@ -1,1 +1,17 @@
 # tests/storage
+
+# Importers: LabChart text, EDF/EDF+, CSV, format detection (importers helper's lines)
+sare_add_qtest(tst_labcharttextreader SOURCES tst_labcharttextreader.cpp LIBS sare_storage)
+sare_add_qtest(tst_edfreader SOURCES tst_edfreader.cpp LIBS sare_storage)
+sare_add_qtest(tst_csvreader SOURCES tst_csvreader.cpp LIBS sare_storage)
+sare_add_qtest(tst_recordingreader SOURCES tst_recordingreader.cpp LIBS sare_storage)
+
+# EDF+ recorder and recovery (recorder helper's lines)
+sare_add_qtest(tst_edfrecorder SOURCES tst_edfrecorder.cpp EdfReadBack.h LIBS sare_storage)
+sare_add_qtest(tst_edfrecovery SOURCES tst_edfrecovery.cpp EdfReadBack.h LIBS sare_storage)
+# The kill test's child: records in (faster than) real time until SIGKILL.
+add_executable(recorder_child recorder_child.cpp)
+target_link_libraries(recorder_child PRIVATE sare_storage sare_build_flags)
+sare_add_qtest(tst_recorderkill SOURCES tst_recorderkill.cpp EdfReadBack.h LIBS sare_storage)
+target_compile_definitions(tst_recorderkill PRIVATE RECORDER_CHILD_PATH="$<TARGET_FILE:recorder_child>")
+add_dependencies(tst_recorderkill recorder_child)

@@ -1,0 +1,278 @@
+#include "core/storage/CsvReader.h"
+
+#include "core/storage/ImportError.h"
+#include "core/storage/TextFields.h"
+#include "core/storage/TextFile.h"
+
+#include <QRegularExpression>
+#include <cmath>
+
+namespace sare::storage {
+
+using namespace text;
+
+namespace {
+
+constexpr std::size_t kRowsBeforeReserve = 4096;
+
+char detectDelimiter(std::string_view header)
+{
+    const auto count = [&](char c) { return std::count(header.begin(), header.end(), c); };
+    const auto commas = count(','), semicolons = count(';'), tabs = count('\t');
+    if (tabs > commas && tabs >= semicolons)
+        return '\t';
+    if (semicolons > commas)
+        return ';';
+    return ',';
+}
+
+struct Column {
+    QString name;
+    QString unit;
+};
+
+Column parseHeaderName(std::string_view field, int index)
+{
+    std::string_view f = trimmed(field);
+    if (f.size() >= 2 && f.front() == '"' && f.back() == '"')
+        f = trimmed(f.substr(1, f.size() - 2));
+    QString name = decodeText(f);
+    QString unit;
+    static const QRegularExpression withUnit(QStringLiteral("^(.*\\S)\\s*[\\(\\[]([^\\)\\]]*)[\\)\\]]$"));
+    if (const auto m = withUnit.match(name); m.hasMatch()) {
+        name = m.captured(1);
+        unit = m.captured(2).trimmed();
+    }
+    if (name.isEmpty())
+        name = QStringLiteral("Column %1").arg(index + 1);
+    return {name, unit};
+}
+
+bool isTimeColumn(const Column &c)
+{
+    const QString n = c.name.toLower();
+    return (n == QLatin1String("time") || n == QLatin1String("time_s")) &&
+           (c.unit.isEmpty() || c.unit == QLatin1String("s"));
+}
+
+class CsvParser {
+public:
+    CsvParser(std::string_view text, const QString &file, const ImportOptions &options)
+        : m_text(text), m_file(file), m_options(options),
+          m_progress(options.progress, qint64(text.size()), file)
+    {
+    }
+
+    Recording run()
+    {
+        if (m_text.size() >= 3 && m_text.substr(0, 3) == "\xEF\xBB\xBF") // UTF-8 byte order mark
+            m_text.remove_prefix(3);
+        LineCursor lines(m_text);
+        std::string_view line;
+        while (lines.next(line) && trimmed(line).empty()) {
+        }
+        if (trimmed(line).empty())
+            throw ImportError::inFile(m_file,
+                                      QStringLiteral("no header row (the file holds only empty lines)"));
+        m_headerLine = lines.lineNumber();
+        readHeader(line);
+
+        qint64 blankLine = 0;
+        while (lines.next(line)) {
+            m_progress.update(qint64(lines.offset()));
+            if (trimmed(line).empty()) {
+                if (blankLine == 0)
+                    blankLine = lines.lineNumber();
+                continue;
+            }
+            if (blankLine != 0)
+                throw ImportError::atLine(m_file, blankLine, {},
+                                          QStringLiteral("empty line inside the data"));
+            parseRow(line, lines.lineNumber());
+            if (++m_rows == kRowsBeforeReserve)
+                reserveForRest(lines.offset());
+        }
+        if (m_rows == 0)
+            throw ImportError::atLine(m_file, m_headerLine, {},
+                                      QStringLiteral("header row but no data rows"));
+        applyRate();
+        m_progress.finish();
+        m_rec.sourcePath = m_file;
+        m_rec.format = QStringLiteral("csv");
+        return std::move(m_rec);
+    }
+
+private:
+    void readHeader(std::string_view line)
+    {
+        m_delimiter = detectDelimiter(line);
+        FieldCursor f(line, m_delimiter);
+        std::string_view field;
+        int index = 0;
+        while (f.next(field)) {
+            const Column c = parseHeaderName(field, index);
+            if (isTimeColumn(c) && m_timeColumn < 0) {
+                m_timeColumn = index;
+                m_targets.push_back(&m_times);
+            } else {
+                Channel ch;
+                ch.name = c.name;
+                ch.unit = c.unit;
+                m_rec.channels.push_back(std::move(ch));
+                m_targets.push_back(nullptr);
+            }
+            ++index;
+        }
+        m_columns = std::size_t(index);
+        if (m_rec.channels.empty())
+            throw ImportError::atLine(m_file, m_headerLine, {},
+                                      QStringLiteral("header row names no channel besides the time column"));
+        // Pointers are taken once the channel vector no longer grows.
+        std::size_t c = 0;
+        for (auto &target : m_targets) {
+            if (!target)
+                target = &m_rec.channels[c++].samples;
+        }
+    }
+
+    void parseRow(std::string_view line, qint64 lineNumber)
+    {
+        FieldCursor f(line, m_delimiter);
+        std::string_view field;
+        std::size_t channel = 0;
+        for (std::size_t col = 0; col < m_columns; ++col) {
+            if (!f.next(field))
+                throw ImportError::atLine(m_file, lineNumber, {},
+                                          QStringLiteral("row has %1 columns but the header (line %2) has %3")
+                                              .arg(col)
+                                              .arg(m_headerLine)
+                                              .arg(m_columns));
+            double v = 0.0;
+            const FieldValue kind = parseNumber(field, v);
+            const bool isTime = int(col) == m_timeColumn;
+            if (kind == FieldValue::NotNumber || (isTime && kind != FieldValue::Number))
+                throw ImportError::atLine(m_file, lineNumber, columnName(col),
+                                          QStringLiteral("%1 is not a number").arg(quoteForMessage(field)));
+            m_targets[col]->push_back(v);
+            if (!isTime) {
+                if (kind == FieldValue::Missing)
+                    ++m_rec.channels[channel].gapSamples;
+                ++channel;
+            }
+        }
+        while (f.next(field)) {
+            if (!trimmed(field).empty())
+                throw ImportError::atLine(
+                    m_file, lineNumber, {},
+                    QStringLiteral("row has more columns than the header (line %1) has (%2)")
+                        .arg(m_headerLine)
+                        .arg(m_columns));
+        }
+    }
+
+    QString columnName(std::size_t col) const
+    {
+        if (int(col) == m_timeColumn)
+            return QStringLiteral("time");
+        const std::size_t channel = m_timeColumn >= 0 && int(col) > m_timeColumn ? col - 1 : col;
+        return m_rec.channels[channel].name;
+    }
+
+    void reserveForRest(std::size_t consumed)
+    {
+        const double bytesPerRow = double(consumed) / double(m_rows);
+        const auto rows = std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16;
+        for (auto *target : m_targets)
+            target->reserve(rows);
+    }
+
+    qint64 lineOfRow(std::size_t row) const { return m_headerLine + 1 + qint64(row); }
+
+    void applyRate()
+    {
+        double fsHz = m_options.fsHz;
+        double startS = 0.0;
+        if (m_timeColumn >= 0) {
+            if (m_times.size() < 2) {
+                if (fsHz <= 0)
+                    throw ImportError::atLine(
+                        m_file, lineOfRow(0), QStringLiteral("time"),
+                        QStringLiteral("one row is not enough to derive a sample rate"));
+            } else {
+                fsHz = checkedRateFromTimes();
+            }
+            startS = m_times.front();
+        } else if (fsHz <= 0) {
+            throw ImportError::inFile(m_file,
+                                      QStringLiteral("no 'time' or 'time_s' column and no sample rate given"),
+                                      QStringLiteral("fs"));
+        }
+        for (Channel &ch : m_rec.channels) {
+            ch.sampleRateHz = fsHz;
+            ch.startOffsetS = startS;
+        }
+    }
+
+    double checkedRateFromTimes() const
+    {
+        const std::size_t n = m_times.size();
+        const double stepS = (m_times.back() - m_times.front()) / double(n - 1);
+        if (!(stepS > 0))
+            throw ImportError::atLine(m_file, lineOfRow(n - 1), QStringLiteral("time"),
+                                      QStringLiteral("time does not increase (first %1 s, last %2 s)")
+                                          .arg(m_times.front())
+                                          .arg(m_times.back()));
+        for (std::size_t i = 1; i < n; ++i) {
+            const double step = m_times[i] - m_times[i - 1];
+            const double drift = m_times[i] - (m_times.front() + double(i) * stepS);
+            if (std::abs(step - stepS) > 0.5 * stepS || std::abs(drift) > 0.5 * stepS)
+                throw ImportError::atLine(
+                    m_file, lineOfRow(i), QStringLiteral("time"),
+                    QStringLiteral("%1 s after %2 s is not on the uniform %3 s grid (%4 Hz) "
+                                   "the time column gives")
+                        .arg(m_times[i])
+                        .arg(m_times[i - 1])
+                        .arg(stepS)
+                        .arg(1.0 / stepS));
+        }
+        const double fsHz = 1.0 / stepS;
+        if (m_options.fsHz > 0 && std::abs(m_options.fsHz - fsHz) > 1e-3 * fsHz)
+            throw ImportError::inFile(
+                m_file,
+                QStringLiteral("sample rate %1 Hz disagrees with %2 Hz from the time column")
+                    .arg(m_options.fsHz)
+                    .arg(fsHz),
+                QStringLiteral("fs"));
+        return fsHz;
+    }
+
+    std::string_view m_text;
+    QString m_file;
+    const ImportOptions &m_options;
+    ProgressReporter m_progress;
+    Recording m_rec;
+    char m_delimiter = ',';
+    qint64 m_headerLine = 1;
+    int m_timeColumn = -1;
+    std::size_t m_columns = 0;
+    std::size_t m_rows = 0;
+    std::vector<double> m_times;
+    std::vector<std::vector<double> *> m_targets; // per column: where its values go
+};
+
+} // namespace
+
+CsvReader::CsvReader(ImportOptions options) : m_options(std::move(options)) {}
+
+Recording CsvReader::read(const QString &path) const
+{
+    const TextFile file(path);
+    return parse(file.bytes(), path);
+}
+
+Recording CsvReader::parse(std::string_view text, const QString &sourceName) const
+{
+    return CsvParser(text, sourceName, m_options).run();
+}
+
+} // namespace sare::storage

@@ -1,0 +1,151 @@
+#include "core/storage/EdfReader.h"
+
+#include "core/storage/EdfDiscontinuousReader.h"
+#include "core/storage/EdfHeader.h"
+#include "core/storage/ImportError.h"
+
+#include <QFile>
+#include <charconv>
+#include <edflib.h>
+
+namespace sare::storage {
+
+namespace {
+
+constexpr qint64 kFixedHeaderBytes = 256;
+constexpr qint64 kReadChunkSamples = 1 << 20;
+
+QString edflibErrorText(int code)
+{
+    switch (code) {
+    case EDFLIB_MALLOC_ERROR: return QStringLiteral("out of memory");
+    case EDFLIB_NO_SUCH_FILE_OR_DIRECTORY: return QStringLiteral("no such file");
+    case EDFLIB_FILE_CONTAINS_FORMAT_ERRORS:
+        return QStringLiteral("the header or the annotations break the EDF/EDF+ rules "
+                              "(EDFbrowser's header check names the field)");
+    case EDFLIB_MAXFILES_REACHED: return QStringLiteral("too many EDF files open");
+    case EDFLIB_FILE_READ_ERROR: return QStringLiteral("read error");
+    case EDFLIB_FILE_ALREADY_OPENED: return QStringLiteral("file is already open");
+    case EDFLIB_FILETYPE_ERROR: return QStringLiteral("not an EDF or BDF file");
+    case EDFLIB_FILE_IS_DISCONTINUOUS: return QStringLiteral("EDF+D (discontinuous) files are not supported");
+    default: return QStringLiteral("EDFlib error %1").arg(code);
+    }
+}
+
+class EdfHandle {
+public:
+    explicit EdfHandle(int handle) : m_handle(handle) {}
+    ~EdfHandle() { edfclose_file(m_handle); }
+    EdfHandle(const EdfHandle &) = delete;
+    EdfHandle &operator=(const EdfHandle &) = delete;
+    int get() const { return m_handle; }
+
+private:
+    int m_handle;
+};
+
+QString trimmedText(const char *text)
+{
+    return QString::fromUtf8(text).trimmed();
+}
+
+} // namespace
+
+EdfReader::EdfReader(ImportOptions options) : m_options(std::move(options)) {}
+
+Recording EdfReader::read(const QString &path) const
+{
+    const EdfHeader checked = EdfHeader::read(path); // names the field or record EDFlib would only refuse
+    if (checked.discontinuous)
+        return EdfDiscontinuousReader(m_options).read(checked);
+
+    auto header = std::make_unique<edf_hdr_struct>(); // about 250 kB: keep it off the stack
+    if (edfopen_file_readonly(QFile::encodeName(path).constData(), header.get(),
+                              EDFLIB_READ_ALL_ANNOTATIONS) < 0)
+        throw ImportError::inFile(path, edflibErrorText(header->filetype));
+    const EdfHandle handle(header->handle);
+
+    Recording rec;
+    rec.sourcePath = path;
+    switch (header->filetype) {
+    case EDFLIB_FILETYPE_EDF: rec.format = QStringLiteral("edf"); break;
+    case EDFLIB_FILETYPE_EDFPLUS: rec.format = QStringLiteral("edf+"); break;
+    case EDFLIB_FILETYPE_BDF: rec.format = QStringLiteral("bdf"); break;
+    default: rec.format = QStringLiteral("bdf+"); break;
+    }
+    const QDate date(header->startdate_year, header->startdate_month, header->startdate_day);
+    const QTime time(header->starttime_hour, header->starttime_minute, header->starttime_second);
+    const qint64 subsecond = header->starttime_subsecond; // units of 100 ns
+    rec.start = QDateTime(date, time, Qt::UTC).addMSecs(subsecond / 10000);
+    rec.startSubMillisecondS = double(subsecond % 10000) / double(EDFLIB_TIME_DIMENSION);
+
+    const double recordS = double(header->datarecord_duration) / double(EDFLIB_TIME_DIMENSION);
+    if (header->edfsignals > 0 && recordS <= 0)
+        throw ImportError::inFile(path, QStringLiteral("data records of 0 s cannot hold samples"),
+                                  QStringLiteral("duration of a data record"));
+
+    qint64 totalSamples = 0;
+    for (int s = 0; s < header->edfsignals; ++s)
+        totalSamples += header->signalparam[s].smp_in_file;
+    qint64 doneSamples = 0;
+    const auto progress = [&](qint64 done) {
+        if (m_options.progress && !m_options.progress(done, totalSamples))
+            throw ImportError::cancelled(path);
+    };
+
+    for (int s = 0; s < header->edfsignals; ++s) {
+        const edf_param_struct &p = header->signalparam[s];
+        Channel ch;
+        ch.name = trimmedText(p.label);
+        ch.unit = trimmedText(p.physdimension);
+        ch.sampleRateHz = double(p.smp_in_datarecord) / recordS;
+        ch.physicalMin = p.phys_min;
+        ch.physicalMax = p.phys_max;
+        ch.samples.resize(std::size_t(p.smp_in_file));
+        for (qint64 at = 0; at < p.smp_in_file; at += kReadChunkSamples) {
+            const int n = int(std::min(kReadChunkSamples, p.smp_in_file - at));
+            const int got = edfread_physical_samples(handle.get(), s, n, ch.samples.data() + at);
+            if (got != n) {
+                const qint64 record = (at + std::max(got, 0)) / std::max(p.smp_in_datarecord, 1) + 1;
+                throw ImportError::atRecord(
+                    path, record, ch.name,
+                    QStringLiteral("could not read samples (EDFlib returned %1)").arg(got));
+            }
+            doneSamples += n;
+            progress(doneSamples);
+        }
+        rec.channels.push_back(std::move(ch));
+    }
+
+    for (long long i = 0; i < header->annotations_in_file; ++i) {
+        edf_annotation_struct a{};
+        if (edf_get_annotation(handle.get(), int(i), &a) != 0)
+            throw ImportError::inFile(path, QStringLiteral("annotation %1 cannot be read").arg(i + 1),
+                                      QStringLiteral("EDF Annotations"));
+        Event e;
+        e.timeS = double(a.onset) / double(EDFLIB_TIME_DIMENSION); // EDFlib: relative to the sub-second start
+        e.durationS = a.duration_l > 0 ? double(a.duration_l) / double(EDFLIB_TIME_DIMENSION) : 0.0;
+        e.text = QString::fromUtf8(a.annotation).trimmed();
+        rec.events.push_back(std::move(e));
+    }
+    progress(totalSamples);
+    return rec;
+}
+
+bool EdfReader::looksLikeEdf(std::string_view head)
+{
+    if (head.size() < kFixedHeaderBytes || head.substr(0, 8) != "0       ")
+        return false;
+    const auto number = [&](std::size_t offset, std::size_t width, qint64 &out) {
+        std::string_view f = head.substr(offset, width);
+        while (!f.empty() && f.back() == ' ')
+            f.remove_suffix(1);
+        const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), out);
+        return ec == std::errc() && ptr == f.data() + f.size();
+    };
+    qint64 headerBytes = 0, signalCount = 0;
+    return number(184, 8, headerBytes) && number(252, 4, signalCount) && signalCount >= 0 &&
+           headerBytes == kFixedHeaderBytes * (1 + signalCount);
+}
+
+} // namespace sare::storage
