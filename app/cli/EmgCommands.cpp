@@ -7,7 +7,7 @@
 #include "core/emg/EmgPipeline.h"
 #include "core/emg/EmgResultComparison.h"
 #include "core/emg/FastEmgPipeline.h"
-#include "core/emg/SyntheticEmg.h"
+#include "core/emg/EmgTestSignal.h"
 #include "core/storage/ImportError.h"
 #include "core/storage/RecordingReader.h"
 
@@ -289,7 +289,7 @@ int runBenchEmg(const QStringList &args)
         std::vector<std::vector<double>> data;
         std::vector<std::span<const double>> spans;
         for (int c = 0; c < channels; ++c)
-            data.push_back(emg::SyntheticEmg::generate(emg::SyntheticEmg::liftingEmg(fs, 1000 + c), samples));
+            data.push_back(emg::EmgTestSignal::generate(emg::EmgTestSignal::liftingEmg(fs, 1000 + c), samples));
         for (const auto &d : data)
             spans.emplace_back(d);
 

@@ -1,16 +1,287 @@
+// sare simulate / sare bench control: the closed loop on the simulated suit
+// (DESIGN §7, §10). Parses, calls devices/sim's runClosedLoop, formats.
+
+#include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
 
+#include "core/control/ControllerState.h"
+#include "devices/sim/ClosedLoopRun.h"
+#include "devices/sim/SubjectProfile.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QLoggingCategory>
+#include <stdexcept>
+
 namespace sare::cli {
 
-int runSimulate(const QStringList &)
+namespace {
+
+const char *const kSimulateUsage =
+    R"(usage: sare simulate --scenario S --duration SEC --out FILE.edf [--subject N] [--inject FAULT@SEC ...]
+                     [--realtime] [--artefacts] [--port P] [--json]
+
+  --scenario S        unloaded-unassisted | loaded-unassisted | unloaded-assisted | loaded-assisted
+  --duration SEC      simulated seconds, 1 to 7200
+  --out FILE.edf      EDF+ recording to write (refuses to overwrite)
+  --subject N         subject seed, 1 to 1000000 (default 1): height and mass from the paper's spread
+  --inject FAULT@SEC  inject a fault at a simulated time (repeatable). Faults: sensor-silence,
+                      sensor-frozen, bit-flips, sensor-out-of-range, actuator-fault, over-pressure,
+                      status-lost, heartbeat-lost, estop
+  --realtime          run at 1x (default: fast lockstep, same frames, simulated time)
+  --artefacts         add mains hum (50 Hz) and ECG to the synthetic EMG
+  --port P            virtualcan port on 127.0.0.1 (default 35468)
+  --json              print one JSON object
+
+Runs simulated nodes <-> virtualcan <-> link thread (controller + safety monitor) <-> EDF+
+recorder. Prints frames, lifts, state transitions, fault detection times, reaction latency
+(wall clock, frame received -> command written) and an EMG summary.)";
+
+const char *const kBenchUsage = R"(usage: sare bench control [--seconds S] [--port P] [--json]
+
+  --seconds S         seconds of real-time closed loop, 1 to 3600 (default 10)
+  --port P            virtualcan port on 127.0.0.1 (default 35468)
+  --json              print one JSON object
+
+Measures, on the host's link thread, the wall-clock time from an SKS frame received over
+virtualcan (500 Hz) to the actuator command written, with the controller assisting
+(loaded-assisted scenario). Prints p50, p99, max in microseconds and the count; target p99 < 500.)";
+
+QJsonObject latencyJson(const sim::LatencyHistogram &h, double scale)
 {
-    return runtimeFailure(QStringLiteral("this command is not built yet"));
+    QJsonObject o;
+    o[QStringLiteral("p50")] = double(h.percentileUs(0.50)) * scale;
+    o[QStringLiteral("p99")] = double(h.percentileUs(0.99)) * scale;
+    o[QStringLiteral("max")] = double(h.maxUs()) * scale;
+    o[QStringLiteral("count")] = double(h.count());
+    return o;
 }
 
-int runBenchControl(const QStringList &)
+QJsonObject resultJson(const sim::ClosedLoopOptions &options, const sim::ClosedLoopResult &r)
 {
-    return runtimeFailure(QStringLiteral("this command is not built yet"));
+    QJsonObject o;
+    o[QStringLiteral("scenario")] = QLatin1String(sim::toString(r.scenario));
+    o[QStringLiteral("mode")] = options.realTime ? QStringLiteral("realtime") : QStringLiteral("fast");
+    o[QStringLiteral("duration_s")] = options.durationS;
+    o[QStringLiteral("simulated_s")] = r.simulatedS;
+    o[QStringLiteral("wall_s")] = r.wallS;
+    o[QStringLiteral("speedup")] = r.wallS > 0 ? r.simulatedS / r.wallS : 0.0;
+
+    const sim::SubjectProfile subject = sim::SubjectProfile::fromSeed(options.subjectSeed);
+    o[QStringLiteral("subject")] = QJsonObject{{QStringLiteral("seed"), double(subject.seed)},
+                                               {QStringLiteral("height_m"), subject.heightM},
+                                               {QStringLiteral("body_mass_kg"), subject.bodyMassKg}};
+
+    const std::uint64_t notArrived =
+        r.suitFramesSent > r.hostFramesReceived ? r.suitFramesSent - r.hostFramesReceived : 0;
+    o[QStringLiteral("frames")] = QJsonObject{{QStringLiteral("sent"), double(r.suitFramesSent)},
+                                              {QStringLiteral("received"), double(r.hostFramesReceived)},
+                                              {QStringLiteral("rejected"), double(r.hostFramesRejected)},
+                                              {QStringLiteral("lost"), double(notArrived)},
+                                              {QStringLiteral("counter_gaps"), double(r.lostFrames)},
+                                              {QStringLiteral("host_sent"), double(r.hostFramesSent)},
+                                              {QStringLiteral("suit_received"), double(r.suitFramesReceived)},
+                                              {QStringLiteral("lockstep_stalls"), double(r.stalls)}};
+    o[QStringLiteral("lifts")] = r.lifts;
+
+    QJsonArray transitions;
+    for (const control::StateTransition &t : r.transitions) {
+        QJsonObject j{{QStringLiteral("t_s"), double(t.timeUs) * 1e-6},
+                      {QStringLiteral("from"), QLatin1String(control::toString(t.from))},
+                      {QStringLiteral("to"), QLatin1String(control::toString(t.to))},
+                      {QStringLiteral("reason"), QLatin1String(control::toString(t.reason))}};
+        if (t.fault != control::FaultCode::None)
+            j[QStringLiteral("fault")] = QLatin1String(control::toString(t.fault));
+        transitions.append(j);
+    }
+    o[QStringLiteral("state_transitions")] =
+        QJsonObject{{QStringLiteral("count"), transitions.size()}, {QStringLiteral("list"), transitions}};
+
+    QJsonArray faults;
+    for (const sim::FaultOutcome &f : r.faults) {
+        QJsonObject j{{QStringLiteral("name"), QLatin1String(sim::toString(f.fault.kind))},
+                      {QStringLiteral("injected_at_s"), f.injectedAtS},
+                      {QStringLiteral("detected"), f.detected},
+                      {QStringLiteral("actuator_held"), f.actuatorHeld}};
+        j[QStringLiteral("detected_after_ms")] = f.detected ? QJsonValue(f.detectedAfterMs) : QJsonValue();
+        if (f.detected)
+            j[QStringLiteral("host_fault")] = f.hostFault;
+        j[QStringLiteral("actuator_held_after_ms")] =
+            f.actuatorHeld ? QJsonValue(f.actuatorHeldAfterMs) : QJsonValue();
+        faults.append(j);
+    }
+    o[QStringLiteral("faults")] = faults;
+    o[QStringLiteral("reaction_latency_ms")] = latencyJson(r.latency, 1e-3);
+    o[QStringLiteral("output")] = r.outPath;
+    o[QStringLiteral("emg")] = QJsonObject{{QStringLiteral("iemg_mv_s"), r.emg.iemgVs * 1e3},
+                                           {QStringLiteral("peak_rms_mv"), r.emg.peakRmsV * 1e3},
+                                           {QStringLiteral("mean_activation"), r.emg.meanActivation},
+                                           {QStringLiteral("peak_activation"), r.emg.peakActivation},
+                                           {QStringLiteral("mean_les_force_n"), r.emg.meanLesForceN},
+                                           {QStringLiteral("mean_assist_force_n"), r.emg.meanAssistForceN},
+                                           {QStringLiteral("peak_assist_force_n"), r.emg.peakAssistForceN}};
+    o[QStringLiteral("final")] = QJsonObject{
+        {QStringLiteral("controller_state"), QLatin1String(control::toString(r.finalControllerState))},
+        {QStringLiteral("actuator_state"), QLatin1String(control::toString(r.finalActuatorState))},
+        {QStringLiteral("stroke_mm"), r.finalStrokeMm}};
+    return o;
+}
+
+QString resultText(const QJsonObject &o)
+{
+    const QJsonObject frames = o[QStringLiteral("frames")].toObject();
+    const QJsonObject lat = o[QStringLiteral("reaction_latency_ms")].toObject();
+    QString text = QStringLiteral("scenario %1 (%2): %3 s simulated in %4 s\n")
+                       .arg(o[QStringLiteral("scenario")].toString(), o[QStringLiteral("mode")].toString())
+                       .arg(o[QStringLiteral("simulated_s")].toDouble(), 0, 'f', 1)
+                       .arg(o[QStringLiteral("wall_s")].toDouble(), 0, 'f', 1);
+    text += QStringLiteral("frames: %1 sent, %2 received, %3 rejected, %4 lost\n")
+                .arg(frames[QStringLiteral("sent")].toInteger())
+                .arg(frames[QStringLiteral("received")].toInteger())
+                .arg(frames[QStringLiteral("rejected")].toInteger())
+                .arg(frames[QStringLiteral("lost")].toInteger());
+    text += QStringLiteral("lifts: %1, state transitions: %2\n")
+                .arg(o[QStringLiteral("lifts")].toInt())
+                .arg(o[QStringLiteral("state_transitions")].toObject()[QStringLiteral("count")].toInt());
+    for (const QJsonValue &v : o[QStringLiteral("faults")].toArray()) {
+        const QJsonObject f = v.toObject();
+        text += f[QStringLiteral("detected")].toBool()
+                    ? QStringLiteral("fault %1 at %2 s: detected after %3 ms (%4)\n")
+                          .arg(f[QStringLiteral("name")].toString())
+                          .arg(f[QStringLiteral("injected_at_s")].toDouble())
+                          .arg(f[QStringLiteral("detected_after_ms")].toDouble())
+                          .arg(f[QStringLiteral("host_fault")].toString())
+                    : QStringLiteral("fault %1 at %2 s: NOT detected\n")
+                          .arg(f[QStringLiteral("name")].toString())
+                          .arg(f[QStringLiteral("injected_at_s")].toDouble());
+    }
+    text += QStringLiteral("reaction latency: p50 %1 ms, p99 %2 ms, max %3 ms (%4 samples)\n")
+                .arg(lat[QStringLiteral("p50")].toDouble())
+                .arg(lat[QStringLiteral("p99")].toDouble())
+                .arg(lat[QStringLiteral("max")].toDouble())
+                .arg(lat[QStringLiteral("count")].toInteger());
+    text += QStringLiteral("output: %1").arg(o[QStringLiteral("output")].toString());
+    return text;
+}
+
+// Qt's virtualcan plugin reports every client connect at info level: keep stderr for errors.
+void quietVirtualCan()
+{
+    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
+}
+
+} // namespace
+
+int runSimulate(const QStringList &args)
+{
+    quietVirtualCan();
+    const QString usage = QString::fromUtf8(kSimulateUsage);
+    sim::ClosedLoopOptions options;
+    bool json = false;
+    try {
+        const CommandLine cl(args,
+                             {QStringLiteral("scenario"), QStringLiteral("duration"), QStringLiteral("out"),
+                              QStringLiteral("subject"), QStringLiteral("inject"), QStringLiteral("port")},
+                             {QStringLiteral("realtime"), QStringLiteral("artefacts"), QStringLiteral("json"),
+                              QStringLiteral("help")});
+        if (cl.flag(QStringLiteral("help"))) {
+            printText(usage);
+            return ExitOk;
+        }
+        if (!cl.positional().isEmpty())
+            throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
+        const QString scenario = cl.requiredText(QStringLiteral("scenario"));
+        if (!sim::scenarioFromString(scenario, options.scenario))
+            throw UsageError(QStringLiteral("--scenario: unknown scenario '%1' (known: %2)")
+                                 .arg(scenario, sim::scenarioNames().join(QStringLiteral(", "))));
+        options.durationS = cl.number(QStringLiteral("duration"), 1.0, 7200.0);
+        options.outPath = cl.requiredText(QStringLiteral("out"));
+        options.subjectSeed = std::uint64_t(cl.integer(QStringLiteral("subject"), 1, 1, 1'000'000));
+        options.port = cl.integer(QStringLiteral("port"), 35468, 1024, 65535);
+        options.realTime = cl.flag(QStringLiteral("realtime"));
+        options.emgArtefacts = cl.flag(QStringLiteral("artefacts"));
+        json = cl.flag(QStringLiteral("json"));
+        for (const QString &spec : cl.values(QStringLiteral("inject"))) {
+            sim::ScheduledFault fault;
+            try {
+                fault = sim::parseScheduledFault(spec);
+            } catch (const std::invalid_argument &e) {
+                throw UsageError(QStringLiteral("--inject: %1").arg(QString::fromUtf8(e.what())));
+            }
+            if (fault.atS >= options.durationS)
+                throw UsageError(QStringLiteral("--inject %1: %2 s is not before the end of the run (%3 s)")
+                                     .arg(spec)
+                                     .arg(fault.atS)
+                                     .arg(options.durationS));
+            options.faults.push_back(fault);
+        }
+    } catch (const UsageError &e) {
+        return usageFailure(e.message(), usage);
+    }
+
+    try {
+        const sim::ClosedLoopResult result = sim::runClosedLoop(options);
+        const QJsonObject o = resultJson(options, result);
+        if (json)
+            printJson(o);
+        else
+            printText(resultText(o));
+        return ExitOk;
+    } catch (const std::exception &e) {
+        return runtimeFailure(QString::fromUtf8(e.what()));
+    }
+}
+
+int runBenchControl(const QStringList &args)
+{
+    quietVirtualCan();
+    const QString usage = QString::fromUtf8(kBenchUsage);
+    sim::ClosedLoopOptions options;
+    options.scenario = sim::Scenario::LoadedAssisted;
+    options.realTime = true;
+    bool json = false;
+    try {
+        const CommandLine cl(args, {QStringLiteral("seconds"), QStringLiteral("port")},
+                             {QStringLiteral("json"), QStringLiteral("help")});
+        if (cl.flag(QStringLiteral("help"))) {
+            printText(usage);
+            return ExitOk;
+        }
+        if (!cl.positional().isEmpty())
+            throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
+        options.durationS = cl.number(QStringLiteral("seconds"), 10.0, 1.0, 3600.0);
+        options.port = cl.integer(QStringLiteral("port"), 35468, 1024, 65535);
+        json = cl.flag(QStringLiteral("json"));
+    } catch (const UsageError &e) {
+        return usageFailure(e.message(), usage);
+    }
+    try {
+        const sim::ClosedLoopResult r = sim::runClosedLoop(options);
+        const sim::LatencyHistogram &h = r.latency;
+        if (h.count() == 0)
+            return runtimeFailure(QStringLiteral("bench control: no SKS frame reached the controller"));
+        QJsonObject o = latencyJson(h, 1.0);
+        o[QStringLiteral("unit")] = QStringLiteral("us");
+        o[QStringLiteral("seconds")] = options.durationS;
+        o[QStringLiteral("sample_rate_hz")] = options.sksRateHz;
+        o[QStringLiteral("target_p99_us")] = 500;
+        o[QStringLiteral("meets_target")] = h.percentileUs(0.99) < 500;
+        if (json)
+            printJson(o);
+        else
+            printText(
+                QStringLiteral("control reaction (frame received -> command written), %1 frames over %2 s:\n"
+                               "  p50 %3 us, p99 %4 us, max %5 us (target p99 < 500 us)")
+                    .arg(h.count())
+                    .arg(options.durationS)
+                    .arg(h.percentileUs(0.5))
+                    .arg(h.percentileUs(0.99))
+                    .arg(h.maxUs()));
+        return ExitOk;
+    } catch (const std::exception &e) {
+        return runtimeFailure(QString::fromUtf8(e.what()));
+    }
 }
 
 } // namespace sare::cli

@@ -14,7 +14,7 @@ sare_core_library(sare_emg
     EmgPipeline.h EmgPipeline.cpp
     InterleavedCascade.h
     FastEmgPipeline.h FastEmgPipeline.cpp
-    SyntheticEmg.h SyntheticEmg.cpp
+    EmgTestSignal.h EmgTestSignal.cpp
     EmgResultComparison.h EmgResultComparison.cpp
     OnsetDetector.h OnsetDetector.cpp
     SampleRange.h

@@ -4,7 +4,7 @@
 
 #include "core/emg/ButterworthDesign.h"
 #include "core/emg/SecondOrderSections.h"
-#include "core/emg/SyntheticEmg.h"
+#include "core/emg/EmgTestSignal.h"
 
 #include <QFile>
 #include <QMap>
@@ -88,7 +88,7 @@ struct FilterCase {
 
     std::vector<double> input() const
     {
-        SyntheticEmgSpec spec;
+        EmgTestSignalSpec spec;
         spec.sampleRateHz = fs;
         spec.seed = signalFields.at(1).toULongLong();
         spec.offset = toDouble(signalFields.at(2));
@@ -101,7 +101,7 @@ struct FilterCase {
                 spec.sines.push_back(Sine{toDouble(f[0]), toDouble(f[1]), toDouble(f[2])});
             }
         }
-        return SyntheticEmg::generate(spec, length());
+        return EmgTestSignal::generate(spec, length());
     }
 };
 

@@ -48,13 +48,13 @@ void compare(const EmgChannelResult &fast, const EmgChannelResult &plain, const 
 
 std::vector<double> emg(std::size_t n, double fs, std::uint64_t seed)
 {
-    SyntheticEmgSpec spec;
+    EmgTestSignalSpec spec;
     spec.sampleRateHz = fs;
     spec.seed = seed;
     spec.offset = 0.2;
     spec.burstPeriodS = 1.5;
     spec.sines = {{0.3, 50.0, 0.0}, {1.0, 0.5, 0.2}};
-    return SyntheticEmg::generate(spec, n);
+    return EmgTestSignal::generate(spec, n);
 }
 
 } // namespace

@@ -1,13 +1,13 @@
-#include "core/emg/SyntheticEmg.h"
+#include "core/emg/EmgTestSignal.h"
 
 #include <cmath>
 #include <numbers>
 
 namespace sare::emg {
 
-SyntheticEmgSpec SyntheticEmg::liftingEmg(double sampleRateHz, std::uint64_t seed)
+EmgTestSignalSpec EmgTestSignal::liftingEmg(double sampleRateHz, std::uint64_t seed)
 {
-    SyntheticEmgSpec spec;
+    EmgTestSignalSpec spec;
     spec.sampleRateHz = sampleRateHz;
     spec.seed = seed;
     spec.offset = 0.05;
@@ -18,7 +18,7 @@ SyntheticEmgSpec SyntheticEmg::liftingEmg(double sampleRateHz, std::uint64_t see
     return spec;
 }
 
-std::vector<double> SyntheticEmg::generate(const SyntheticEmgSpec &spec, std::size_t sampleCount)
+std::vector<double> EmgTestSignal::generate(const EmgTestSignalSpec &spec, std::size_t sampleCount)
 {
     std::vector<double> x(sampleCount);
     std::uint64_t state = spec.seed;

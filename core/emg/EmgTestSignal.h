@@ -22,7 +22,7 @@ struct Sine {
     double phaseRad = 0.0;
 };
 
-struct SyntheticEmgSpec {
+struct EmgTestSignalSpec {
     double sampleRateHz = 10000.0;
     std::uint64_t seed = 1;
     double offset = 0.0;
@@ -32,12 +32,12 @@ struct SyntheticEmgSpec {
     std::vector<Sine> sines;
 };
 
-class SyntheticEmg {
+class EmgTestSignal {
 public:
     // Surface-EMG-like test channel: noise bursting every 4 s (lifts), 50 Hz
     // mains hum and a slow baseline wander, in millivolts.
-    static SyntheticEmgSpec liftingEmg(double sampleRateHz, std::uint64_t seed);
-    static std::vector<double> generate(const SyntheticEmgSpec &spec, std::size_t sampleCount);
+    static EmgTestSignalSpec liftingEmg(double sampleRateHz, std::uint64_t seed);
+    static std::vector<double> generate(const EmgTestSignalSpec &spec, std::size_t sampleCount);
 };
 
 } // namespace sare::emg

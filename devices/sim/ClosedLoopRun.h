@@ -1,0 +1,71 @@
+#pragma once
+// One closed-loop run, composed from the real parts (DESIGN §7):
+//   SimulatedSuit (subject, SKS node, actuator node) <-> virtualcan <-> SuitLink
+//   (link thread) <-> ControlLoopHost (AssistController + SafetyMonitor, on the
+//   link thread) -> HostSignalQueue -> ClosedLoopRecorder (EDF+, suit thread).
+// Used by `sare simulate`, `sare bench control` and the closed-loop tests.
+// Call from the main thread (it hosts the virtualcan relay, see SimulatedSuit.h);
+// keep one port per process.
+
+#include "core/control/ControllerState.h"
+#include "devices/sim/ClosedLoopRecorder.h"
+#include "devices/sim/FaultInjection.h"
+#include "devices/sim/LatencyHistogram.h"
+#include "devices/sim/Scenario.h"
+
+#include <QString>
+#include <cstdint>
+#include <vector>
+
+namespace sare::sim {
+
+struct ClosedLoopOptions {
+    Scenario scenario = Scenario::LoadedAssisted;
+    double durationS = 10.0;
+    QString outPath; // EDF+ file; empty = record nothing
+    std::uint64_t subjectSeed = 1;
+    std::vector<ScheduledFault> faults;
+    bool realTime = false;     // 1x; otherwise fast lockstep (SimulatedSuit.h)
+    int port = 35468;          // virtualcan port on 127.0.0.1
+    bool emgArtefacts = false; // mains hum and ECG in the EMG
+    double sksRateHz = 500.0;
+    double armAtS = 0.5;       // assisted scenarios: operator arms here (retried until accepted)
+    double firstLiftAtS = 1.0; // upright until the first lift
+};
+
+struct FaultOutcome {
+    ScheduledFault fault;
+    double injectedAtS = 0.0;
+    bool detected = false;
+    double detectedAfterMs = 0.0; // host: injection -> controller enters Fault or E-stop
+    QString hostFault;            // the fault the host raised
+    bool actuatorHeld = false;    // actuator in Hold (commanded or by itself) from then to the end
+    double actuatorHeldAfterMs = 0.0;
+};
+
+struct ClosedLoopResult {
+    Scenario scenario = Scenario::LoadedAssisted;
+    double simulatedS = 0.0;
+    double wallS = 0.0;
+    std::uint64_t suitFramesSent = 0;     // suit -> bus
+    std::uint64_t hostFramesReceived = 0; // link rx total
+    std::uint64_t hostFramesRejected = 0; // codec rejects
+    std::uint64_t hostFramesSent = 0;     // link tx total
+    std::uint64_t suitFramesReceived = 0;
+    std::uint64_t lostFrames = 0; // codec-inferred counter gaps
+    std::int64_t stalls = 0;
+    int lifts = 0;
+    std::vector<control::StateTransition> transitions;
+    std::vector<FaultOutcome> faults;
+    LatencyHistogram latency;
+    EmgSummary emg;
+    QString outPath;
+    double finalStrokeMm = 0.0;
+    control::ActuatorState finalActuatorState = control::ActuatorState::Idle;
+    control::ControllerState finalControllerState = control::ControllerState::Disarmed;
+};
+
+// Throws std::runtime_error with a clear message (bus, file, arguments).
+ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options);
+
+} // namespace sare::sim

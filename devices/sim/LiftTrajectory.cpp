@@ -1,0 +1,96 @@
+#include "devices/sim/LiftTrajectory.h"
+
+#include "devices/sim/SimRandom.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace sare::sim {
+
+const char *toString(LiftPhase phase)
+{
+    switch (phase) {
+    case LiftPhase::Rest: return "rest";
+    case LiftPhase::Flexion: return "flexion";
+    case LiftPhase::Hold: return "hold";
+    case LiftPhase::Extension: return "extension";
+    }
+    return "unknown";
+}
+
+MinimumJerkPoint minimumJerk(double timeS, double durationS)
+{
+    const double tau = std::clamp(timeS / durationS, 0.0, 1.0);
+    const double t2 = tau * tau, t3 = t2 * tau, t4 = t3 * tau, t5 = t4 * tau;
+    // s = 10 tau^3 - 15 tau^4 + 6 tau^5 and its time derivatives.
+    return {10 * t3 - 15 * t4 + 6 * t5, (30 * t2 - 60 * t3 + 30 * t4) / durationS,
+            (60 * tau - 180 * t2 + 120 * t3) / (durationS * durationS)};
+}
+
+LiftTrajectory::LiftTrajectory(const LiftProfile &profile, std::uint64_t seed)
+    : m_profile(profile), m_seed(seed)
+{
+    const double movement = profile.flexionS + profile.holdS + profile.extensionS;
+    if (!(profile.flexionS > 0) || !(profile.extensionS > 0) || profile.holdS < 0 || profile.startDelayS < 0)
+        throw std::invalid_argument("LiftTrajectory: phase durations must be positive");
+    if (!(profile.periodS >= movement))
+        throw std::invalid_argument("LiftTrajectory: period shorter than flexion + hold + extension");
+    if (profile.hipMinDeg > profile.hipMaxDeg || profile.lumbarMinDeg > profile.lumbarMaxDeg)
+        throw std::invalid_argument("LiftTrajectory: depth range min above max");
+}
+
+void LiftTrajectory::depthOf(int index, double &hipRad, double &lumbarRad) const
+{
+    SimRandom random(m_seed * 0x9E3779B97F4A7C15ull + std::uint64_t(index) * 0xD1B54A32D192ED03ull + 7);
+    const double deg = std::numbers::pi / 180.0;
+    hipRad = random.uniform(m_profile.hipMinDeg, m_profile.hipMaxDeg) * deg;
+    lumbarRad = random.uniform(m_profile.lumbarMinDeg, m_profile.lumbarMaxDeg) * deg;
+}
+
+int LiftTrajectory::liftsStartedBy(double timeS) const
+{
+    if (timeS < m_profile.startDelayS)
+        return 0;
+    return int(std::floor((timeS - m_profile.startDelayS) / m_profile.periodS)) + 1;
+}
+
+JointState LiftTrajectory::at(double timeS) const
+{
+    JointState s;
+    if (timeS < m_profile.startDelayS)
+        return s;
+    const int index = liftsStartedBy(timeS) - 1;
+    s.liftIndex = index;
+    const double local = timeS - liftStartS(index);
+    double hipDepth = 0, lumbarDepth = 0;
+    depthOf(index, hipDepth, lumbarDepth);
+
+    const auto apply = [&](double scalePos, double scaleVel, double scaleAcc) {
+        s.hipRad = hipDepth * scalePos;
+        s.lumbarRad = lumbarDepth * scalePos;
+        s.hipRadPerS = hipDepth * scaleVel;
+        s.lumbarRadPerS = lumbarDepth * scaleVel;
+        s.hipRadPerS2 = hipDepth * scaleAcc;
+        s.lumbarRadPerS2 = lumbarDepth * scaleAcc;
+    };
+    const double extensionStart = m_profile.flexionS + m_profile.holdS;
+    if (local < m_profile.flexionS) {
+        s.phase = LiftPhase::Flexion;
+        const auto p = minimumJerk(local, m_profile.flexionS);
+        apply(p.position, p.velocity, p.acceleration);
+    } else if (local < extensionStart) {
+        s.phase = LiftPhase::Hold;
+        apply(1.0, 0.0, 0.0);
+    } else if (local < extensionStart + m_profile.extensionS) {
+        s.phase = LiftPhase::Extension;
+        const auto p = minimumJerk(local - extensionStart, m_profile.extensionS);
+        apply(1.0 - p.position, -p.velocity, -p.acceleration);
+    } else {
+        s.phase = LiftPhase::Rest;
+    }
+    return s;
+}
+
+} // namespace sare::sim

@@ -1,0 +1,61 @@
+#pragma once
+// Stoop-lift kinematics of the virtual subject: lifts at a fixed cadence, each
+// flexion -> brief hold -> extension -> upright rest, every movement a
+// minimum-jerk profile (Flash & Hogan 1985) so velocities and accelerations are
+// smooth for the inverse dynamics. Each lift's depth varies a little, drawn
+// deterministically from the seed and the lift's index.
+
+#include <cstdint>
+
+namespace sare::sim {
+
+enum class LiftPhase { Rest, Flexion, Hold, Extension };
+const char *toString(LiftPhase phase);
+
+struct LiftProfile {
+    double startDelayS = 1.0; // upright before the first lift
+    double periodS = 4.5;     // one lift every periodS
+    double flexionS = 1.5;
+    double holdS = 0.4;
+    double extensionS = 1.5;
+    double hipMinDeg = 60.0, hipMaxDeg = 75.0;       // hip flexion at the bottom
+    double lumbarMinDeg = 20.0, lumbarMaxDeg = 30.0; // L5-S1 (lumbar) flexion at the bottom
+};
+
+struct JointState {
+    double hipRad = 0, lumbarRad = 0;
+    double hipRadPerS = 0, lumbarRadPerS = 0;
+    double hipRadPerS2 = 0, lumbarRadPerS2 = 0;
+    LiftPhase phase = LiftPhase::Rest;
+    int liftIndex = -1; // -1 before the first lift
+};
+
+// Minimum-jerk position, velocity, acceleration for a unit move over durationS.
+struct MinimumJerkPoint {
+    double position, velocity, acceleration;
+};
+MinimumJerkPoint minimumJerk(double timeS, double durationS);
+
+class LiftTrajectory {
+public:
+    LiftTrajectory(const LiftProfile &profile, std::uint64_t seed);
+
+    JointState at(double timeS) const;
+    const LiftProfile &profile() const { return m_profile; }
+
+    double liftStartS(int index) const { return m_profile.startDelayS + index * m_profile.periodS; }
+    double liftEndS(int index) const
+    {
+        return liftStartS(index) + m_profile.flexionS + m_profile.holdS + m_profile.extensionS;
+    }
+    // Lifts that have started by timeS.
+    int liftsStartedBy(double timeS) const;
+    // Depth of lift `index` at the bottom (radians).
+    void depthOf(int index, double &hipRad, double &lumbarRad) const;
+
+private:
+    LiftProfile m_profile;
+    std::uint64_t m_seed;
+};
+
+} // namespace sare::sim

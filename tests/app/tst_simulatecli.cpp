@@ -1,0 +1,136 @@
+// `sare simulate` and `sare bench control` through the real binary.
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+int testPort()
+{
+    return 38000 + int(QCoreApplication::applicationPid() % 1000);
+}
+
+struct Run {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+Run sare(const QStringList &args)
+{
+    QProcess p;
+    p.start(QStringLiteral(SARE_CLI_PATH), args);
+    Run r;
+    if (!p.waitForFinished(60000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+} // namespace
+
+class TestSimulateCli : public QObject {
+    Q_OBJECT
+private slots:
+    void testSimulatePrintsJsonAndWritesEdf()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("s.edf"));
+        const Run r =
+            sare({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"),
+                  QStringLiteral("--duration"), QStringLiteral("4"), QStringLiteral("--out"), out,
+                  QStringLiteral("--inject"), QStringLiteral("sensor-silence@3"), QStringLiteral("--port"),
+                  QString::number(testPort()), QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o[QStringLiteral("scenario")].toString(), QStringLiteral("loaded-assisted"));
+        const QJsonObject frames = o[QStringLiteral("frames")].toObject();
+        QVERIFY(frames[QStringLiteral("sent")].toInteger() > 1500);
+        QCOMPARE(frames[QStringLiteral("received")].toInteger(), frames[QStringLiteral("sent")].toInteger());
+        QCOMPARE(o[QStringLiteral("lifts")].toInt(), 0); // the first lift ends at 4.4 s
+        QVERIFY(o[QStringLiteral("state_transitions")].toObject()[QStringLiteral("count")].toInt() >= 2);
+        const QJsonArray faults = o[QStringLiteral("faults")].toArray();
+        QCOMPARE(faults.size(), 1);
+        const QJsonObject f = faults.first().toObject();
+        QCOMPARE(f[QStringLiteral("name")].toString(), QStringLiteral("sensor-silence"));
+        QCOMPARE(f[QStringLiteral("host_fault")].toString(), QStringLiteral("sensor-silence"));
+        QVERIFY(f[QStringLiteral("detected_after_ms")].toDouble() >= 20.0);
+        const QJsonObject lat = o[QStringLiteral("reaction_latency_ms")].toObject();
+        QVERIFY(lat[QStringLiteral("count")].toInteger() > 1000);
+        QVERIFY(lat[QStringLiteral("p99")].toDouble() <= lat[QStringLiteral("max")].toDouble());
+        QCOMPARE(o[QStringLiteral("output")].toString(), out);
+        QVERIFY(QFileInfo(out).size() > 100000);
+    }
+
+    void testBadArgumentsExitTwo_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        const QString out = QStringLiteral("/nonexistent/x.edf");
+        QTest::newRow("unknown scenario") << QStringList{
+            QStringLiteral("--scenario"), QStringLiteral("jogging"), QStringLiteral("--duration"),
+            QStringLiteral("5"),          QStringLiteral("--out"),   out};
+        QTest::newRow("no duration") << QStringList{
+            QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"), QStringLiteral("--out"), out};
+        QTest::newRow("no out") << QStringList{QStringLiteral("--scenario"),
+                                               QStringLiteral("loaded-assisted"),
+                                               QStringLiteral("--duration"), QStringLiteral("5")};
+        QTest::newRow("unknown fault") << QStringList{
+            QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"), QStringLiteral("--duration"),
+            QStringLiteral("5"),          QStringLiteral("--out"),           out,
+            QStringLiteral("--inject"),   QStringLiteral("gremlins@2")};
+        QTest::newRow("fault after end") << QStringList{
+            QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"), QStringLiteral("--duration"),
+            QStringLiteral("5"),          QStringLiteral("--out"),           out,
+            QStringLiteral("--inject"),   QStringLiteral("estop@9")};
+        QTest::newRow("fault without time")
+            << QStringList{QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"),
+                           QStringLiteral("--duration"), QStringLiteral("5"),
+                           QStringLiteral("--out"),      out,
+                           QStringLiteral("--inject"),   QStringLiteral("estop")};
+        QTest::newRow("negative duration") << QStringList{
+            QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"), QStringLiteral("--duration"),
+            QStringLiteral("-3"),         QStringLiteral("--out"),           out};
+    }
+
+    void testBadArgumentsExitTwo()
+    {
+        QFETCH(QStringList, args);
+        const Run r = sare(QStringList{QStringLiteral("simulate")} + args);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("usage: sare simulate"));
+        QVERIFY(r.out.isEmpty());
+    }
+
+    void testUnwritableOutputExitsOne()
+    {
+        const Run r =
+            sare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
+                  QStringLiteral("unloaded-assisted"), QStringLiteral("--duration"), QStringLiteral("1"),
+                  QStringLiteral("--out"), QStringLiteral("/nonexistent-dir/x.edf"), QStringLiteral("--port"),
+                  QString::number(testPort())});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.contains("/nonexistent-dir/x.edf"));
+    }
+
+    void testBenchControlReportsLatency()
+    {
+        const Run r = sare({QStringLiteral("bench"), QStringLiteral("control"), QStringLiteral("--seconds"),
+                            QStringLiteral("1"), QStringLiteral("--port"), QString::number(testPort()),
+                            QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(o[QStringLiteral("count")].toInteger() > 200);
+        QVERIFY(o[QStringLiteral("p50")].toDouble() <= o[QStringLiteral("p99")].toDouble());
+        QVERIFY(o[QStringLiteral("p99")].toDouble() <= o[QStringLiteral("max")].toDouble());
+        QCOMPARE(o[QStringLiteral("unit")].toString(), QStringLiteral("us"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSimulateCli)
+#include "tst_simulatecli.moc"
