@@ -16,7 +16,7 @@ add_executable(sare
 target_link_libraries(sare PRIVATE sare_cli_support sare_core sare_sim sare_build_flags)
 
 if(SARE_BUILD_GUI)
-  add_executable(sare-studio studio/main.cpp)
+  add_executable(sare-studio studio/main.cpp studio/StudioSuitSession.h studio/StudioSuitSession.cpp)
   target_link_libraries(sare-studio PRIVATE sare_ui sare_sim sare_build_flags)
   install(TARGETS sare-studio RUNTIME DESTINATION bin)
 endif()

@@ -13,7 +13,6 @@ struct LiveSignals {
     LiveSignalBuffer curvaturePerM;
     LiveSignalBuffer lumbarFlexionDeg;
     LiveSignalBuffer strokeMm;
-    LiveSignalBuffer commandedStrokeMm;
     LiveSignalBuffer thrustN;
     LiveSignalBuffer linePressureMpa;
 };

@@ -2,9 +2,10 @@
 # Label "core" marks the suites the sanitizer preset runs (target core_tests builds them).
 add_custom_target(core_tests)
 
-# sare_add_qtest(NAME SOURCES a.cpp ... LIBS lib ... [LABEL core|devices|ui|app] [TIMEOUT s])
+# sare_add_qtest(NAME SOURCES a.cpp ... LIBS lib ... [LABEL core|devices|ui|app] [TIMEOUT s] [NEEDS_CLI])
+# NEEDS_CLI (implied by LABEL app): the test runs the built `sare` binary (SARE_CLI_PATH).
 function(sare_add_qtest name)
-  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_CLI" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT T_LABEL)
     set(T_LABEL core)
   endif()
@@ -16,7 +17,9 @@ function(sare_add_qtest name)
   target_compile_definitions(${name} PRIVATE
     SARE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     SARE_CLI_PATH="$<TARGET_FILE:sare>")
-  add_dependencies(${name} sare)
+  if(T_NEEDS_CLI OR T_LABEL STREQUAL "app")
+    add_dependencies(${name} sare)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
                                           ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

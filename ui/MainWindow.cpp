@@ -32,7 +32,15 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     resize(1280, 800);
 }
 
-void MainWindow::addScreen(QWidget *screen, const QString &title) { m_tabs->addTab(screen, title); }
+void MainWindow::addScreen(QWidget *screen, const QString &title)
+{
+    m_tabs->addTab(screen, title);
+}
+
+void MainWindow::showScreen(int index)
+{
+    m_tabs->setCurrentIndex(index);
+}
 
 void MainWindow::setConnectionText(const QString &text, bool online)
 {

@@ -15,6 +15,7 @@ public:
     explicit MainWindow(QWidget *parent = nullptr);
 
     void addScreen(QWidget *screen, const QString &title);
+    void showScreen(int index);
     void setConnectionText(const QString &text, bool online);
 
 public Q_SLOTS:

@@ -9,13 +9,14 @@
 namespace sare::ui {
 
 struct SuitStatusSnapshot {
-    QString linkText;           // "connected to sim:35468", "bus lost; reconnecting..."
+    QString linkText; // "connected to sim:35468", "bus lost; reconnecting..."
     bool linkUp = false;
     bool sksOnline = false;
     bool actuatorOnline = false;
-    QString controllerState;    // "Disarmed", "Armed", "Following", ...
-    QString faultText;          // empty when no fault is latched
-    QString lastRefusal;        // why the last operator request was refused, if it was
+    QString
+        controllerState; // "Disarmed", "Armed", "Following", "Assisting", "Fault", "Returning home", "E-stop"
+    QString faultText;   // empty when no fault is latched
+    QString lastRefusal; // why the last operator request was refused, if it was
     double busLoadPercent = 0.0;
     quint64 framesRejected = 0;
     double reactionP99Ms = -1.0; // < 0 when not measured yet

@@ -183,7 +183,8 @@ int runLift(const QStringList &args)
                       {"hip_torque_nm", tau(0), 3, "N*m (extensor)"},
                       {"lumbar_torque_nm", tau(1), 3, "N*m (extensor)"},
                       {"erector_moment_arm_m", options.erectorMomentArmM, 3, "m"},
-                      {"les_force_n", body.lesForceN(tau(1)), 2, "N"}},
+                      {"les_share", options.lesShareOfExtensorMoment, 4, ""},
+                      {"les_force_n", body.lesForceN(tau(1), assistN), 2, "N"}},
                      cl.flag("json"));
 }
 

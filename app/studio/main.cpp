@@ -1,13 +1,20 @@
 // sare-studio: the GUI composition root. Builds the window and, with
 // --simulate, the simulated suit; --screenshot renders the window to a PNG.
 
+#include "app/studio/StudioSuitSession.h"
+#include "devices/LiveSignals.h"
 #include "ui/MainWindow.h"
 #include "ui/WindowCapture.h"
+#include "ui/screens/LiveScreen.h"
+#include "ui/screens/SuitControlPanel.h"
+
+#include <QHBoxLayout>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
 
 int main(int argc, char **argv)
 {
@@ -20,14 +27,20 @@ int main(int argc, char **argv)
     parser.setApplicationDescription(QStringLiteral("SARE Studio: operate the SARE spine exosuit"));
     parser.addHelpOption();
     parser.addVersionOption();
-    const QCommandLineOption simulate(QStringLiteral("simulate"), QStringLiteral("Connect to the simulated suit."));
+    const QCommandLineOption simulate(
+        QStringLiteral("simulate"),
+        QStringLiteral("Connect to the in-process simulated suit (same as --connect sim)."));
+    const QCommandLineOption connection(
+        QStringLiteral("connect"),
+        QStringLiteral("Suit connection: socketcan:can0, virtualcan:tcp://HOST:PORT/can0, sim."),
+        QStringLiteral("CONNECTION"));
     const QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                         QStringLiteral("Render the window to FILE.png, then exit."),
                                         QStringLiteral("FILE.png"));
-    const QCommandLineOption quitAfter(QStringLiteral("quit-after"),
-                                       QStringLiteral("Quit (after the screenshot, if any) after MS milliseconds."),
-                                       QStringLiteral("MS"));
-    parser.addOptions({simulate, screenshot, quitAfter});
+    const QCommandLineOption quitAfter(
+        QStringLiteral("quit-after"),
+        QStringLiteral("Quit (after the screenshot, if any) after MS milliseconds."), QStringLiteral("MS"));
+    parser.addOptions({simulate, connection, screenshot, quitAfter});
     parser.process(app);
 
     int quitAfterMs = -1;
@@ -41,8 +54,36 @@ int main(int argc, char **argv)
     }
 
     sare::ui::MainWindow window;
-    if (parser.isSet(simulate))
-        window.setConnectionText(QObject::tr("Suit: simulated"), true);
+    // The live buffers outlive the session that fills them and the screen that drains them.
+    sare::devices::LiveSignals live;
+    std::unique_ptr<sare::studio::StudioSuitSession> session;
+    const QString connectionString = parser.isSet(connection)
+                                         ? parser.value(connection)
+                                         : (parser.isSet(simulate) ? QStringLiteral("sim") : QString());
+    if (!connectionString.isEmpty()) {
+        session = std::make_unique<sare::studio::StudioSuitSession>(connectionString, live);
+        QString error;
+        if (!session->start(&error)) {
+            std::fprintf(stderr, "sare-studio: cannot connect to %s: %s\n", qPrintable(connectionString),
+                         qPrintable(error));
+            window.setConnectionText(QObject::tr("Suit: %1 failed").arg(connectionString), false);
+            session.reset();
+        } else {
+            window.setConnectionText(QObject::tr("Suit: %1")
+                                         .arg(connectionString == QLatin1String("sim")
+                                                  ? QObject::tr("simulated")
+                                                  : connectionString),
+                                     true);
+            auto *suitScreen = new QWidget;
+            auto *layout = new QHBoxLayout(suitScreen);
+            auto *liveScreen = new sare::ui::LiveScreen(live, suitScreen);
+            liveScreen->setActivationThresholdKpa(session->activationThresholdKpa());
+            layout->addWidget(liveScreen, 1);
+            layout->addWidget(new sare::ui::SuitControlPanel(*session, suitScreen));
+            window.addScreen(suitScreen, QObject::tr("Live"));
+            window.showScreen(1);
+        }
+    }
     window.show();
 
     int exitCode = 0;
@@ -60,5 +101,6 @@ int main(int argc, char **argv)
         });
     }
     const int rc = app.exec();
+    session.reset(); // stop the controller and the simulated suit before the buffers go
     return exitCode != 0 ? exitCode : rc;
 }

@@ -15,6 +15,14 @@ namespace sare::model {
 // lies over the erector spinae, parallel to it (paper: the suit "acts in parallel
 // with" the LES), so its default arm is the same: then 50 N of assist removes 50 N
 // of LES force, which is how the paper sizes the 50 N (20 % of 242 N).
+//
+// LES share 0.2001: the lumbar erector spinae is one of several extensors (thoracic
+// erector spinae, multifidus, quadratus lumborum) and, in stoop lifting near full
+// flexion, passive tissue (ligaments, fascia) carries much of the moment too. The
+// paper's figure (ref [22]) is 242 N of LES force at 45° hip flexion. This model gives
+// 72.547 N·m of lumbar extensor moment for the paper's mean subject (67.3 kg, 1.79 m)
+// standing still at 45° hip flexion, upright lumbar, no load, so s = 242 N × 0.06 m /
+// 72.547 N·m = 0.2001. A test pins the 242 N.
 
 struct LinkedSegmentModel::Composite {
     double m1, c1, i1, l1; // pelvis
@@ -49,6 +57,9 @@ LinkedSegmentModel::LinkedSegmentModel(const TwoLinkBody &body, const LinkedSegm
     requirePositive(body.upperBody.comFromProximalM, "upper-body CoM distance");
     requirePositive(body.upperBody.inertiaAboutComKgM2, "upper-body inertia");
     requirePositive(options.erectorMomentArmM, "erector moment arm");
+    requirePositive(options.lesShareOfExtensorMoment, "LES share of the extensor moment");
+    if (options.lesShareOfExtensorMoment > 1.0)
+        throw std::invalid_argument("LinkedSegmentModel: LES share of the extensor moment must be at most 1");
     requirePositive(options.assistMomentArmM, "assist moment arm");
     requirePositive(options.gravityMPerS2, "gravity");
     if (!std::isfinite(body.armLengthM) || body.armLengthM < 0.0)
@@ -174,9 +185,12 @@ JointState LinkedSegmentModel::stepRk4(const JointState &state, const Eigen::Vec
     return next;
 }
 
-double LinkedSegmentModel::lesForceN(double lumbarExtensorTorqueNm) const
+double LinkedSegmentModel::lesForceN(double lumbarExtensorTorqueNm, double assistForceN) const
 {
-    return std::max(0.0, lumbarExtensorTorqueNm / m_options.erectorMomentArmM);
+    const double assistMomentNm = assistForceN * m_options.assistMomentArmM;
+    const double withoutSuitNm = lumbarExtensorTorqueNm + assistMomentNm;
+    const double lesMomentNm = m_options.lesShareOfExtensorMoment * withoutSuitNm - assistMomentNm;
+    return std::max(0.0, lesMomentNm / m_options.erectorMomentArmM);
 }
 
 double LinkedSegmentModel::kineticEnergyJ(const JointState &state, double handLoadKg) const

@@ -26,6 +26,8 @@ namespace sare::model {
 struct LinkedSegmentOptions {
     double erectorMomentArmM = 0.06; // LES single-equivalent moment arm at L5-S1 (source: .cpp)
     double assistMomentArmM = 0.06;  // MSAM line of action behind L5-S1 (parallel to the LES)
+    // Share of the lumbar extensor moment the lumbar erector spinae carries (derivation: .cpp).
+    double lesShareOfExtensorMoment = 0.2001;
     Eigen::Vector2d jointDampingNmsPerRad = Eigen::Vector2d::Zero(); // passive viscous damping
     double gravityMPerS2 = 9.81;
 };
@@ -70,9 +72,12 @@ public:
     JointState stepRk4(const JointState &state, const Eigen::Vector2d &extensorTorqueNm,
                        const LiftLoads &loads, double dtS) const;
 
-    // LES force from the lumbar extensor torque: τ_lumbar / erector moment arm, 0 when a
-    // flexor moment is demanded (muscles only pull).
-    double lesForceN(double lumbarExtensorTorqueNm) const;
+    // LES force from the lumbar extensor torque τ that inverseDynamics returned for the same
+    // assist force. The LES carries its share s of the moment the tissues must supply
+    // without the suit; the MSAM, lying over the LES, takes its moment off the LES alone:
+    //   F_LES = max(0, s·(τ + F_assist·a_assist) − F_assist·a_assist) / a_erector.
+    // 0 when a flexor moment is demanded (muscles only pull).
+    double lesForceN(double lumbarExtensorTorqueNm, double assistForceN = 0.0) const;
 
     double kineticEnergyJ(const JointState &state, double handLoadKg = 0.0) const;
     double potentialEnergyJ(const Eigen::Vector2d &q, double handLoadKg = 0.0) const; // zero at the hip

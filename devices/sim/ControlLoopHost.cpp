@@ -110,20 +110,32 @@ void ControlLoopHost::heartbeatIfDue(TimeUs now)
     m_link.sendHeartbeat();
 }
 
+void ControlLoopHost::requestEmergencyStop()
+{
+    m_estopRequested.store(true);
+    m_link.sendEStop(devices::EStopReason::OperatorButton);
+}
+
 void ControlLoopHost::applyRequests(TimeUs now)
 {
+    if (m_estopRequested.exchange(false))
+        send(m_controller.estop(control::EStopSource::Operator, now), now);
     if (m_armRequested.exchange(false))
         m_lastRefusal.store(m_controller.arm(now).refusal);
     if (m_disarmRequested.exchange(false))
         m_lastRefusal.store(m_controller.disarm(now).refusal);
-    if (m_ackRequested.exchange(false))
+    if (m_ackRequested.exchange(false)) {
+        m_controller.clearEStop(control::EStopSource::Operator, now);
         m_lastRefusal.store(m_controller.acknowledgeFault(now).refusal);
+    }
 }
 
 void ControlLoopHost::collectTransitions()
 {
     const control::TransitionLog &log = m_controller.transitions();
     m_state.store(m_controller.state());
+    m_latchedFault.store(m_controller.safety().faulted() ? m_controller.safety().firstFault().code
+                                                         : control::FaultCode::None);
     if (log.totalCount() == m_transitionsSeen)
         return;
     const std::uint64_t fresh = std::min<std::uint64_t>(log.totalCount() - m_transitionsSeen, log.size());

@@ -89,7 +89,12 @@ public:
     // Any thread.
     void requestArm() { m_armRequested.store(true); }
     void requestDisarm() { m_disarmRequested.store(true); }
+    // Acknowledge also releases the operator's own E-stop, so one button clears both.
     void requestAcknowledge() { m_ackRequested.store(true); }
+    // The operator's stop: sends an E-stop frame at once (any thread) and puts the
+    // controller in EStop at the next frame or service().
+    void requestEmergencyStop();
+    control::FaultCode latchedFault() const { return m_latchedFault.load(); }
     control::ControllerState state() const { return m_state.load(); }
     control::OperatorRefusal lastRefusal() const { return m_lastRefusal.load(); }
     std::uint64_t framesHandled() const { return m_framesHandled.load(std::memory_order_acquire); }
@@ -126,6 +131,8 @@ private:
     std::uint64_t m_transitionsSeen = 0;
 
     std::atomic<bool> m_armRequested{false}, m_disarmRequested{false}, m_ackRequested{false};
+    std::atomic<bool> m_estopRequested{false};
+    std::atomic<control::FaultCode> m_latchedFault{control::FaultCode::None};
     std::atomic<control::ControllerState> m_state{control::ControllerState::Disarmed};
     std::atomic<control::OperatorRefusal> m_lastRefusal{control::OperatorRefusal::None};
     std::atomic<std::uint64_t> m_framesHandled{0}, m_framesWritten{0}, m_framesRejected{0}, m_commandsSent{0};

@@ -18,8 +18,12 @@ struct LiftProfile {
     double flexionS = 1.5;
     double holdS = 0.4;
     double extensionS = 1.5;
-    double hipMinDeg = 60.0, hipMaxDeg = 75.0;       // hip flexion at the bottom
-    double lumbarMinDeg = 20.0, lumbarMaxDeg = 30.0; // L5-S1 (lumbar) flexion at the bottom
+    // At the bottom of a stoop lift the hands reach a load at the feet: trunk inclination
+    // about 105-120°. The lumbar part is what the SKS sees; the paper puts the spine's axial
+    // strain in stoop lifting at up to 20 % (ref [21]), i.e. ~57° here (κL, DESIGN §4), so
+    // 45-55° lumbar flexion gives 16-19 % strain.
+    double hipMinDeg = 55.0, hipMaxDeg = 70.0;       // hip flexion at the bottom
+    double lumbarMinDeg = 45.0, lumbarMaxDeg = 55.0; // L5-S1 (lumbar) flexion at the bottom
 };
 
 struct JointState {

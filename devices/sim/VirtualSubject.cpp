@@ -63,7 +63,7 @@ SubjectSample VirtualSubject::sample(double timeS, double actuatorStrokeMm) cons
     s.hipTorqueNm = assisted[0];
     s.lumbarTorqueNm = assisted[1];
     s.lesForceDemandN = m_body.lesForceN(unassisted[1]);
-    s.lesForceN = m_body.lesForceN(assisted[1]);
+    s.lesForceN = m_body.lesForceN(assisted[1], s.assistForceN);
     s.activation = std::clamp(m_config.baselineActivation + s.lesForceN / m_config.maxLesForceN, 0.0, 1.0);
     return s;
 }

@@ -25,9 +25,9 @@ struct VirtualSubjectConfig {
     LiftProfile lifts;
     double handLoadKg = 0.0;  // 5 kg in the loaded scenarios
     bool msamCoupled = false; // true when the subject wears the suit's MSAM (assisted scenarios)
-    // Maximum voluntary LES force: ~240 N·m maximal lumbar extension moment over the
-    // 0.06 m erector moment arm (McGill 1991 order of magnitude).
-    double maxLesForceN = 4000.0;
+    // Maximum voluntary LES force: ~240 N·m maximal lumbar extension moment (McGill 1991
+    // order of magnitude) × the LES share 0.2001 (LinkedSegmentModel) over the 0.06 m arm.
+    double maxLesForceN = 800.0;
     double baselineActivation = 0.02; // postural tone, standing upright
     double maxStrainPct = 20.0;       // the spine's axial strain limit in stoop lifting (paper, ref [21])
     model::SpineCurvatureParameters spine;

@@ -101,7 +101,7 @@ private Q_SLOTS:
         QVERIFY(near(plain, "assist_torque_nm", 0.0, 0.0));
         const double lumbar = plain.value("lumbar_torque_nm").toDouble();
         QVERIFY(lumbar > 0.0);
-        QVERIFY(near(plain, "les_force_n", lumbar / 0.06, 1e-6));
+        QVERIFY(near(plain, "les_force_n", plain.value("les_share").toDouble() * lumbar / 0.06, 1e-6));
         QVERIFY(plain.value("hip_torque_nm").toDouble() > lumbar); // the hip also carries the pelvis
         // 50 N at the 0.06 m arm: 3 N·m less lumbar torque and exactly 50 N less LES force.
         QVERIFY(near(assisted, "assist_torque_nm", 3.0, 1e-12));

@@ -105,22 +105,41 @@ private Q_SLOTS:
         QVERIFY(std::abs(without(0) - with(0)) < 1e-12); // J₂ = [0 1]: the hip does not see it
         QCOMPARE(model.assistTorqueNm(50.0), 50.0 * 0.075);
     }
-    void testLesForceIsLumbarTorqueOverErectorArm()
+    void testLesForceReproducesThePapersFigure()
     {
+        // Paper (ref [22], DESIGN §4): 242 N of LES force at 45° hip flexion; the LES share
+        // of the extensor moment is derived from it, so this pins the derivation.
         const LinkedSegmentModel model(paperSubject());
         const Eigen::Vector2d q(45.0 * kDeg, 0.0);
-        for (double loadKg : {0.0, 5.0}) {
-            const Eigen::Vector2d tau =
-                model.inverseDynamics(q, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), {loadKg, 0.0});
-            const double les = model.lesForceN(tau(1));
-            QCOMPARE(les, tau(1) / 0.06);
-            // Paper (ref [22]): 242 N at 45° hip flexion. This model gives about 1.2-1.45 kN: the
-            // single-equivalent LES carries the whole static moment (no passive tissue, no
-            // other extensors), so it sits well above the FE figure. Recorded, not tuned.
-            qInfo("45° hip flexion, %.0f kg load: lumbar %.2f N·m, LES %.1f N", loadKg, tau(1), les);
-            QVERIFY(les > 242.0);
-        }
+        const Eigen::Vector2d tau =
+            model.inverseDynamics(q, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), {0.0, 0.0});
+        QVERIFY2(std::abs(model.lesForceN(tau(1)) - 242.0) < 0.5,
+                 qPrintable(QString::number(model.lesForceN(tau(1)))));
+        QCOMPARE(model.lesForceN(tau(1)), 0.2001 * tau(1) / 0.06);
+        // the 5 kg load raises it
+        const Eigen::Vector2d loaded =
+            model.inverseDynamics(q, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), {5.0, 0.0});
+        QVERIFY(model.lesForceN(loaded(1)) > 242.0 + 10.0);
         QCOMPARE(model.lesForceN(-10.0), 0.0); // flexor moment: the LES does not push
+    }
+    void testAssistForceComesOffTheLesOneForOne()
+    {
+        // The MSAM lies over the LES: with equal arms, 50 N of assist is 50 N less LES force.
+        const LinkedSegmentModel model(paperSubject());
+        const Eigen::Vector2d q(60.0 * kDeg, 30.0 * kDeg);
+        const Eigen::Vector2d without =
+            model.inverseDynamics(q, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), {5.0, 0.0});
+        const Eigen::Vector2d with =
+            model.inverseDynamics(q, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), {5.0, 50.0});
+        QVERIFY(std::abs(model.lesForceN(without(1)) - model.lesForceN(with(1), 50.0) - 50.0) < 1e-9);
+        // more assist than the LES carries leaves it slack, never negative
+        QCOMPARE(model.lesForceN(with(1), 5000.0), 0.0);
+    }
+    void testRejectsLesShareAboveOne()
+    {
+        LinkedSegmentOptions options;
+        options.lesShareOfExtensorMoment = 1.5;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, LinkedSegmentModel(paperSubject(), options));
     }
     void testForwardDynamicsInvertsInverseDynamics()
     {

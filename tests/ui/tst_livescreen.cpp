@@ -24,7 +24,7 @@ private Q_SLOTS:
         screen.refresh();
         QCOMPARE(screen.pressureChart()->pointCount(0), 1000);
         QCOMPARE(screen.pressureChart()->lastValue(0), 300.0 - 0.05 * 999);
-        QCOMPARE(screen.actuatorChart()->lastValue(1), 0.02 * 999);
+        QCOMPARE(screen.actuatorChart()->lastValue(0), 0.02 * 999);
         auto *readout = screen.findChild<QLabel *>("liveReadout");
         QVERIFY(readout->text().contains(QString::number(300.0 - 0.05 * 999, 'f', 1)));
     }

@@ -34,7 +34,10 @@ int StripChart::addSeries(const QString &name, const QColor &color)
     return int(m_graphs.size()) - 1;
 }
 
-void StripChart::setWindowSeconds(double seconds) { m_windowS = std::max(0.5, seconds); }
+void StripChart::setWindowSeconds(double seconds)
+{
+    m_windowS = std::max(0.5, seconds);
+}
 
 void StripChart::setValueRange(double lower, double upper)
 {
@@ -91,7 +94,8 @@ void StripChart::refresh()
             }
         }
         if (found) {
-            const double pad = std::max(1e-9, range.size() * 0.08);
+            // A flat signal gets a readable span, not an axis of 1e-9 ticks.
+            const double pad = std::max(0.5, range.size() * 0.08);
             m_plot->yAxis->setRange(range.lower - pad, range.upper + pad);
         }
     }

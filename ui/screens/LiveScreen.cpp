@@ -23,12 +23,14 @@ LiveScreen::LiveScreen(devices::LiveSignals &live, QWidget *parent) : QWidget(pa
     addFeed(live.pressureKpa, m_pressure, m_pressure->addSeries(tr("pressure"), QColor(31, 119, 180)));
     m_strain = new StripChart(tr("strain (%) / flexion (°)"), this);
     addFeed(live.strainPct, m_strain, m_strain->addSeries(tr("strain %"), QColor(44, 160, 44)));
-    addFeed(live.lumbarFlexionDeg, m_strain, m_strain->addSeries(tr("lumbar flexion °"), QColor(148, 103, 189)));
+    addFeed(live.lumbarFlexionDeg, m_strain,
+            m_strain->addSeries(tr("lumbar flexion °"), QColor(148, 103, 189)));
     m_curvature = new StripChart(tr("curvature (1/m)"), this);
     addFeed(live.curvaturePerM, m_curvature, m_curvature->addSeries(tr("curvature"), QColor(140, 86, 75)));
     m_actuator = new StripChart(tr("stroke (mm)"), this);
-    addFeed(live.commandedStrokeMm, m_actuator, m_actuator->addSeries(tr("commanded"), QColor(255, 127, 14)));
-    addFeed(live.strokeMm, m_actuator, m_actuator->addSeries(tr("actual"), QColor(214, 39, 40)));
+    addFeed(live.strokeMm, m_actuator, m_actuator->addSeries(tr("actuator stroke"), QColor(214, 39, 40)));
+    m_actuator->setValueRange(-1.0,
+                              42.0); // 0 to beyond the 40 mm hardware limit: a still actuator reads as still
     for (StripChart *chart : {m_pressure, m_strain, m_curvature, m_actuator})
         layout->addWidget(chart, 1);
 
@@ -48,7 +50,10 @@ void LiveScreen::setActivationThresholdKpa(double kpa)
     m_pressure->setReferenceLine(kpa, tr("activation %1 kPa").arg(kpa, 0, 'f', 0));
 }
 
-void LiveScreen::setRefreshRateHz(int hz) { m_timer->setInterval(1000 / std::max(1, hz)); }
+void LiveScreen::setRefreshRateHz(int hz)
+{
+    m_timer->setInterval(1000 / std::max(1, hz));
+}
 
 void LiveScreen::refresh()
 {
@@ -70,12 +75,13 @@ void LiveScreen::refresh()
     auto fmt = [](double v, int decimals) {
         return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–");
     };
-    m_readout->setText(tr("<span style='font-size:14pt'>Pressure <b>%1</b> kPa &nbsp;&nbsp; Strain <b>%2</b> %"
-                          " &nbsp;&nbsp; Flexion <b>%3</b>° &nbsp;&nbsp; Curvature <b>%4</b> 1/m"
-                          " &nbsp;&nbsp; Stroke <b>%5</b> mm</span>")
-                           .arg(fmt(m_pressure->lastValue(0), 1), fmt(m_strain->lastValue(0), 1),
-                                fmt(m_strain->lastValue(1), 0), fmt(m_curvature->lastValue(0), 2),
-                                fmt(m_actuator->lastValue(1), 1)));
+    m_readout->setText(
+        tr("<span style='font-size:14pt'>Pressure <b>%1</b> kPa &nbsp;&nbsp; Strain <b>%2</b> %"
+           " &nbsp;&nbsp; Flexion <b>%3</b>° &nbsp;&nbsp; Curvature <b>%4</b> 1/m"
+           " &nbsp;&nbsp; Stroke <b>%5</b> mm</span>")
+            .arg(fmt(m_pressure->lastValue(0), 1), fmt(m_strain->lastValue(0), 1),
+                 fmt(m_strain->lastValue(1), 0), fmt(m_curvature->lastValue(0), 2),
+                 fmt(m_actuator->lastValue(0), 1)));
 }
 
 } // namespace sare::ui

@@ -95,17 +95,19 @@ void SuitControlPanel::refresh()
     m_link->setText(badge(s.linkText.isEmpty() ? tr("not connected") : s.linkText, s.linkUp));
     m_nodes->setText(badge(tr("SKS sensor"), s.sksOnline) + QStringLiteral("<br>") +
                      badge(tr("Actuator"), s.actuatorOnline));
-    QString health = tr("Bus load %1 %, %2 frames rejected").arg(s.busLoadPercent, 0, 'f', 1).arg(s.framesRejected);
+    QString health =
+        tr("Bus load %1 %, %2 frames rejected").arg(s.busLoadPercent, 0, 'f', 1).arg(s.framesRejected);
     if (s.reactionP99Ms >= 0)
         health += tr("<br>Reaction p99 %1 ms").arg(s.reactionP99Ms, 0, 'f', 3);
     m_health->setText(health);
 
     const bool fault = !s.faultText.isEmpty();
-    const bool estop = s.controllerState == QLatin1String("EStop");
+    const bool estop = s.controllerState == QLatin1String("E-stop");
     QString colour = QStringLiteral("#546e7a");
     if (fault || estop)
         colour = QStringLiteral("#c62828");
-    else if (s.controllerState == QLatin1String("Following") || s.controllerState == QLatin1String("Assisting"))
+    else if (s.controllerState == QLatin1String("Following") ||
+             s.controllerState == QLatin1String("Assisting"))
         colour = QStringLiteral("#2e7d32");
     else if (s.controllerState == QLatin1String("Armed"))
         colour = QStringLiteral("#1565c0");
