@@ -14,6 +14,7 @@ function(sare_add_qtest name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE Qt6::Test sare_build_flags ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SARE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     SARE_CLI_PATH="$<TARGET_FILE:sare>")

@@ -1,5 +1,6 @@
 // `sare can dbc` through the real binary: the table it prints is the devices frame table.
 #include "devices/SuitProtocol.h"
+#include "tests/app/SareCli.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -11,23 +12,8 @@ using namespace sare::devices;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
-
-Run runSare(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(SARE_CLI_PATH), args);
-    Run r;
-    if (!p.waitForFinished(30000))
-        return r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using Run = sare::test::CliRun;
+using sare::test::runSare;
 
 } // namespace
 

@@ -1,5 +1,6 @@
 // `sare emg channels FILE` end to end through the built binary.
 
+#include "tests/app/SareCli.h"
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -10,20 +11,8 @@
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Run sare(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(SARE_CLI_PATH), args);
-    if (!p.waitForFinished(60000))
-        qFatal("sare did not finish");
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = sare::test::CliRun;
+using sare::test::runSare;
 
 const QString kLabChart = QStringLiteral(SARE_TEST_DATA_DIR "/labchart/labchart_file.example.txt");
 const QString kHypnogram = QStringLiteral(SARE_TEST_DATA_DIR "/edf/SC4001EC-Hypnogram.edf");
@@ -36,7 +25,7 @@ class TestChannelsCli : public QObject {
 private Q_SLOTS:
     void testJsonListsLabChartChannelsAndEvents()
     {
-        const Run r = sare({"emg", "channels", kLabChart, "--json"});
+        const Run r = runSare({"emg", "channels", kLabChart, "--json"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o.value("format").toString(), QString("labchart"));
@@ -55,7 +44,7 @@ private Q_SLOTS:
 
     void testTextOutputNamesFormatChannelsAndEvents()
     {
-        const Run r = sare({"emg", "channels", kHypnogram});
+        const Run r = runSare({"emg", "channels", kHypnogram});
         QCOMPARE(r.exitCode, 0);
         const QString text = QString::fromUtf8(r.out);
         QVERIFY(text.contains("format: edf+"));
@@ -71,7 +60,7 @@ private Q_SLOTS:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("EMG\n1\n2\nabc\n");
         f.close();
-        Run r = sare({"emg", "channels", path, "--fs", "1000", "--json"});
+        Run r = runSare({"emg", "channels", path, "--fs", "1000", "--json"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains(path.toUtf8() + ":4: field 'EMG': 'abc' is not a number"), r.err.constData());
         const QString clean = dir.filePath("clean.csv");
@@ -79,10 +68,10 @@ private Q_SLOTS:
         QVERIFY(g.open(QIODevice::WriteOnly));
         g.write("EMG\n1\n2\n");
         g.close();
-        r = sare({"emg", "channels", clean});
+        r = runSare({"emg", "channels", clean});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("field 'fs'"), r.err.constData());
-        r = sare({"emg", "channels", clean, "--fs", "250", "--json"});
+        r = runSare({"emg", "channels", clean, "--fs", "250", "--json"});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(QJsonDocument::fromJson(r.out)
                      .object()
@@ -97,22 +86,22 @@ private Q_SLOTS:
 
     void testBadUsageExitsTwo()
     {
-        QCOMPARE(sare({"emg", "channels"}).exitCode, 2);
-        QCOMPARE(sare({"emg", "channels", kLabChart, "--format", "xls"}).exitCode, 2);
-        QCOMPARE(sare({"emg", "channels", kLabChart, "--fs", "abc"}).exitCode, 2);
-        QCOMPARE(sare({"bench", "import", "--megabytes", "-3"}).exitCode, 2);
+        QCOMPARE(runSare({"emg", "channels"}).exitCode, 2);
+        QCOMPARE(runSare({"emg", "channels", kLabChart, "--format", "xls"}).exitCode, 2);
+        QCOMPARE(runSare({"emg", "channels", kLabChart, "--fs", "abc"}).exitCode, 2);
+        QCOMPARE(runSare({"bench", "import", "--megabytes", "-3"}).exitCode, 2);
     }
 
     void testMissingFileExitsOne()
     {
-        const Run r = sare({"emg", "channels", "/nonexistent/file.txt"});
+        const Run r = runSare({"emg", "channels", "/nonexistent/file.txt"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("/nonexistent/file.txt"));
     }
 
     void testBenchImportReportsBothFormats()
     {
-        const Run r = sare({"bench", "import", "--megabytes", "0.5", "--json"});
+        const Run r = runSare({"bench", "import", "--megabytes", "0.5", "--json"});
         QCOMPARE(r.exitCode, 0);
         const QJsonArray formats = QJsonDocument::fromJson(r.out).object().value("formats").toArray();
         QCOMPARE(formats.size(), 2);

@@ -10,7 +10,8 @@ class TestCommandLine : public QObject {
 private Q_SLOTS:
     void testReadsValuesFlagsAndPositionals()
     {
-        const CommandLine cl({"sks", "--strain", "12.5", "--json", "--out=x.csv"}, {"strain", "out"}, {"json"});
+        const CommandLine cl({"sks", "--strain", "12.5", "--json", "--out=x.csv"}, {"strain", "out"},
+                             {"json"});
         QCOMPARE(cl.positional(), QStringList{"sks"});
         QVERIFY(cl.flag("json"));
         QCOMPARE(cl.number("strain", 0, 20), 12.5);
@@ -37,9 +38,12 @@ private Q_SLOTS:
     }
     void testRejectsOutOfRangeAndNonFinite()
     {
-        QVERIFY_THROWS_EXCEPTION(UsageError, CommandLine({"--strain", "25"}, {"strain"}, {}).number("strain", 0, 20));
-        QVERIFY_THROWS_EXCEPTION(UsageError, CommandLine({"--strain", "nan"}, {"strain"}, {}).number("strain", 0, 20));
-        QVERIFY_THROWS_EXCEPTION(UsageError, CommandLine({"--strain", "inf"}, {"strain"}, {}).number("strain", 0, 1e9));
+        QVERIFY_THROWS_EXCEPTION(UsageError,
+                                 CommandLine({"--strain", "25"}, {"strain"}, {}).number("strain", 0, 20));
+        QVERIFY_THROWS_EXCEPTION(UsageError,
+                                 CommandLine({"--strain", "nan"}, {"strain"}, {}).number("strain", 0, 20));
+        QVERIFY_THROWS_EXCEPTION(UsageError,
+                                 CommandLine({"--strain", "inf"}, {"strain"}, {}).number("strain", 0, 1e9));
     }
     void testRequiredOptionMissing()
     {

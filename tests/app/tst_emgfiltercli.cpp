@@ -3,6 +3,7 @@
 // checked against the EMG pipeline in core/emg run on the same samples.
 
 #include "core/emg/EmgPipeline.h"
+#include "tests/app/SareCli.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -17,18 +18,8 @@ using namespace sare::emg;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
-
-Run runSare(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(SARE_CLI_PATH), args);
-    p.waitForFinished(120000);
-    return Run{p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = sare::test::CliRun;
+using sare::test::runSare;
 
 // 2 s at 2 kHz: a 120 Hz burst riding on a slow offset, two channels.
 std::vector<double> testSignal(std::size_t n, double fs, double phase)

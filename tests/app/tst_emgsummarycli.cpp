@@ -1,5 +1,6 @@
 // `sare emg summary` end to end through the built binary, on a CSV written here.
 
+#include "tests/app/SareCli.h"
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -15,20 +16,8 @@
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Run sare(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(SARE_CLI_PATH), args);
-    if (!p.waitForFinished(120000))
-        qFatal("sare did not finish");
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = sare::test::CliRun;
+using sare::test::runSare;
 
 constexpr double kFs = 2000.0;
 constexpr double kSeconds = 8.0;
@@ -125,7 +114,7 @@ private Q_SLOTS:
     void testJsonGivesChannelsAndEnvelopeLifts()
     {
         const Run r =
-            sare({"emg", "summary", "--input", m_csv, "--channel", "EMG A", "--channel", "2", "--json"});
+            runSare({"emg", "summary", "--input", m_csv, "--channel", "EMG A", "--channel", "2", "--json"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o.value("file").toString(), m_csv);
@@ -157,7 +146,7 @@ private Q_SLOTS:
 
     void testStrainChannelSetsTheLifts()
     {
-        const Run r = sare({"emg", "summary", "--input", m_csv, "--strain-channel", "strain", "--json"});
+        const Run r = runSare({"emg", "summary", "--input", m_csv, "--strain-channel", "strain", "--json"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         const QJsonObject lifts = o.value("settings").toObject().value("lifts").toObject();
@@ -181,9 +170,9 @@ private Q_SLOTS:
 
     void testPipelineOptionsReachTheFilters()
     {
-        const Run base = sare({"emg", "summary", "--input", m_csv, "--channel", "EMG A", "--json"});
-        const Run smooth = sare({"emg", "summary", "--input", m_csv, "--channel", "EMG A",
-                                 "--envelope-lowpass", "3", "--notch", "50", "--json"});
+        const Run base = runSare({"emg", "summary", "--input", m_csv, "--channel", "EMG A", "--json"});
+        const Run smooth = runSare({"emg", "summary", "--input", m_csv, "--channel", "EMG A",
+                                    "--envelope-lowpass", "3", "--notch", "50", "--json"});
         QVERIFY2(base.exitCode == 0 && smooth.exitCode == 0, smooth.err.constData());
         const QJsonObject b = QJsonDocument::fromJson(base.out).object();
         const QJsonObject s = QJsonDocument::fromJson(smooth.out).object();
@@ -197,7 +186,7 @@ private Q_SLOTS:
 
     void testTextTableWithoutJson()
     {
-        const Run r = sare({"emg", "summary", "--input", m_csv, "--channel", "EMG A"});
+        const Run r = runSare({"emg", "summary", "--input", m_csv, "--channel", "EMG A"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QString text = QString::fromUtf8(r.out);
         QVERIFY(text.contains("EMG A"));
@@ -208,28 +197,29 @@ private Q_SLOTS:
 
     void testBadOptionsExitTwoWithUsage()
     {
-        Run r = sare({"emg", "summary", "--input", m_csv, "--onset-k", "abc"});
+        Run r = runSare({"emg", "summary", "--input", m_csv, "--onset-k", "abc"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("--onset-k"));
         QVERIFY(r.err.contains("usage: sare emg summary"));
-        r = sare({"emg", "summary", "--json"});
+        r = runSare({"emg", "summary", "--json"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("--input"));
-        r = sare({"emg", "summary", "--input", m_csv, "--format", "xls"});
+        r = runSare({"emg", "summary", "--input", m_csv, "--format", "xls"});
         QCOMPARE(r.exitCode, 2);
-        r = sare({"emg", "summary", "--input", m_csv, "--bandpass-high", "1500"}); // above Nyquist at 2 kHz
+        r = runSare(
+            {"emg", "summary", "--input", m_csv, "--bandpass-high", "1500"}); // above Nyquist at 2 kHz
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("band-pass"));
-        r = sare({"emg", "summary", "--input", m_csv, "--strain-lower", "0.7"});
+        r = runSare({"emg", "summary", "--input", m_csv, "--strain-lower", "0.7"});
         QCOMPARE(r.exitCode, 2);
     }
 
     void testMissingFileOrChannelFails()
     {
-        Run r = sare({"emg", "summary", "--input", m_dir.filePath("none.csv"), "--json"});
+        Run r = runSare({"emg", "summary", "--input", m_dir.filePath("none.csv"), "--json"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("none.csv"));
-        r = sare({"emg", "summary", "--input", m_csv, "--channel", "EMG Z", "--json"});
+        r = runSare({"emg", "summary", "--input", m_csv, "--channel", "EMG Z", "--json"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("EMG Z"));
     }

@@ -1,4 +1,5 @@
 // `sare model sks|msam|lift` end to end: the built binary, its JSON and its exit codes.
+#include "tests/app/SareCli.h"
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -8,25 +9,8 @@
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
-
-Run runSare(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(SARE_CLI_PATH), args);
-    Run r;
-    if (!p.waitForFinished(30000)) {
-        p.kill();
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using Run = sare::test::CliRun;
+using sare::test::runSare;
 
 QJsonObject runJson(const QStringList &args)
 {

@@ -1,4 +1,5 @@
 // `sare simulate` and `sare bench control` through the real binary.
+#include "tests/app/SareCli.h"
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -13,26 +14,9 @@ int testPort()
     return 38000 + int(QCoreApplication::applicationPid() % 1000);
 }
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
+using Run = sare::test::CliRun;
+using sare::test::runSare;
 
-Run sare(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(SARE_CLI_PATH), args);
-    Run r;
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
 } // namespace
 
 class TestSimulateCli : public QObject {
@@ -42,11 +26,11 @@ private slots:
     {
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("s.edf"));
-        const Run r =
-            sare({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"),
-                  QStringLiteral("--duration"), QStringLiteral("4"), QStringLiteral("--out"), out,
-                  QStringLiteral("--inject"), QStringLiteral("sensor-silence@3"), QStringLiteral("--port"),
-                  QString::number(testPort()), QStringLiteral("--json")});
+        const Run r = runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
+                               QStringLiteral("loaded-assisted"), QStringLiteral("--duration"),
+                               QStringLiteral("4"), QStringLiteral("--out"), out, QStringLiteral("--inject"),
+                               QStringLiteral("sensor-silence@3"), QStringLiteral("--port"),
+                               QString::number(testPort()), QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o[QStringLiteral("scenario")].toString(), QStringLiteral("loaded-assisted"));
@@ -101,7 +85,7 @@ private slots:
     void testBadArgumentsExitTwo()
     {
         QFETCH(QStringList, args);
-        const Run r = sare(QStringList{QStringLiteral("simulate")} + args);
+        const Run r = runSare(QStringList{QStringLiteral("simulate")} + args);
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("usage: sare simulate"));
         QVERIFY(r.out.isEmpty());
@@ -110,19 +94,19 @@ private slots:
     void testUnwritableOutputExitsOne()
     {
         const Run r =
-            sare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
-                  QStringLiteral("unloaded-assisted"), QStringLiteral("--duration"), QStringLiteral("1"),
-                  QStringLiteral("--out"), QStringLiteral("/nonexistent-dir/x.edf"), QStringLiteral("--port"),
-                  QString::number(testPort())});
+            runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
+                     QStringLiteral("unloaded-assisted"), QStringLiteral("--duration"), QStringLiteral("1"),
+                     QStringLiteral("--out"), QStringLiteral("/nonexistent-dir/x.edf"),
+                     QStringLiteral("--port"), QString::number(testPort())});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("/nonexistent-dir/x.edf"));
     }
 
     void testBenchControlReportsLatency()
     {
-        const Run r = sare({QStringLiteral("bench"), QStringLiteral("control"), QStringLiteral("--seconds"),
-                            QStringLiteral("1"), QStringLiteral("--port"), QString::number(testPort()),
-                            QStringLiteral("--json")});
+        const Run r = runSare({QStringLiteral("bench"), QStringLiteral("control"),
+                               QStringLiteral("--seconds"), QStringLiteral("1"), QStringLiteral("--port"),
+                               QString::number(testPort()), QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QVERIFY(o[QStringLiteral("count")].toInteger() > 200);

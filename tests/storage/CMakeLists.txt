@@ -8,7 +8,7 @@ sare_add_qtest(tst_recordingreader SOURCES tst_recordingreader.cpp LIBS sare_sto
 
 # EDF+ recorder and recovery (recorder helper's lines)
 sare_add_qtest(tst_edfrecorder SOURCES tst_edfrecorder.cpp EdfReadBack.h LIBS sare_storage)
-sare_add_qtest(tst_edfrecovery SOURCES tst_edfrecovery.cpp EdfReadBack.h LIBS sare_storage NEEDS_CLI)
+sare_add_qtest(tst_edfrecovery SOURCES tst_edfrecovery.cpp EdfReadBack.h LIBS sare_storage)
 # The kill test's child: records in (faster than) real time until SIGKILL.
 add_executable(recorder_child recorder_child.cpp)
 target_link_libraries(recorder_child PRIVATE sare_storage sare_build_flags)

@@ -122,6 +122,12 @@ private slots:
 private:
     QTemporaryDir m_dir;
     QString path(const char *name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+    // The sanitizer preset builds the core tests only, not the CLI they would run.
+    static void skipWithoutCli()
+    {
+        if (!QFileInfo::exists(QStringLiteral(SARE_CLI_PATH)))
+            QSKIP("the sare binary is not part of this build (the asan preset builds core tests only)");
+    }
     static int runSare(const QStringList &args, QByteArray *out, QByteArray *err)
     {
         QProcess p;
@@ -297,6 +303,7 @@ void TestEdfRecovery::testRefusesFileStillBeingRecorded()
 
 void TestEdfRecovery::testCliPrintsRepairReportAsJson()
 {
+    skipWithoutCli();
     const QString file = path("cli.edf");
     QVERIFY(recordAndDie(file));
     QByteArray out, err;
@@ -316,6 +323,7 @@ void TestEdfRecovery::testCliPrintsRepairReportAsJson()
 
 void TestEdfRecovery::testCliFailsWithExitOneOnBadFile()
 {
+    skipWithoutCli();
     const QString missing = path("missing.edf");
     QByteArray out, err;
     QCOMPARE(runSare({QStringLiteral("recover"), missing}, &out, &err), 1);
@@ -332,6 +340,7 @@ void TestEdfRecovery::testCliFailsWithExitOneOnBadFile()
 
 void TestEdfRecovery::testCliUsageErrorsExitTwo()
 {
+    skipWithoutCli();
     QByteArray out, err;
     QCOMPARE(runSare({QStringLiteral("recover")}, &out, &err), 2);
     QVERIFY(err.contains("usage: sare recover"));
