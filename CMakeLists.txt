@@ -38,6 +38,11 @@ target_compile_options(sare_build_flags INTERFACE -Wall -Wextra -Wpedantic)
 if(SARE_WARNINGS_AS_ERRORS)
   target_compile_options(sare_build_flags INTERFACE -Werror)
 endif()
+# GCC 12 at -O3 reports -Wrestrict inside libstdc++ for "literal" + std::string
+# (GCC bug 105329, fixed in 13): a false positive we cannot fix in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(sare_build_flags INTERFACE -Wno-restrict)
+endif()
 if(SARE_SANITIZE)
   target_compile_options(sare_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)

@@ -20,7 +20,12 @@ void require(bool condition, const std::string &message)
 
 std::string rangeText(double lo, double hi)
 {
-    return "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    std::string text = "[";
+    text += std::to_string(lo);
+    text += ", ";
+    text += std::to_string(hi);
+    text += "]";
+    return text;
 }
 
 void requireIn(double value, double lo, double hi, const char *name)
