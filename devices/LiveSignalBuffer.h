@@ -39,6 +39,8 @@ public:
     void push(double timeS, double value)
     {
         const std::uint64_t head = m_head.load(std::memory_order_relaxed);
+        // Orders the previous push's head store before this push's slot writes.
+        std::atomic_thread_fence(std::memory_order_release);
         Slot &slot = m_slots[head & m_mask];
         slot.timeS.store(timeS, std::memory_order_relaxed);
         slot.value.store(value, std::memory_order_relaxed);
@@ -62,10 +64,14 @@ public:
             out.push_back(
                 {slot.timeS.load(std::memory_order_relaxed), slot.value.load(std::memory_order_relaxed)});
         }
-        // Anything the producer overwrote while we copied is no longer valid.
-        const std::uint64_t headAfter = m_head.load(std::memory_order_acquire);
-        if (headAfter - tail > capacity) {
-            const std::uint64_t overwritten = headAfter - tail - capacity;
+        // Anything the producer overwrote while we copied is no longer valid. The fence keeps
+        // the slot loads above before the head load below (seqlock reader); pairing with the
+        // producer's fence, a slot write we saw means its push's head is seen too, except for
+        // the one push that may be under way: hence the margin of one slot.
+        std::atomic_thread_fence(std::memory_order_acquire);
+        const std::uint64_t headAfter = m_head.load(std::memory_order_relaxed);
+        if (headAfter + kInFlightMargin - tail > capacity) {
+            const std::uint64_t overwritten = headAfter + kInFlightMargin - tail - capacity;
             const std::size_t drop = std::size_t(std::min<std::uint64_t>(overwritten, head - tail));
             out.erase(out.begin() + std::ptrdiff_t(first), out.begin() + std::ptrdiff_t(first + drop));
             m_dropped += drop;
@@ -78,6 +84,7 @@ public:
     std::uint64_t pushedCount() const { return m_head.load(std::memory_order_acquire); }
 
 private:
+    static constexpr std::uint64_t kInFlightMargin = 1; // the push that may be under way
     // Relaxed atomics: a slot the producer overwrites while the consumer
     // copies it is detected by the head check and discarded, not torn UB.
     struct Slot {

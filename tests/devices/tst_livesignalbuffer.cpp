@@ -26,9 +26,10 @@ private Q_SLOTS:
         for (int i = 0; i < 20; ++i)
             buffer.push(i, i);
         std::vector<LiveSample> out;
-        QCOMPARE(buffer.drainInto(out), std::size_t(8));
-        QCOMPARE(out.front().value, 12.0);
-        QCOMPARE(buffer.droppedForConsumer(), std::uint64_t(12));
+        // a lagging consumer trusts capacity - 1 slots: the oldest may be under rewrite
+        QCOMPARE(buffer.drainInto(out), std::size_t(7));
+        QCOMPARE(out.front().value, 13.0);
+        QCOMPARE(buffer.droppedForConsumer(), std::uint64_t(13));
     }
     void testConcurrentProducerNeverTearsOrReorders()
     {
@@ -39,7 +40,8 @@ private Q_SLOTS:
                 buffer.push(i, -i);
         });
         std::vector<LiveSample> out;
-        while (buffer.pushedCount() < std::uint64_t(total) || out.size() + buffer.droppedForConsumer() < std::uint64_t(total))
+        while (buffer.pushedCount() < std::uint64_t(total) ||
+               out.size() + buffer.droppedForConsumer() < std::uint64_t(total))
             buffer.drainInto(out);
         producer.join();
         QCOMPARE(out.size() + buffer.droppedForConsumer(), std::size_t(total));
