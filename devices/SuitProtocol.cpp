@@ -12,7 +12,7 @@ constexpr ValueName kEStopReasons[] = {{0, "OperatorButton"}, {1, "HostRequest"}
                                        {6, "HeartbeatLost"},  {7, "Other"}};
 constexpr ValueName kModes[] = {{0, "Hold"}, {1, "Position"}, {2, "Home"}};
 constexpr ValueName kActuatorStates[] = {{0, "Idle"},   {1, "Moving"}, {2, "Holding"},
-                                         {3, "Homing"}, {4, "Fault"},  {5, "HeartbeatLost"}};
+                                         {3, "Homing"}, {4, "Fault"},  {5, "HeartbeatLost"}, {6, "EStopLatched"}};
 constexpr ValueName kHostStates[] = {{0, "Starting"}, {1, "Disarmed"}, {2, "Armed"},
                                      {3, "Active"},   {4, "Fault"},    {5, "EStop"}};
 
@@ -46,7 +46,7 @@ constexpr CanSignalSpec kStatusSignals[] = {
     {"Position", 0, 16, false, 0.01, 0, 0, 200, "mm", SignalRole::Value, "piston stroke"},
     {"Thrust", 16, 12, true, 1, 0, -2000, 2000, "N", SignalRole::Value,
      "actuator thrust, + pushes the piston"},
-    {"State", 28, 4, false, 1, 0, 0, 5, "", SignalRole::Value, "actuator state", kActuatorStates},
+    {"State", 28, 4, false, 1, 0, 0, 6, "", SignalRole::Value, "actuator state", kActuatorStates},
     {"LinePressure", 32, 12, false, 0.005, 0, 0, 20, "MPa", SignalRole::Value, "hydraulic line pressure"},
     {"Counter", 44, 4, false, 1, 0, 0, 15, "", SignalRole::Counter, kCounterComment},
     {"FaultBits", 48, 8, false, 1, 0, 0, 63, "", SignalRole::Value,

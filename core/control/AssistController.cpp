@@ -32,14 +32,21 @@ AssistController::AssistController(const ControllerSettings &settings, StrainFun
     m_strain.configure(settings.strainFilterMs, settings.strainRateWindowMs);
 }
 
-bool AssistController::applySettings(const ControllerSettings &settings, bool requiresDisarmed)
+SettingsApplyResult AssistController::applySettings(const ControllerSettings &settings)
 {
-    if (requiresDisarmed && m_state != ControllerState::Disarmed)
-        return false;
+    SettingsApplyResult result;
+    result.state = m_state;
+    result.changed = changedSettings(m_settings, settings);
+    if (m_state != ControllerState::Disarmed) {
+        result.refused = result.changed & settingsNeedingDisarm();
+        if (result.refused != 0)
+            return result;
+    }
+    result.applied = true;
     m_settings = settings;
     m_safety.setSettings(settings);
     m_strain.configure(settings.strainFilterMs, settings.strainRateWindowMs);
-    return true;
+    return result;
 }
 
 bool AssistController::setStrainFunction(StrainFunction strain)
@@ -101,7 +108,7 @@ void AssistController::onActuatorStatus(const ActuatorStatus &status)
 {
     m_safety.onActuatorStatus(status);
     syncFaults(status.receivedUs);
-    if (m_state == ControllerState::ReturningHome && atHome())
+    if (m_state == ControllerState::ReturningHome && atHome() && !actuatorLatched())
         enter(ControllerState::Disarmed, status.receivedUs, TransitionReason::HomeReached);
 }
 
@@ -172,8 +179,8 @@ OperatorResult AssistController::acknowledgeFault(TimeUs now)
     const FaultMask persisting = m_safety.acknowledge(now);
     if (persisting != 0)
         return OperatorResult{false, OperatorRefusal::ConditionPersists, persisting};
-    enter(atHome() ? ControllerState::Disarmed : ControllerState::ReturningHome, now,
-          TransitionReason::OperatorAcknowledge);
+    // Always via ReturningHome: its Home command clears the actuator's own latch.
+    enter(ControllerState::ReturningHome, now, TransitionReason::OperatorAcknowledge);
     return OperatorResult{true, OperatorRefusal::None, 0};
 }
 
@@ -236,6 +243,14 @@ double AssistController::strokeLimitMm() const
 double AssistController::holdPositionMm() const
 {
     return m_safety.hasStatus() ? m_safety.lastStatus().positionMm : m_setpointMm;
+}
+
+bool AssistController::actuatorLatched() const
+{
+    if (!m_safety.hasStatus())
+        return true;
+    const ActuatorState s = m_safety.lastStatus().state;
+    return s == ActuatorState::EStopLatched || s == ActuatorState::Fault || s == ActuatorState::HeartbeatLost;
 }
 
 bool AssistController::atHome() const

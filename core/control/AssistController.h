@@ -9,6 +9,9 @@
 //   Assisting --upright and stroke released--> Armed;  --re-flexion--> Following
 //   any --fault--> Fault --acknowledge, conditions gone--> ReturningHome --home--> Disarmed
 //   any --e-stop--> EStop --released + acknowledge--> ReturningHome
+//   ReturningHome leaves for Disarmed only when the actuator is home AND reports no
+//   latched E-stop or fault: the Home command is what clears the actuator's latch, so an
+//   acknowledge always passes through ReturningHome, even at stroke 0.
 //   Armed/Following/Assisting --disarm--> ReturningHome (or Disarmed when already home)
 //
 // Stroke mapping: the MSAM is pre-elongated by pushing the syringe, so while
@@ -23,6 +26,7 @@
 #include "core/control/ControllerSettings.h"
 #include "core/control/ControllerState.h"
 #include "core/control/SafetyMonitor.h"
+#include "core/control/SettingsFields.h"
 #include "core/control/StrainFunction.h"
 #include "core/control/StrainTracker.h"
 #include "core/control/SuitSignals.h"
@@ -42,6 +46,13 @@ enum class OperatorRefusal : std::uint8_t {
     ConditionPersists, // acknowledge: a latched condition is still present
 };
 const char *toString(OperatorRefusal refusal);
+
+struct SettingsApplyResult {
+    bool applied = false;
+    SettingsMask changed = 0; // fields that differ from the active settings
+    SettingsMask refused = 0; // of those, the ones that need Disarmed (when not applied)
+    ControllerState state = ControllerState::Disarmed;
+};
 
 struct OperatorResult {
     bool accepted = false;
@@ -68,9 +79,10 @@ public:
     // The source released its stop (required for the operator's; a node's also ages out).
     void clearEStop(EStopSource source, TimeUs now);
 
-    // Settings are validated by ControllerParameters; a change that contains a
-    // requiresDisarmed parameter is refused unless Disarmed.
-    bool applySettings(const ControllerSettings &settings, bool requiresDisarmed);
+    // Settings are validated by ControllerParameters. The controller decides from the diff
+    // against its own settings which changes need it disarmed (SettingsFields.h) and refuses
+    // the whole change, naming those fields, unless it is Disarmed.
+    SettingsApplyResult applySettings(const ControllerSettings &settings);
     bool setStrainFunction(StrainFunction strain); // Disarmed only
     const ControllerSettings &settings() const { return m_settings; }
 
@@ -94,6 +106,7 @@ private:
     double holdPositionMm() const;
     double strokeLimitMm() const;
     bool atHome() const;
+    bool actuatorLatched() const; // the node holds by itself until Home clears it
     double releasePressureKpa() const
     {
         return m_settings.activationPressureKpa + m_settings.activationHysteresisKpa;

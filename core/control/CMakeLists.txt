@@ -4,6 +4,7 @@ sare_core_library(sare_control
     FaultCode.h FaultCode.cpp
     ControllerState.h ControllerState.cpp
     ControllerSettings.h
+    SettingsFields.h SettingsFields.cpp
     StrainFunction.h
     StrainTracker.h StrainTracker.cpp
     SafetyMonitor.h SafetyMonitor.cpp

@@ -1,5 +1,6 @@
 #include "core/control/ControllerParameters.h"
 
+#include "core/control/SettingsFields.h"
 #include "resources/ResourcePaths.h"
 
 #include <QJsonArray>
@@ -12,42 +13,6 @@
 namespace sare::control {
 
 namespace {
-
-// Binds each metadata key to its ControllerSettings field. Exactly one pointer is set.
-struct Binding {
-    const char *key;
-    double ControllerSettings::*real;
-    int ControllerSettings::*integer;
-};
-
-constexpr Binding kBindings[] = {
-    {"activation_pressure_kpa", &ControllerSettings::activationPressureKpa, nullptr},
-    {"activation_hysteresis_kpa", &ControllerSettings::activationHysteresisKpa, nullptr},
-    {"follow_gain_mm_per_pct", &ControllerSettings::followGainMmPerPct, nullptr},
-    {"max_stroke_mm", &ControllerSettings::maxStrokeMm, nullptr},
-    {"stroke_hardware_limit_mm", &ControllerSettings::strokeHardwareLimitMm, nullptr},
-    {"follow_speed_limit_mm_per_s", &ControllerSettings::followSpeedLimitMmPerS, nullptr},
-    {"assist_speed_mm_per_s", &ControllerSettings::assistSpeedMmPerS, nullptr},
-    {"home_speed_mm_per_s", &ControllerSettings::homeSpeedMmPerS, nullptr},
-    {"home_tolerance_mm", &ControllerSettings::homeToleranceMm, nullptr},
-    {"line_pressure_limit_mpa", &ControllerSettings::linePressureLimitMpa, nullptr},
-    {"thrust_limit_n", &ControllerSettings::thrustLimitN, nullptr},
-    {"tracking_error_limit_mm", &ControllerSettings::trackingErrorLimitMm, nullptr},
-    {"tracking_error_time_ms", &ControllerSettings::trackingErrorTimeMs, nullptr},
-    {"status_timeout_ms", &ControllerSettings::statusTimeoutMs, nullptr},
-    {"sensor_timeout_ms", &ControllerSettings::sensorTimeoutMs, nullptr},
-    {"sensor_valid_min_kpa", &ControllerSettings::sensorValidMinKpa, nullptr},
-    {"sensor_valid_max_kpa", &ControllerSettings::sensorValidMaxKpa, nullptr},
-    {"frozen_sensor_timeout_ms", &ControllerSettings::frozenSensorTimeoutMs, nullptr},
-    {"link_error_threshold", nullptr, &ControllerSettings::linkErrorThreshold},
-    {"link_error_window_ms", &ControllerSettings::linkErrorWindowMs, nullptr},
-    {"estop_release_ms", &ControllerSettings::estopReleaseMs, nullptr},
-    {"strain_filter_ms", &ControllerSettings::strainFilterMs, nullptr},
-    {"strain_rate_window_ms", &ControllerSettings::strainRateWindowMs, nullptr},
-    {"extension_rate_pct_per_s", &ControllerSettings::extensionRatePctPerS, nullptr},
-    {"extension_time_ms", &ControllerSettings::extensionTimeMs, nullptr},
-    {"extension_drop_pct", &ControllerSettings::extensionDropPct, nullptr},
-};
 
 [[noreturn]] void fail(const QString &source, const QString &what)
 {
@@ -307,7 +272,7 @@ QStringList ControllerParameters::crossCheck(const ParameterValues &values,
 QStringList ControllerParameters::settingKeys()
 {
     QStringList keys;
-    for (const Binding &b : kBindings)
+    for (const SettingField &b : settingFields())
         keys << QLatin1String(b.key);
     return keys;
 }
@@ -315,7 +280,7 @@ QStringList ControllerParameters::settingKeys()
 ControllerSettings ControllerParameters::toSettings(const ParameterValues &values)
 {
     ControllerSettings settings;
-    for (const Binding &b : kBindings) {
+    for (const SettingField &b : settingFields()) {
         const QString key = QLatin1String(b.key);
         const auto it = values.constFind(key);
         if (it == values.cend())
@@ -331,7 +296,7 @@ ControllerSettings ControllerParameters::toSettings(const ParameterValues &value
 ParameterValues ControllerParameters::fromSettings(const ControllerSettings &settings)
 {
     ParameterValues values;
-    for (const Binding &b : kBindings)
+    for (const SettingField &b : settingFields())
         values.insert(QLatin1String(b.key), b.real ? settings.*b.real : double(settings.*b.integer));
     return values;
 }

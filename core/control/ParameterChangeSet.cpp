@@ -108,8 +108,8 @@ ApplyResult ParameterChangeSet::applyTo(AssistController &controller, const Acto
     const ParameterValues before = m_active;
     const ParameterValues staged = m_staged;
     ApplyResult result = apply(who, controller.state(), when, subject);
-    if (result.applied && !controller.applySettings(result.settings, result.requiresDisarmed)) {
-        // Cannot happen on the controller's own thread (the state was just checked); stay atomic anyway.
+    if (result.applied && !controller.applySettings(result.settings).applied) {
+        // The controller's own rule (SettingsFields.h) is stricter than the metadata's: stay atomic.
         m_active = before;
         m_staged = staged;
         result.applied = false;

@@ -21,6 +21,7 @@ const char *toString(ActuatorState state)
     case ActuatorState::Homing: return "homing";
     case ActuatorState::Fault: return "fault";
     case ActuatorState::HeartbeatLost: return "heartbeat-lost";
+    case ActuatorState::EStopLatched: return "estop-latched";
     }
     return "unknown";
 }

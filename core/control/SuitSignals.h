@@ -30,6 +30,7 @@ enum class ActuatorState : std::uint8_t {
     Homing = 3,
     Fault = 4,
     HeartbeatLost = 5, // node holds position by itself: host heartbeat/commands stopped
+    EStopLatched = 6,  // node holds after an E-stop until a Home command clears the latch
 };
 
 // Fault bits reported by the actuator node.

@@ -161,7 +161,7 @@ std::vector<QCanBusFrame> ActuatorNode::advance(TimeUs nowUs)
     else if (m_faultBits != 0)
         m_state = ActuatorState::Fault;
     else if (m_estopLatched)
-        m_state = ActuatorState::Holding;
+        m_state = ActuatorState::EStopLatched;
     else if (!m_commandSeen)
         m_state = ActuatorState::Idle;
     else if (std::abs(velocity) > 0 && m_mode == ActuatorMode::Home)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -58,6 +59,7 @@ public:
     double extraLinePressureMpa = 0.0;
     double extraThrustN = 0.0;
     std::uint8_t actuatorFaultBits = FaultNone;
+    std::optional<ActuatorState> actuatorState; // reported instead of Moving/Homing when set
     std::uint8_t sensorStatus = 0;
 
     TimeUs periodUs = 2000;        // 500 Hz SKS and control
@@ -130,7 +132,8 @@ public:
         status.linePressureMpa = 3.81 * fraction + extraLinePressureMpa;
         status.thrustN = 1055.2 * fraction + extraThrustN;
         status.faultBits = actuatorFaultBits;
-        status.state = m_lastMode == ActuatorMode::Home ? ActuatorState::Homing : ActuatorState::Moving;
+        status.state = actuatorState.value_or(m_lastMode == ActuatorMode::Home ? ActuatorState::Homing
+                                                                               : ActuatorState::Moving);
         m_controller.onActuatorStatus(status);
         m_lastStatusUs = m_now;
     }

@@ -64,6 +64,8 @@ private slots:
     void testCustomStrainFunctionDrivesStroke();
     void testSettingsNeedingDisarmedRefusedWhileArmed();
     void testDisarmedCommandsHold();
+    void testSensorTimeoutCannotChangeWhileArmed();
+    void testAcknowledgeAtHomeStillSendsHome();
 };
 
 void TestAssistController::testWholeLiftGoesArmedFollowingAssistingArmed()
@@ -440,11 +442,60 @@ void TestAssistController::testSettingsNeedingDisarmedRefusedWhileArmed()
     QVERIFY(warmUpAndArm(loop, controller));
     ControllerSettings changed = controller.settings();
     changed.maxStrokeMm = 30.0;
-    QVERIFY(!controller.applySettings(changed, true));
+    const SettingsApplyResult refused = controller.applySettings(changed);
+    QVERIFY(!refused.applied);
+    QCOMPARE(refused.state, ControllerState::Armed);
+    QVERIFY(refused.refused != 0);
     QCOMPARE(controller.settings().maxStrokeMm, 36.1);
-    changed.followGainMmPerPct = 1.5;
-    QVERIFY(controller.applySettings(changed, false));
+    // The stroke mapping may be tuned while armed: the controller says so, not the caller.
+    ControllerSettings tuned = controller.settings();
+    tuned.followGainMmPerPct = 1.5;
+    QVERIFY(controller.applySettings(tuned).applied);
     QCOMPARE(controller.settings().followGainMmPerPct, 1.5);
+}
+
+void TestAssistController::testSensorTimeoutCannotChangeWhileArmed()
+{
+    // The hole this closes: a caller that claimed "no disarm needed" could widen the
+    // sensor timeout from 20 to 500 ms on an armed suit.
+    AssistController controller;
+    SuitLoop loop(controller);
+    QVERIFY(warmUpAndArm(loop, controller));
+    ControllerSettings wider = controller.settings();
+    wider.sensorTimeoutMs = 500.0;
+    wider.followGainMmPerPct = 1.6; // mixed with a tunable change: the whole change is refused
+    const SettingsApplyResult r = controller.applySettings(wider);
+    QVERIFY(!r.applied);
+    QCOMPARE(controller.settings().sensorTimeoutMs, 20.0);
+    QCOMPARE(controller.settings().followGainMmPerPct, 1.805);
+    QVERIFY(controller.disarm(loop.now()).accepted);
+    QVERIFY(
+        loop.runUntil([](const LoopStep &s) { return s.state == ControllerState::Disarmed; }, 10'000'000));
+    QVERIFY(controller.applySettings(wider).applied);
+    QCOMPARE(controller.settings().sensorTimeoutMs, 500.0);
+}
+
+void TestAssistController::testAcknowledgeAtHomeStillSendsHome()
+{
+    // E-stop from Disarmed at stroke 0, then acknowledge: the controller must send Home
+    // (which clears the actuator's E-stop latch) and wait for the latch to clear.
+    AssistController controller;
+    SuitLoop loop(controller);
+    loop.runFor(200'000);
+    QCOMPARE(controller.state(), ControllerState::Disarmed);
+    controller.estop(EStopSource::Operator, loop.now());
+    QCOMPARE(controller.state(), ControllerState::EStop);
+    loop.actuatorState = ActuatorState::EStopLatched;
+    loop.runFor(100'000);
+    controller.clearEStop(EStopSource::Operator, loop.now());
+    QVERIFY(controller.acknowledgeFault(loop.now()).accepted);
+    QCOMPARE(controller.state(), ControllerState::ReturningHome);
+    loop.runFor(100'000);
+    QCOMPARE(controller.state(), ControllerState::ReturningHome); // latch still reported
+    QCOMPARE(loop.steps().back().command.mode, ActuatorMode::Home);
+    loop.actuatorState = ActuatorState::Holding; // the Home command cleared it
+    QVERIFY(loop.runUntil([](const LoopStep &s) { return s.state == ControllerState::Disarmed; }, 1'000'000));
+    QVERIFY(warmUpAndArm(loop, controller));
 }
 
 void TestAssistController::testDisarmedCommandsHold()
