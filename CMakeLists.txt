@@ -18,6 +18,9 @@ option(SARE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ${_sare_werro
 option(SARE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SARE_BUILD_GUI "Build the sare_ui library and the sare-studio GUI" ON)
 option(SARE_BUILD_TESTS "Build the QtTest suites" ON)
+# libFuzzer harnesses in fuzz/ (clang only, see the fuzz preset); the project's own
+# libraries then carry coverage instrumentation, ASan and UBSan.
+option(SARE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; use with SARE_BUILD_GUI=OFF)" OFF)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Network SerialBus Test)
 if(SARE_BUILD_GUI)
@@ -48,8 +51,18 @@ if(SARE_SANITIZE)
                                                     -fno-sanitize-recover=undefined)
   target_link_options(sare_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(SARE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SARE_BUILD_FUZZERS needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  target_compile_options(sare_build_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(sare_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
 target_compile_definitions(sare_build_flags INTERFACE
                                                       SARE_VERSION="${PROJECT_VERSION}")
+# SARE_GIT_COMMIT and SARE_VERSION_FULL, in the generated header SareVersion.h.
+include(packaging/Version.cmake)
 
 add_subdirectory(resources)
 add_subdirectory(core)
@@ -59,6 +72,9 @@ if(SARE_BUILD_GUI)
 endif()
 add_subdirectory(app)
 add_subdirectory(benchmarks)
+if(SARE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(SARE_BUILD_TESTS)
   enable_testing()
