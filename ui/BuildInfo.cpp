@@ -1,4 +1,5 @@
 #include "ui/BuildInfo.h"
+#include "SareVersion.h"
 
 #include <Eigen/Core>
 #include <edflib.h>
@@ -12,7 +13,7 @@ QList<LibraryVersion> buildLibraryVersions()
     const QString qt = QStringLiteral("%1 (built with %2)")
                            .arg(QString::fromLatin1(qVersion()), QStringLiteral(QT_VERSION_STR));
     return {
-        {QStringLiteral("SARE Studio"), QStringLiteral(SARE_VERSION)},
+        {QStringLiteral("SARE Studio"), QStringLiteral(SARE_VERSION_FULL)},
         {QStringLiteral("Qt"), qt},
         {QStringLiteral("QCustomPlot"), QStringLiteral(QCUSTOMPLOT_VERSION_STR)},
         {QStringLiteral("Eigen"), QStringLiteral("%1.%2.%3")

@@ -4,6 +4,7 @@
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
+#include "SareVersion.h"
 
 #include <QCoreApplication>
 #include <cstdio>
@@ -73,7 +74,7 @@ int main(int argc, char **argv)
             return ExitOk;
         }
         if (command == QLatin1String("--version")) {
-            printText(QStringLiteral("sare %1 (Qt %2)").arg(QStringLiteral(SARE_VERSION), QString::fromLatin1(qVersion())));
+            printText(QStringLiteral("sare " SARE_VERSION_FULL "\nQt %1").arg(QString::fromLatin1(qVersion())));
             return ExitOk;
         }
         if (command == QLatin1String("model"))

@@ -7,6 +7,7 @@
 #include "ui/WindowCapture.h"
 #include "ui/screens/LiveScreen.h"
 #include "ui/screens/SuitControlPanel.h"
+#include "SareVersion.h"
 
 #include <QHBoxLayout>
 
@@ -24,9 +25,13 @@ int main(int argc, char **argv)
     QApplication::setApplicationVersion(QStringLiteral(SARE_VERSION));
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("SARE Studio: operate the SARE spine exosuit"));
+    parser.setApplicationDescription(
+        QStringLiteral("SARE Studio: operate the SARE soft spine-assist exosuit over CAN, fit it to a "
+                       "worker, run lifting trials and analyse their EMG."));
     parser.addHelpOption();
-    parser.addVersionOption();
+    const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")},
+                                     QStringLiteral("Displays version information."));
+    parser.addOption(version);
     const QCommandLineOption simulate(
         QStringLiteral("simulate"),
         QStringLiteral("Connect to the in-process simulated suit (same as --connect sim)."));
@@ -42,6 +47,10 @@ int main(int argc, char **argv)
         QStringLiteral("Quit (after the screenshot, if any) after MS milliseconds."), QStringLiteral("MS"));
     parser.addOptions({simulate, connection, screenshot, quitAfter});
     parser.process(app);
+    if (parser.isSet(version)) {
+        std::printf("sare-studio %s\n", SARE_VERSION_FULL);
+        return 0;
+    }
 
     int quitAfterMs = -1;
     if (parser.isSet(quitAfter)) {
