@@ -11,6 +11,7 @@ PACKAGES=(
   libqcustomplot-dev libqcustomplot2.1-qt6
   libeigen3-dev libedf-dev libboost-dev
   xvfb xauth poppler-utils fonts-dejavu-core
+  help2man librsvg2-bin lintian desktop-file-utils appstream
 )
 
 SUDO=""
