@@ -12,6 +12,7 @@ sare_core_library(sare_emg
     EmgMeasures.h EmgMeasures.cpp
     EmgPipelineSettings.h EmgPipelineSettings.cpp
     EmgPipeline.h EmgPipeline.cpp
+    LargeBuffer.h LargeBuffer.cpp
     InterleavedCascade.h
     FastEmgPipeline.h FastEmgPipeline.cpp
     EmgTestSignal.h EmgTestSignal.cpp
@@ -26,6 +27,8 @@ sare_core_library(sare_emg
     Efficiency.h Efficiency.cpp
     GroupEfficiency.h GroupEfficiency.cpp
     EmgLiftAnalysis.h EmgLiftAnalysis.cpp
+    EmgChannelSelection.h EmgChannelSelection.cpp
+    EmgBenchmark.h EmgBenchmark.cpp
   LIBS Boost::headers)
 # No FMA contraction anywhere (also on AArch64, where GCC would contract by
 # default): results stay those of the written operation order, as SciPy's.

@@ -1,10 +1,40 @@
 #include "core/emg/EmgLiftAnalysis.h"
 
-#include "core/emg/EmgPipeline.h"
+#include "core/emg/FastEmgPipeline.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
 
 namespace sare::emg {
+
+namespace {
+
+std::string number(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+// Throws std::invalid_argument when the whole-channel results are not finite.
+// Finite samples can still overflow: a band-pass gain above 1 or an iEMG sum
+// of values near 1e308 gives inf, and inf - inf gives NaN.
+void requireFinite(const EmgChannelResult &r, std::span<const double> raw)
+{
+    if (std::isfinite(r.iemg) && std::isfinite(r.peak.value))
+        return;
+    double largest = 0.0;
+    for (double v : raw)
+        largest = std::max(largest, std::fabs(v));
+    throw std::invalid_argument("the results are not finite (iEMG " + number(r.iemg) + ", peak " +
+                                number(r.peak.value) + "): samples of magnitude up to " + number(largest) +
+                                " overflow double-precision arithmetic in the filters; rescale the signal");
+}
+
+} // namespace
 
 EmgLiftAnalysis::EmgLiftAnalysis(const EmgPipelineSettings &pipeline, const LiftSegmenter &segmenter,
                                  double confidenceLevel)
@@ -18,7 +48,56 @@ ChannelLiftAnalysis EmgLiftAnalysis::analyse(std::span<const double> raw, double
                                              const std::optional<std::vector<LiftWindow>> &lifts) const
 {
     ChannelLiftAnalysis out;
-    out.processed = EmgPipeline(m_pipeline, sampleRateHz).process(raw);
+    out.processed = FastEmgPipeline(m_pipeline, sampleRateHz).process(raw);
+    requireFinite(out.processed, raw);
+    measure(out, startOffsetS, lifts);
+    return out;
+}
+
+std::vector<ChannelLiftAnalysis>
+EmgLiftAnalysis::analyse(const std::vector<EmgChannelInput> &channels,
+                         const std::optional<std::vector<LiftWindow>> &lifts) const
+{
+    std::vector<ChannelLiftAnalysis> out(channels.size());
+    // One pipeline per sample rate, so channels of a rate share SIMD lanes.
+    std::map<double, std::vector<std::size_t>> byRate;
+    for (std::size_t i = 0; i < channels.size(); ++i)
+        byRate[channels[i].sampleRateHz].push_back(i);
+    for (const auto &[rate, indices] : byRate) {
+        std::optional<FastEmgPipeline> pipeline;
+        try {
+            pipeline.emplace(m_pipeline, rate);
+        } catch (const std::invalid_argument &e) {
+            throw EmgChannelError(indices.front(), e.what());
+        }
+        std::vector<std::span<const double>> spans;
+        for (std::size_t i : indices) {
+            if (channels[i].samples.size() < pipeline->minimumSamples())
+                throw EmgChannelError(i, std::to_string(channels[i].samples.size()) +
+                                             " samples; the filters need at least " +
+                                             std::to_string(pipeline->minimumSamples()));
+            spans.push_back(channels[i].samples);
+        }
+        std::vector<EmgChannelResult> results;
+        pipeline->process(spans, results);
+        for (std::size_t k = 0; k < indices.size(); ++k)
+            out[indices[k]].processed = std::move(results[k]);
+    }
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+        try {
+            requireFinite(out[i].processed, channels[i].samples);
+            measure(out[i], channels[i].startOffsetS, lifts);
+        } catch (const std::invalid_argument &e) {
+            throw EmgChannelError(i, e.what());
+        }
+    }
+    return out;
+}
+
+void EmgLiftAnalysis::measure(ChannelLiftAnalysis &out, double startOffsetS,
+                              const std::optional<std::vector<LiftWindow>> &lifts) const
+{
+    const double sampleRateHz = out.processed.sampleRateHz;
     const std::vector<double> &envelope = out.processed.envelope;
     const std::vector<LiftWindow> windows =
         lifts ? *lifts : m_segmenter.fromEnvelope(envelope, sampleRateHz, startOffsetS);
@@ -31,7 +110,7 @@ ChannelLiftAnalysis EmgLiftAnalysis::analyse(std::span<const double> raw, double
                              measureLift(out.processed.rectified, envelope, sampleRateHz, samples)});
     }
     if (out.lifts.empty())
-        return out;
+        return;
 
     std::vector<double> peaks, iemgs, durations;
     for (const MeasuredLift &lift : out.lifts) {
@@ -55,7 +134,6 @@ ChannelLiftAnalysis EmgLiftAnalysis::analyse(std::span<const double> raw, double
         if (s.sd)
             out.cycleSd[p] = *s.sd;
     }
-    return out;
 }
 
 } // namespace sare::emg

@@ -4,6 +4,9 @@
 // strain, mapped onto the channel by time; else the channel's own envelope
 // bursts), and measure every lift, with statistics across lifts and the
 // envelope's mean +- SD over the normalised lift cycle.
+// The pipeline is FastEmgPipeline, the one engine every command runs (channels
+// of one rate and length go through it in pairs); EmgPipeline, the plain
+// reading of DESIGN §8, is its test oracle.
 
 #include "core/emg/EmgChannelResult.h"
 #include "core/emg/EmgPipelineSettings.h"
@@ -14,6 +17,7 @@
 
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace sare::emg {
@@ -36,6 +40,25 @@ struct ChannelLiftAnalysis {
     std::vector<double> cycleSd;   // n - 1 per point; empty with fewer than 2 lifts
 };
 
+struct EmgChannelInput {
+    std::span<const double> samples;
+    double sampleRateHz = 0.0;
+    double startOffsetS = 0.0; // time of the first sample in the recording
+};
+
+// A channel the analysis failed on; `channel` is its index in the input list.
+class EmgChannelError : public std::invalid_argument {
+public:
+    EmgChannelError(std::size_t channel, const std::string &message)
+        : std::invalid_argument(message), m_channel(channel)
+    {
+    }
+    std::size_t channel() const { return m_channel; }
+
+private:
+    std::size_t m_channel;
+};
+
 class EmgLiftAnalysis {
 public:
     // Throws std::invalid_argument for invalid segmentation settings.
@@ -48,11 +71,21 @@ public:
     // `lifts`: windows in recording time shared by all channels (from strain);
     // nullopt: segment this channel's own envelope. Lifts that do not overlap
     // the channel are skipped. Throws std::invalid_argument (pipeline or
-    // segmentation errors) for a channel too short or with bad samples.
+    // segmentation errors) for a channel too short or with bad samples, and
+    // when a result is not finite (samples near the largest double overflow
+    // in the filters: an error, never a NaN iEMG reported as a number).
     ChannelLiftAnalysis analyse(std::span<const double> raw, double sampleRateHz, double startOffsetS,
                                 const std::optional<std::vector<LiftWindow>> &lifts = std::nullopt) const;
+    // Several channels at once, results in input order: what `sare emg
+    // summary` runs. Throws EmgChannelError naming the first channel that fails.
+    std::vector<ChannelLiftAnalysis> analyse(const std::vector<EmgChannelInput> &channels,
+                                             const std::optional<std::vector<LiftWindow>> &lifts) const;
 
 private:
+    // Lifts and statistics of a channel whose pipeline output is `out.processed`.
+    void measure(ChannelLiftAnalysis &out, double startOffsetS,
+                 const std::optional<std::vector<LiftWindow>> &lifts) const;
+
     EmgPipelineSettings m_pipeline;
     LiftSegmenter m_segmenter;
     double m_confidenceLevel;

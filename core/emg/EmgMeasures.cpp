@@ -1,5 +1,7 @@
 #include "core/emg/EmgMeasures.h"
 
+#include "core/emg/LargeBuffer.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -42,7 +44,7 @@ void movingRms(std::span<const double> x, std::size_t windowSamples, std::vector
     }
     const std::size_t n = x.size();
     const std::size_t half = windowSamples / 2;
-    out.resize(n);
+    resizeForOutput(out, n);
     auto firstOf = [&](std::size_t i) { return i > half ? i - half : 0; };
     auto lastOf = [&](std::size_t i) { return std::min(n - 1, i + half); };
     // Pass 1: sum of squares over [firstOf(i), lastOf(i)], carried from sample to

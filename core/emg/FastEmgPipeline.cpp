@@ -2,6 +2,7 @@
 
 #include "core/emg/EmgMeasures.h"
 #include "core/emg/InterleavedCascade.h"
+#include "core/emg/LargeBuffer.h"
 #include "core/emg/ZeroPhaseFilter.h"
 
 #include <algorithm>
@@ -165,11 +166,11 @@ void FastEmgPipeline::processPair(std::span<const double> a, std::span<const dou
     EmgChannelResult &outB = rb ? *rb : ra;
     for (EmgChannelResult *r : {&ra, &outB}) {
         r->sampleRateHz = m_sampleRateHz;
-        r->bandpassed.resize(n);
-        r->rectified.resize(n);
-        r->envelope.resize(n);
+        resizeForOutput(r->bandpassed, n);
+        resizeForOutput(r->rectified, n);
+        resizeForOutput(r->envelope, n);
     }
-    m_work.resize(2 * (n + 2 * std::max(padBand, padEnvelope)));
+    resizeForOutput(m_work, 2 * (n + 2 * std::max(padBand, padEnvelope)));
     double *work = m_work.data();
     double *bpA = ra.bandpassed.data(), *bpB = outB.bandpassed.data();
     double *rectA = ra.rectified.data(), *rectB = outB.rectified.data();

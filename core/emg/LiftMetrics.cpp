@@ -20,9 +20,12 @@ void require(bool ok, const std::string &message)
 void requireFinite(std::span<const double> x, const char *what)
 {
     require(!x.empty(), std::string(what) + ": the input is empty");
-    for (std::size_t i = 0; i < x.size(); ++i)
-        require(std::isfinite(x[i]),
-                std::string(what) + ": sample " + std::to_string(i) + " is not a finite number");
+    // The message is built only for the failing sample: building it for every
+    // sample (an allocation each) made this check cost more than the filters.
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!std::isfinite(x[i]))
+            require(false, std::string(what) + ": sample " + std::to_string(i) + " is not a finite number");
+    }
 }
 
 } // namespace

@@ -40,9 +40,11 @@ std::vector<LiftWindow> LiftSegmenter::fromStrain(std::span<const double> strain
     require(!strain.empty(), "lift segmentation: the strain channel is empty");
     require(std::isfinite(sampleRateHz) && sampleRateHz > 0,
             "lift segmentation: strain sample rate must be > 0 Hz, got " + std::to_string(sampleRateHz));
-    for (std::size_t i = 0; i < strain.size(); ++i)
-        require(std::isfinite(strain[i]),
-                "lift segmentation: strain sample " + std::to_string(i) + " is not a finite number");
+    for (std::size_t i = 0; i < strain.size(); ++i) { // message only for the failing sample
+        if (!std::isfinite(strain[i]))
+            require(false,
+                    "lift segmentation: strain sample " + std::to_string(i) + " is not a finite number");
+    }
 
     // Work on "flexion" = strain (Rising) or -signal (Falling), so the rest is one code path.
     const double sign = m_strain.polarity == StrainSegmentationSettings::Polarity::Rising ? 1.0 : -1.0;

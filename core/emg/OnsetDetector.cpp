@@ -1,5 +1,7 @@
 #include "core/emg/OnsetDetector.h"
 
+#include "core/emg/LargeBuffer.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -23,7 +25,9 @@ std::size_t samplesFor(double seconds, double sampleRateHz)
 // Start of the window of `length` samples with the lowest mean (prefix sums, O(n)).
 std::size_t quietestWindowStart(std::span<const double> x, std::size_t length)
 {
-    std::vector<double> prefix(x.size() + 1, 0.0);
+    std::vector<double> prefix;
+    resizeForOutput(prefix, x.size() + 1);
+    prefix[0] = 0.0;
     for (std::size_t i = 0; i < x.size(); ++i)
         prefix[i + 1] = prefix[i] + x[i];
     std::size_t best = 0;
@@ -64,9 +68,11 @@ OnsetDetection OnsetDetector::analyse(std::span<const double> envelope, double s
     require(!envelope.empty(), "onset detection: the envelope is empty");
     require(std::isfinite(sampleRateHz) && sampleRateHz > 0,
             "onset detection: sample rate must be > 0 Hz, got " + std::to_string(sampleRateHz));
-    for (std::size_t i = 0; i < envelope.size(); ++i)
-        require(std::isfinite(envelope[i]),
-                "onset detection: envelope sample " + std::to_string(i) + " is not a finite number");
+    for (std::size_t i = 0; i < envelope.size(); ++i) { // message only for the failing sample
+        if (!std::isfinite(envelope[i]))
+            require(false,
+                    "onset detection: envelope sample " + std::to_string(i) + " is not a finite number");
+    }
 
     const std::size_t windowLength =
         std::max<std::size_t>(1, samplesFor(m_settings.baselineWindowS, sampleRateHz));

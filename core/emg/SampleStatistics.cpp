@@ -20,9 +20,10 @@ void require(bool ok, const std::string &message)
 
 void requireFinite(std::span<const double> values, const char *what)
 {
-    for (std::size_t i = 0; i < values.size(); ++i)
-        require(std::isfinite(values[i]),
-                std::string(what) + ": value " + std::to_string(i) + " is not a finite number");
+    for (std::size_t i = 0; i < values.size(); ++i) { // message only for the failing value
+        if (!std::isfinite(values[i]))
+            require(false, std::string(what) + ": value " + std::to_string(i) + " is not a finite number");
+    }
 }
 
 double meanOf(std::span<const double> values)

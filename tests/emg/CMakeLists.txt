@@ -12,3 +12,4 @@ sare_add_qtest(tst_sosfilter SOURCES tst_sosfilter.cpp GoldenData.h LIBS sare_em
 sare_add_qtest(tst_zerophasefilter SOURCES tst_zerophasefilter.cpp GoldenData.h LIBS sare_emg)
 sare_add_qtest(tst_emgpipeline SOURCES tst_emgpipeline.cpp GoldenData.h LIBS sare_emg)
 sare_add_qtest(tst_fastemgpipeline SOURCES tst_fastemgpipeline.cpp GoldenData.h LIBS sare_emg)
+sare_add_qtest(tst_emgchannelselection SOURCES tst_emgchannelselection.cpp LIBS sare_emg)

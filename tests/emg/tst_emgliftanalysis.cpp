@@ -1,4 +1,6 @@
 #include "core/emg/EmgLiftAnalysis.h"
+#include "core/emg/EmgPipeline.h"
+#include "core/emg/EmgResultComparison.h"
 
 #include <QTest>
 
@@ -98,6 +100,52 @@ private Q_SLOTS:
         QVERIFY(!a.peakAcrossLifts->sd.has_value());
         QVERIFY(a.cycleSd.empty());
     }
+    void testSeveralChannelsRunTheFastEngineEqualToThePlainOne()
+    {
+        // The path `sare emg summary` runs: channels of one rate paired in the
+        // fast pipeline, another rate on its own; the plain EmgPipeline (the
+        // reading of DESIGN §8 that SciPy's golden vectors check) is the oracle.
+        const EmgLiftAnalysis analysis(EmgPipelineSettings{}, LiftSegmenter{});
+        const std::vector<double> a = burstyEmg(8.0, kBursts, 7), b = burstyEmg(8.0, kBursts, 8),
+                                  c = burstyEmg(4.0, {{1.5, 2.5}}, 9);
+        const std::vector<ChannelLiftAnalysis> all =
+            analysis.analyse({{a, kFs, 0.0}, {c, 1000.0, 0.25}, {b, kFs, 0.0}}, std::nullopt);
+        QCOMPARE(all.size(), std::size_t(3));
+        const double rates[] = {kFs, 1000.0, kFs};
+        const std::vector<double> *inputs[] = {&a, &c, &b};
+        for (std::size_t k = 0; k < 3; ++k) {
+            const EmgChannelResult plain = EmgPipeline(EmgPipelineSettings{}, rates[k]).process(*inputs[k]);
+            const double worst = compareResults(all[k].processed, plain).worst();
+            QVERIFY2(worst <= 1e-12, qPrintable(QStringLiteral("channel %1: %2 x RMS").arg(k).arg(worst)));
+        }
+        // Same lifts as one channel at a time.
+        const ChannelLiftAnalysis single = analysis.analyse(b, kFs, 0.0);
+        QCOMPARE(all[2].lifts.size(), single.lifts.size());
+        for (std::size_t k = 0; k < single.lifts.size(); ++k)
+            QCOMPARE(all[2].lifts[k].samples, single.lifts[k].samples);
+        QCOMPARE(all[1].processed.sampleRateHz, 1000.0);
+    }
+
+    void testResultsThatOverflowAreAnErrorNamingTheChannel()
+    {
+        // Finite samples of +-1e308 overflow in the filters: the iEMG would be
+        // NaN or inf. That must be an error for that channel, never a number.
+        std::vector<double> huge(16000);
+        for (std::size_t i = 0; i < huge.size(); ++i)
+            huge[i] = (i % 2 ? 1e308 : -1e308);
+        const std::vector<double> fine = burstyEmg(8.0, kBursts);
+        const EmgLiftAnalysis analysis(EmgPipelineSettings{}, LiftSegmenter{});
+        try {
+            analysis.analyse({{fine, kFs, 0.0}, {huge, kFs, 0.0}}, std::nullopt);
+            QFAIL("no error for non-finite results");
+        } catch (const EmgChannelError &e) {
+            QCOMPARE(e.channel(), std::size_t(1));
+            QVERIFY2(QByteArray(e.what()).contains("not finite"), e.what());
+            QVERIFY2(QByteArray(e.what()).contains("1e+308"), e.what());
+        }
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, analysis.analyse(huge, kFs, 0.0));
+    }
+
     void testRejectsTooShortChannel()
     {
         const EmgLiftAnalysis analysis(EmgPipelineSettings{}, LiftSegmenter{});
