@@ -9,6 +9,8 @@ add_executable(sare
   cli/ModelCommands.cpp
   cli/EmgCommands.cpp
   cli/EmgSummaryCommand.cpp
+  cli/SafeOutputFile.h
+  cli/SafeOutputFile.cpp
   cli/ImportCommands.cpp
   cli/CanCommands.cpp
   cli/SimulateCommand.cpp

@@ -4,20 +4,16 @@
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
-#include "core/emg/EmgPipeline.h"
-#include "core/emg/EmgResultComparison.h"
+#include "app/cli/SafeOutputFile.h"
+#include "core/emg/EmgBenchmark.h"
 #include "core/emg/FastEmgPipeline.h"
-#include "core/emg/EmgTestSignal.h"
 #include "core/storage/ImportError.h"
 #include "core/storage/RecordingReader.h"
 
-#include <QElapsedTimer>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <charconv>
 #include <cmath>
-#include <ctime>
 #include <stdexcept>
 
 namespace sare::cli {
@@ -39,7 +35,10 @@ time_s,raw,bandpassed,rectified,envelope with all 17 significant digits.
   --format F              auto|csv|labchart|edf (default auto)
   --channel NAME|N        channel name or 1-based index (default 1)
   --fs HZ                 sample rate of a CSV without a time column
-  --output OUT.csv        where to write the stages
+  --output OUT.csv        where to write the stages: a new file (written to a
+                          temporary file beside it, renamed into place when
+                          complete); never the input file
+  --force                 replace OUT.csv if it exists
   --bandpass-low HZ       band-pass lower edge (default 50)
   --bandpass-high HZ      band-pass upper edge (default 400)
   --bandpass-order N      band-pass Butterworth order 1..10 (default 4)
@@ -54,16 +53,22 @@ time_s,raw,bandpassed,rectified,envelope with all 17 significant digits.
 const char *const kBenchUsage =
     R"(usage: sare bench emg [--minutes M] [--channels C] [--fs HZ] [--repeat R] [--json]
 
-Times the fast EMG pipeline (band-pass zero-phase, rectification, envelope
-zero-phase, iEMG, peak; then again with the moving RMS) on synthetic
-recordings held in memory,
-best of R runs (default 3; repetitions reuse the output buffers), checks it against the plain implementation on the
-same data (exit 1 if they differ by more than 1e-9 x RMS) and prints ns per
-sample per channel for both. ns_per_sample is CPU time of the (single) thread;
-wall_ns_per_sample is elapsed time, which on a busy machine includes waiting.
+Times the EMG engine every command runs (FastEmgPipeline: band-pass
+zero-phase, rectification, envelope zero-phase, iEMG, peak; then again with
+the moving RMS) on synthetic recordings held in memory, best of R runs
+(default 3; repetitions reuse the output buffers), and the whole analysis of
+`sare emg summary` after the import (EmgLiftAnalysis: the same engine, lifts,
+statistics; summary_ns_per_sample). Checks both against the plain
+implementation on the same data (exit 1 if they differ by more than
+1e-11 x RMS) and prints ns per sample per channel for each. ns_per_sample
+is CPU time of the (single) thread; wall_ns_per_sample is elapsed time, which
+on a busy machine includes waiting.
 Defaults: 10 minutes, 2 channels, 10000 Hz.)";
 
-constexpr double kTolerance = 1e-9;
+// "About 1e-12 x RMS": the engine runs direct form I, the plain pipeline
+// SciPy's transposed form II; the 10 Hz envelope's poles near z = 1 amplify
+// their rounding differences to 3e-12 x RMS on 2 x 2 min at 10 kHz.
+constexpr double kTolerance = 1e-11;
 
 emg::EmgPipelineSettings settingsFrom(const CommandLine &cl)
 {
@@ -90,13 +95,10 @@ void appendNumber(QByteArray &out, double v)
     out.append(buffer, qsizetype(r.ptr - buffer));
 }
 
-// Writes the stages as CSV; throws std::runtime_error naming the file.
-void writeStages(const QString &path, const storage::Channel &channel, const emg::EmgChannelResult &r)
+// Writes the stages as CSV into `file` and renames it into place; throws
+// OutputFileError naming the file and the reason.
+void writeStages(SafeOutputFile &file, const storage::Channel &channel, const emg::EmgChannelResult &r)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        throw std::runtime_error(
-            QStringLiteral("%1: cannot write: %2").arg(path, file.errorString()).toStdString());
     QByteArray chunk("time_s,raw,bandpassed,rectified,envelope\n");
     for (std::size_t i = 0; i < channel.samples.size(); ++i) {
         appendNumber(chunk, channel.startOffsetS + double(i) / channel.sampleRateHz);
@@ -105,16 +107,13 @@ void writeStages(const QString &path, const storage::Channel &channel, const emg
             appendNumber(chunk, v);
         }
         chunk.append('\n');
-        if (chunk.size() > (1 << 20) || i + 1 == channel.samples.size()) {
-            if (file.write(chunk) != chunk.size())
-                throw std::runtime_error(
-                    QStringLiteral("%1: write failed: %2").arg(path, file.errorString()).toStdString());
+        if (chunk.size() > (1 << 20)) {
+            file.write(chunk);
             chunk.clear();
         }
     }
-    if (!file.flush())
-        throw std::runtime_error(
-            QStringLiteral("%1: write failed: %2").arg(path, file.errorString()).toStdString());
+    file.write(chunk);
+    file.commit();
 }
 
 int runEmgFilter(const QStringList &args)
@@ -127,7 +126,7 @@ int runEmgFilter(const QStringList &args)
     QString input, output, channelName;
     storage::ImportOptions options;
     emg::EmgPipelineSettings settings;
-    bool json = false;
+    bool json = false, force = false;
     try {
         const CommandLine cl(args,
                              {QStringLiteral("input"), QStringLiteral("format"), QStringLiteral("channel"),
@@ -136,10 +135,11 @@ int runEmgFilter(const QStringList &args)
                               QStringLiteral("envelope-lowpass"), QStringLiteral("envelope-order"),
                               QStringLiteral("notch"), QStringLiteral("notch-q"),
                               QStringLiteral("rms-window-ms"), QStringLiteral("rectification")},
-                             {QStringLiteral("json")});
+                             {QStringLiteral("json"), QStringLiteral("force")});
         if (!cl.positional().isEmpty())
             throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
         input = cl.requiredText(QStringLiteral("input"));
+        force = cl.flag(QStringLiteral("force"));
         output = cl.requiredText(QStringLiteral("output"));
         channelName = cl.text(QStringLiteral("channel"), QStringLiteral("1"));
         const QString format = cl.text(QStringLiteral("format"), QStringLiteral("auto"));
@@ -156,11 +156,17 @@ int runEmgFilter(const QStringList &args)
     }
 
     try {
+        // Before any work: an existing output (or the input itself) is refused
+        // now rather than after a long import and filtering.
+        SafeOutputFile::check(output, {input}, force);
         const storage::Recording recording = storage::RecordingReader(options).read(input);
         const storage::Channel &channel = storage::RecordingReader::requireChannel(recording, channelName);
-        std::unique_ptr<emg::EmgPipeline> pipeline;
+        // The moving RMS is not written, so it is not computed.
+        emg::EmgPipelineSettings used = settings;
+        used.movingRmsWindowMs = 0.0;
+        std::unique_ptr<emg::FastEmgPipeline> pipeline;
         try {
-            pipeline = std::make_unique<emg::EmgPipeline>(settings, channel.sampleRateHz);
+            pipeline = std::make_unique<emg::FastEmgPipeline>(used, channel.sampleRateHz);
         } catch (const std::invalid_argument &e) {
             // A cut-off that does not fit this file's rate is a bad option.
             return usageFailure(QStringLiteral("%1 (channel '%2' is sampled at %3 Hz)")
@@ -183,9 +189,19 @@ int runEmgFilter(const QStringList &args)
                         .arg(i + 1)
                         .arg(channel.startOffsetS + double(i) / channel.sampleRateHz));
         }
-        // The plain pipeline: SciPy's operation order, for comparison with SciPy/MATLAB.
+        // The engine of every command; tests hold it to the plain EmgPipeline
+        // (SciPy's operation order) within 1e-12 x RMS.
         const emg::EmgChannelResult result = pipeline->process(channel.samples);
-        writeStages(output, channel, result);
+        if (!std::isfinite(result.iemg) || !std::isfinite(result.peak.value))
+            return runtimeFailure(
+                QStringLiteral("%1: channel '%2': the results are not finite (iEMG %3, peak %4): "
+                               "the samples overflow double-precision arithmetic in the "
+                               "filters; rescale the signal")
+                    .arg(input, channel.name)
+                    .arg(result.iemg)
+                    .arg(result.peak.value));
+        SafeOutputFile file(output, {input}, force);
+        writeStages(file, channel, result);
         if (json) {
             printJson(QJsonObject{{QStringLiteral("input"), input},
                                   {QStringLiteral("output"), output},
@@ -213,27 +229,11 @@ int runEmgFilter(const QStringList &args)
         return ExitOk;
     } catch (const storage::ImportError &e) {
         return runtimeFailure(e.text());
+    } catch (const OutputFileError &e) {
+        return runtimeFailure(e.message());
     } catch (const std::exception &e) {
         return runtimeFailure(QString::fromUtf8(e.what()));
     }
-}
-
-// CPU time of this thread: on a shared machine wall time also counts other
-// processes' turns on the core; the pipeline itself runs on this one thread.
-double threadCpuSeconds()
-{
-#if defined(CLOCK_THREAD_CPUTIME_ID)
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
-#else
-    return double(std::clock()) / CLOCKS_PER_SEC;
-#endif
-}
-
-double nsPerSample(double seconds, std::size_t samples, int channels)
-{
-    return seconds * 1e9 / (double(samples) * double(channels));
 }
 
 } // namespace
@@ -284,104 +284,62 @@ int runBenchEmg(const QStringList &args)
     }
 
     try {
-        const emg::EmgPipelineSettings settings;
-        const auto samples = std::size_t(std::llround(minutes * 60.0 * fs));
-        std::vector<std::vector<double>> data;
-        std::vector<std::span<const double>> spans;
-        for (int c = 0; c < channels; ++c)
-            data.push_back(emg::EmgTestSignal::generate(emg::EmgTestSignal::liftingEmg(fs, 1000 + c), samples));
-        for (const auto &d : data)
-            spans.emplace_back(d);
-
-        // Timed twice: the pipeline of the speed target (band-pass, rectification,
-        // envelope, iEMG, peak; moving RMS off) and the same with the moving RMS.
-        emg::EmgPipelineSettings withoutRms = settings;
-        withoutRms.movingRmsWindowMs = 0.0;
-        emg::FastEmgPipeline fast(withoutRms, fs);
-        emg::FastEmgPipeline fastWithRms(settings, fs);
-        if (samples < fast.minimumSamples())
-            return usageFailure(
-                QStringLiteral("--minutes: %1 samples are too few for the filters").arg(samples), usage);
-        // Repetitions reuse the result buffers, so the best run measures the
-        // pipeline rather than the kernel handing out fresh pages; the first
-        // (cold) run is reported too.
-        std::vector<emg::EmgChannelResult> fastResults;
-        double best = INFINITY, bestWall = INFINITY, cold = 0.0, bestWithRms = INFINITY;
-        for (int r = 0; r < repeat; ++r) {
-            QElapsedTimer timer;
-            const double cpuStart = threadCpuSeconds();
-            timer.start();
-            fast.process(spans, fastResults);
-            bestWall = std::min(bestWall, double(timer.nsecsElapsed()) * 1e-9);
-            const double cpu = threadCpuSeconds() - cpuStart;
-            best = std::min(best, cpu);
-            if (r == 0)
-                cold = cpu;
-        }
-        for (int r = 0; r < repeat; ++r) {
-            const double cpuStart = threadCpuSeconds();
-            fastWithRms.process(spans, fastResults);
-            bestWithRms = std::min(bestWithRms, threadCpuSeconds() - cpuStart);
-        }
-
-        const emg::EmgPipeline plain(settings, fs);
-        double plainSeconds = 0.0, worst = 0.0;
-        for (int c = 0; c < channels; ++c) {
-            const double cpuStart = threadCpuSeconds();
-            const emg::EmgChannelResult reference = plain.process(spans[std::size_t(c)]);
-            plainSeconds += threadCpuSeconds() - cpuStart;
-            worst = std::max(worst, emg::compareResults(fastResults[std::size_t(c)], reference).worst());
-        }
-        const bool agrees = worst <= kTolerance;
-        const double fastNs = nsPerSample(best, samples, channels);
-        const double plainNs = nsPerSample(plainSeconds, samples, channels);
+        const emg::EmgBenchmarkResult b = emg::EmgBenchmark::run({minutes, channels, fs, repeat});
+        const bool agrees = b.maxDifferenceRms <= kTolerance;
+        const double worst = b.maxDifferenceRms;
+        auto ns = [&](double seconds) { return b.nsPerSample(seconds, channels); };
         if (json) {
             printJson(
-                QJsonObject{{QStringLiteral("samples"), double(samples)},
+                QJsonObject{{QStringLiteral("samples"), double(b.samples)},
                             {QStringLiteral("channels"), channels},
                             {QStringLiteral("fs_hz"), fs},
-                            {QStringLiteral("seconds"), best},
-                            {QStringLiteral("ns_per_sample"), fastNs},
-                            {QStringLiteral("wall_seconds"), bestWall},
-                            {QStringLiteral("wall_ns_per_sample"), nsPerSample(bestWall, samples, channels)},
+                            {QStringLiteral("seconds"), b.seconds},
+                            {QStringLiteral("ns_per_sample"), ns(b.seconds)},
+                            {QStringLiteral("wall_seconds"), b.wallSeconds},
+                            {QStringLiteral("wall_ns_per_sample"), ns(b.wallSeconds)},
                             {QStringLiteral("repeat"), repeat},
-                            {QStringLiteral("cold_ns_per_sample"), nsPerSample(cold, samples, channels)},
-                            {QStringLiteral("with_moving_rms_ns_per_sample"),
-                             nsPerSample(bestWithRms, samples, channels)},
-                            {QStringLiteral("plain_seconds"), plainSeconds},
-                            {QStringLiteral("plain_ns_per_sample"), plainNs},
+                            {QStringLiteral("cold_ns_per_sample"), ns(b.coldSeconds)},
+                            {QStringLiteral("with_moving_rms_ns_per_sample"), ns(b.withMovingRmsSeconds)},
+                            {QStringLiteral("summary_seconds"), b.summarySeconds},
+                            {QStringLiteral("summary_ns_per_sample"), ns(b.summarySeconds)},
+                            {QStringLiteral("plain_seconds"), b.plainSeconds},
+                            {QStringLiteral("plain_ns_per_sample"), ns(b.plainSeconds)},
                             {QStringLiteral("max_difference_rms"), worst},
                             {QStringLiteral("tolerance_rms"), kTolerance},
                             {QStringLiteral("agrees"), agrees},
-                            {QStringLiteral("settings"), settings.toJson()}});
+                            {QStringLiteral("settings"), b.pipeline.toJson()}});
         } else {
-            printText(
-                QStringLiteral("EMG pipeline, %1 channel(s) x %2 samples at %3 Hz (%4 min)\n"
-                               "fast:  %5 s CPU, %6 ns per sample per channel (best of %7; wall %12 ns; "
-                               "first run %13 ns)\n"
-                               "fast with moving RMS: %14 ns per sample per channel\n"
-                               "plain: %8 s CPU, %9 ns per sample per channel (with moving RMS)\n"
-                               "max difference fast vs plain: %10 x RMS (tolerance %11)")
-                    .arg(channels)
-                    .arg(samples)
-                    .arg(fs)
-                    .arg(minutes)
-                    .arg(best, 0, 'f', 4)
-                    .arg(fastNs, 0, 'f', 3)
-                    .arg(repeat)
-                    .arg(plainSeconds, 0, 'f', 4)
-                    .arg(plainNs, 0, 'f', 3)
-                    .arg(worst, 0, 'g', 3)
-                    .arg(kTolerance, 0, 'g', 3)
-                    .arg(nsPerSample(bestWall, samples, channels), 0, 'f', 3)
-                    .arg(nsPerSample(cold, samples, channels), 0, 'f', 3)
-                    .arg(nsPerSample(bestWithRms, samples, channels), 0, 'f', 3));
+            printText(QStringLiteral("EMG engine, %1 channel(s) x %2 samples at %3 Hz (%4 min)\n"
+                                     "fast:  %5 s CPU, %6 ns per sample per channel (best of %7; wall %8 ns; "
+                                     "first run %9 ns)\n"
+                                     "fast with moving RMS: %10 ns per sample per channel\n"
+                                     "emg summary analysis (engine + lifts + statistics): %11 ns per sample "
+                                     "per channel\n"
+                                     "plain: %12 s CPU, %13 ns per sample per channel (with moving RMS)\n"
+                                     "max difference fast vs plain: %14 x RMS (tolerance %15)")
+                          .arg(channels)
+                          .arg(b.samples)
+                          .arg(fs)
+                          .arg(minutes)
+                          .arg(b.seconds, 0, 'f', 4)
+                          .arg(ns(b.seconds), 0, 'f', 3)
+                          .arg(repeat)
+                          .arg(ns(b.wallSeconds), 0, 'f', 3)
+                          .arg(ns(b.coldSeconds), 0, 'f', 3)
+                          .arg(ns(b.withMovingRmsSeconds), 0, 'f', 3)
+                          .arg(ns(b.summarySeconds), 0, 'f', 3)
+                          .arg(b.plainSeconds, 0, 'f', 4)
+                          .arg(ns(b.plainSeconds), 0, 'f', 3)
+                          .arg(worst, 0, 'g', 3)
+                          .arg(kTolerance, 0, 'g', 3));
         }
         if (!agrees)
             return runtimeFailure(QStringLiteral("fast and plain EMG pipelines differ by %1 x RMS (> %2)")
                                       .arg(worst, 0, 'g', 3)
                                       .arg(kTolerance, 0, 'g', 3));
         return ExitOk;
+    } catch (const std::invalid_argument &e) {
+        return usageFailure(QStringLiteral("--minutes: %1").arg(QString::fromUtf8(e.what())), usage);
     } catch (const std::exception &e) {
         return runtimeFailure(QString::fromUtf8(e.what()));
     }

@@ -6,6 +6,7 @@
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
 
+#include "core/emg/EmgChannelSelection.h"
 #include "core/emg/EmgLiftAnalysis.h"
 #include "core/storage/ImportError.h"
 #include "core/storage/RecordingReader.h"
@@ -33,7 +34,11 @@ Input:
   --input FILE              LabChart text, EDF/EDF+ or CSV recording
   --format auto|csv|labchart|edf   (default auto: from the file's content)
   --channel NAME|N          EMG channel by name or 1-based index; repeat for
-                            several (default: every channel but the strain one)
+                            several (default: the channels labelled EMG, e.g.
+                            "EMG 1" in sare's own recordings; when no label
+                            names EMG, every channel but the strain one).
+                            Channels the filters cannot take (rate too low,
+                            too short, gaps) are skipped and listed with why
   --fs HZ                   sample rate of a CSV without a time column
 
 Lifts:
@@ -63,7 +68,8 @@ Output:
   --json                    one JSON object: file, settings, channels[] with
                             name, unit, fs_hz, samples, peak, iemg, lifts[]
                             (index, start_s, end_s, duration_s, peak, iemg) and
-                            statistics across lifts (mean, sd, 95 % CI))";
+                            statistics across lifts (mean, sd, 95 % CI), and
+                            skipped[] (name, reason))";
 
 const QStringList kValueOptions{"input",           "format",          "channel",        "fs",
                                 "strain-channel",  "strain-polarity", "strain-upper",   "strain-lower",
@@ -326,51 +332,59 @@ int runEmgSummary(const QStringList &args)
             }
         }
 
-        std::vector<const storage::Channel *> channels;
-        for (const QString &name : channelNames)
-            channels.push_back(&storage::RecordingReader::requireChannel(recording, name));
-        if (channelNames.isEmpty()) {
-            for (const storage::Channel &c : recording.channels) {
-                if (&c != strainChannel)
-                    channels.push_back(&c);
-            }
+        // Which channels run through the pipeline: the named ones, else those
+        // labelled EMG (the suit's own recordings), else all but the strain;
+        // the ones that cannot take the filters are listed with the reason.
+        std::optional<std::vector<std::size_t>> requested;
+        if (!channelNames.isEmpty()) {
+            requested.emplace();
+            for (const QString &name : channelNames)
+                requested->push_back(std::size_t(&storage::RecordingReader::requireChannel(recording, name) -
+                                                 recording.channels.data()));
         }
-        if (channels.empty())
-            throw std::runtime_error(
-                QStringLiteral("%1: no EMG channel to summarise").arg(input).toStdString());
+        std::optional<std::size_t> strainIndex;
+        if (strainChannel)
+            strainIndex = std::size_t(strainChannel - recording.channels.data());
+        std::vector<emg::EmgChannelCandidate> candidates;
+        for (const storage::Channel &c : recording.channels)
+            candidates.push_back({c.name, c.sampleRateHz, c.samples.size(), c.gapSamples});
+        const emg::EmgChannelSelection selection =
+            emg::selectEmgChannels(candidates, pipeline, requested, strainIndex);
+        if (selection.selected.empty()) {
+            QStringList reasons;
+            for (const emg::SkippedChannel &s : selection.skipped)
+                reasons << QStringLiteral("'%1': %2").arg(s.name, s.reason);
+            return runtimeFailure(QStringLiteral("%1: no channel can be summarised%2%3")
+                                      .arg(input, reasons.isEmpty() ? QString() : QStringLiteral("; "),
+                                           reasons.join(QStringLiteral("; "))));
+        }
 
-        // Filter settings can only be checked against each channel's rate, known now.
-        for (const storage::Channel *channel : channels) {
-            try {
-                pipeline.validate(channel->sampleRateHz);
-            } catch (const std::invalid_argument &e) {
-                return usageFailure(QStringLiteral("channel '%1' (%2 Hz): %3")
-                                        .arg(channel->name, QString::number(channel->sampleRateHz),
-                                             QString::fromUtf8(e.what())),
-                                    usage);
-            }
+        std::vector<emg::EmgChannelInput> inputs;
+        for (std::size_t i : selection.selected) {
+            const storage::Channel &c = recording.channels[i];
+            inputs.push_back({c.samples, c.sampleRateHz, c.startOffsetS});
+        }
+        std::vector<emg::ChannelLiftAnalysis> results;
+        try {
+            results = analysis.analyse(inputs, sharedLifts);
+        } catch (const emg::EmgChannelError &e) {
+            const storage::Channel &c = recording.channels[selection.selected.at(e.channel())];
+            return runtimeFailure(
+                QStringLiteral("%1: channel '%2': %3").arg(input, c.name, QString::fromUtf8(e.what())));
         }
 
         QJsonArray channelArray;
         QString text = QStringLiteral("%1 (%2)\n").arg(input, recording.format);
-        for (const storage::Channel *channel : channels) {
-            if (channel->gapSamples > 0)
-                throw std::runtime_error(QStringLiteral("%1: channel '%2' has %3 empty or NaN samples; the "
-                                                        "filters need a gap-free signal")
-                                             .arg(input, channel->name)
-                                             .arg(channel->gapSamples)
-                                             .toStdString());
-            emg::ChannelLiftAnalysis result;
-            try {
-                result = analysis.analyse(channel->samples, channel->sampleRateHz, channel->startOffsetS,
-                                          sharedLifts);
-            } catch (const std::invalid_argument &e) {
-                throw std::runtime_error(QStringLiteral("%1: channel '%2': %3")
-                                             .arg(input, channel->name, QString::fromUtf8(e.what()))
-                                             .toStdString());
-            }
-            channelArray.append(channelJson(*channel, result));
-            text += channelText(*channel, result);
+        for (std::size_t k = 0; k < results.size(); ++k) {
+            const storage::Channel &c = recording.channels[selection.selected[k]];
+            channelArray.append(channelJson(c, results[k]));
+            text += channelText(c, results[k]);
+        }
+        QJsonArray skippedArray;
+        for (const emg::SkippedChannel &s : selection.skipped) {
+            skippedArray.append(
+                QJsonObject{{QStringLiteral("name"), s.name}, {QStringLiteral("reason"), s.reason}});
+            text += QStringLiteral("skipped %1: %2\n").arg(s.name, s.reason);
         }
 
         if (json) {
@@ -380,6 +394,7 @@ int runEmgSummary(const QStringList &args)
             out["settings"] =
                 settingsJson(pipeline, onset, strain, strainChannel ? strainChannel->name : QString());
             out["channels"] = channelArray;
+            out["skipped"] = skippedArray;
             printJson(out);
         } else {
             text += QStringLiteral("methods: %1\n").arg(pipeline.describe());

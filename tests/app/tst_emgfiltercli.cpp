@@ -2,9 +2,11 @@
 // to a temporary directory, the binary run through QProcess, its output CSV
 // checked against the EMG pipeline in core/emg run on the same samples.
 
+#include "core/emg/EmgMeasures.h"
 #include "core/emg/EmgPipeline.h"
 #include "tests/app/SareCli.h"
 
+#include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -62,6 +64,18 @@ std::vector<std::vector<double>> readColumns(const QString &path, QByteArray *he
     return columns;
 }
 
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// Hidden files a write left behind (SafeOutputFile's temporaries are ".NAME.XXXXXX").
+QStringList temporaryFiles(const QTemporaryDir &dir)
+{
+    return QDir(dir.path()).entryList({QStringLiteral(".*")}, QDir::Files | QDir::Hidden | QDir::System);
+}
+
 } // namespace
 
 class TestEmgFilterCli : public QObject {
@@ -87,14 +101,18 @@ private slots:
         const auto columns = readColumns(output, &header);
         QCOMPARE(header, QByteArray("time_s,raw,bandpassed,rectified,envelope"));
         QCOMPARE(columns[0].size(), std::size_t(4000));
+        // The command runs the fast engine; the plain pipeline is the oracle.
         const EmgChannelResult expected = EmgPipeline(EmgPipelineSettings{}, fs).process(b);
+        const double bpTolerance = 1e-12 * rootMeanSquare(expected.bandpassed);
+        const double envTolerance = 1e-12 * rootMeanSquare(expected.envelope);
         for (std::size_t i = 0; i < b.size(); ++i) {
             QCOMPARE(columns[1][i], b[i]); // %.17g: the doubles come back exactly
-            QCOMPARE(columns[2][i], expected.bandpassed[i]);
-            QCOMPARE(columns[3][i], expected.rectified[i]);
-            QCOMPARE(columns[4][i], expected.envelope[i]);
+            QVERIFY(std::fabs(columns[2][i] - expected.bandpassed[i]) <= bpTolerance);
+            QVERIFY(std::fabs(columns[3][i] - expected.rectified[i]) <= bpTolerance);
+            QVERIFY(std::fabs(columns[4][i] - expected.envelope[i]) <= envTolerance);
         }
-        QCOMPARE(json.value(QStringLiteral("iemg")).toDouble(), expected.iemg);
+        QVERIFY(std::fabs(json.value(QStringLiteral("iemg")).toDouble() - expected.iemg) <=
+                1e-12 * expected.iemg);
         QCOMPARE(columns[0][1999], 1999.0 / fs);
     }
 
@@ -138,7 +156,10 @@ private slots:
         const EmgChannelResult expected = EmgPipeline(s, fs).process(a);
         QByteArray header;
         const auto columns = readColumns(output, &header);
-        QCOMPARE(columns[4], expected.envelope);
+        QCOMPARE(columns[4].size(), expected.envelope.size());
+        for (std::size_t i = 0; i < columns[4].size(); ++i)
+            QVERIFY(std::fabs(columns[4][i] - expected.envelope[i]) <=
+                    1e-12 * rootMeanSquare(expected.envelope));
     }
 
     void testBadOptionsExitTwoWithUsage()
@@ -183,6 +204,82 @@ private slots:
         QVERIFY2(r.err.contains("at least 28"), r.err.constData());
     }
 
+    void testExistingOutputIsKeptUnlessForced()
+    {
+        QTemporaryDir dir;
+        const std::vector<double> a = testSignal(3000, 2000.0, 0.0);
+        const QString input = writeCsv(dir, a, a, 2000.0);
+        const QString output = dir.filePath(QStringLiteral("out.csv"));
+        QFile f(output);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("precious\n");
+        f.close();
+        const QStringList args{QStringLiteral("emg"),      QStringLiteral("filter"),
+                               QStringLiteral("--input"),  input,
+                               QStringLiteral("--output"), output};
+        Run r = runSare(args);
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(output.toUtf8() + ": already exists"), r.err.constData());
+        QVERIFY(r.err.contains("--force"));
+        QCOMPARE(readAll(output), QByteArray("precious\n"));
+        r = runSare(args + QStringList{QStringLiteral("--force")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(readAll(output).startsWith("time_s,raw,bandpassed,rectified,envelope\n"));
+        QCOMPARE(temporaryFiles(dir), QStringList{});
+    }
+
+    void testInputIsNeverOverwrittenEvenWithForce()
+    {
+        QTemporaryDir dir;
+        const std::vector<double> a = testSignal(3000, 2000.0, 0.0);
+        const QString input = writeCsv(dir, a, a, 2000.0);
+        const QByteArray original = readAll(input);
+        const QString alias = dir.filePath(QStringLiteral("alias.csv"));
+        QVERIFY(QFile::link(input, alias));
+        for (const QString &output : {input, alias}) {
+            for (const QString &force : {QString(), QStringLiteral("--force")}) {
+                QStringList args{QStringLiteral("emg"),      QStringLiteral("filter"),
+                                 QStringLiteral("--input"),  input,
+                                 QStringLiteral("--output"), output};
+                if (!force.isEmpty())
+                    args << force;
+                const Run r = runSare(args);
+                QCOMPARE(r.exitCode, 1);
+                QVERIFY2(r.err.contains("input file"), r.err.constData());
+                QCOMPARE(readAll(input), original);
+            }
+        }
+        // And the other way round: the input named through the link.
+        const Run r = runSare({QStringLiteral("emg"), QStringLiteral("filter"), QStringLiteral("--input"),
+                               alias, QStringLiteral("--output"), input, QStringLiteral("--force")});
+        QCOMPARE(r.exitCode, 1);
+        QCOMPARE(readAll(input), original);
+        QCOMPARE(temporaryFiles(dir), QStringList{});
+    }
+
+    void testFailedWriteLeavesNoPartialFileAndSaysWhy()
+    {
+        // A 64 KiB file-size limit (the output is ~400 KiB) makes the write
+        // fail part-way as a full disk would; SIGXFSZ is ignored (inherited
+        // through exec) so sare sees EFBIG instead of being killed.
+        QTemporaryDir dir;
+        const std::vector<double> a = testSignal(4000, 2000.0, 0.0);
+        const QString input = writeCsv(dir, a, a, 2000.0);
+        const QString output = dir.filePath(QStringLiteral("out.csv"));
+        QProcess p;
+        p.start(QStringLiteral("/bin/sh"),
+                {QStringLiteral("-c"), QStringLiteral("trap '' XFSZ; ulimit -f 64; exec \"$0\" \"$@\""),
+                 QStringLiteral(SARE_CLI_PATH), QStringLiteral("emg"), QStringLiteral("filter"),
+                 QStringLiteral("--input"), input, QStringLiteral("--output"), output});
+        QVERIFY(p.waitForFinished(60000));
+        const QByteArray err = p.readAllStandardError();
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY2(err.contains(output.toUtf8()) && err.contains("File too large"), err.constData());
+        QVERIFY(!err.contains("Unknown error"));
+        QVERIFY(!QFile::exists(output));
+        QCOMPARE(temporaryFiles(dir), QStringList{});
+    }
+
     void testBenchReportsSpeedAndAgreement()
     {
         const Run r = runSare({QStringLiteral("bench"), QStringLiteral("emg"), QStringLiteral("--minutes"),
@@ -194,7 +291,8 @@ private slots:
         QCOMPARE(json.value(QStringLiteral("channels")).toInt(), 3);
         QVERIFY(json.value(QStringLiteral("ns_per_sample")).toDouble() > 0.0);
         QVERIFY(json.value(QStringLiteral("plain_ns_per_sample")).toDouble() > 0.0);
-        QVERIFY(json.value(QStringLiteral("max_difference_rms")).toDouble() <= 1e-9);
+        QVERIFY(json.value(QStringLiteral("max_difference_rms")).toDouble() <= 1e-11);
+        QVERIFY(json.value(QStringLiteral("summary_ns_per_sample")).toDouble() > 0.0);
         QVERIFY(json.value(QStringLiteral("agrees")).toBool());
         QCOMPARE(runSare({QStringLiteral("bench"), QStringLiteral("emg"), QStringLiteral("--channels"),
                           QStringLiteral("0")})

@@ -206,9 +206,10 @@ private Q_SLOTS:
         QVERIFY(r.err.contains("--input"));
         r = runSare({"emg", "summary", "--input", m_csv, "--format", "xls"});
         QCOMPARE(r.exitCode, 2);
-        r = runSare(
-            {"emg", "summary", "--input", m_csv, "--bandpass-high", "1500"}); // above Nyquist at 2 kHz
-        QCOMPARE(r.exitCode, 2);
+        // Above Nyquist at 2 kHz: every channel skipped, so nothing to summarise (exit 1, not 2:
+        // whether a band fits is a property of each channel, known only after reading).
+        r = runSare({"emg", "summary", "--input", m_csv, "--bandpass-high", "1500"});
+        QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("band-pass"));
         r = runSare({"emg", "summary", "--input", m_csv, "--strain-lower", "0.7"});
         QCOMPARE(r.exitCode, 2);

@@ -1,0 +1,166 @@
+#include "app/cli/SafeOutputFile.h"
+
+#include <QFile>
+#include <QFileInfo>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace sare::cli {
+
+namespace {
+
+QString reason(int error)
+{
+    return QString::fromLocal8Bit(std::strerror(error));
+}
+
+// The regular file a path leads to, following symbolic links; false if none.
+bool identity(const QByteArray &path, struct stat *st)
+{
+    return ::stat(path.constData(), st) == 0;
+}
+
+bool sameFile(const struct stat &a, const struct stat &b)
+{
+    return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+} // namespace
+
+void SafeOutputFile::check(const QString &path, const QStringList &inputs, bool force)
+{
+    if (path.isEmpty())
+        throw OutputFileError(QStringLiteral("the output path is empty"));
+    const QByteArray target = QFile::encodeName(path);
+    struct stat out {};
+    // The input check comes first: --force must never make it pass.
+    if (identity(target, &out)) {
+        for (const QString &input : inputs) {
+            struct stat in {};
+            if (!input.isEmpty() && identity(QFile::encodeName(input), &in) && sameFile(in, out))
+                throw OutputFileError(
+                    QStringLiteral("%1: refusing to write over the input file %2, even with --force")
+                        .arg(path, input));
+        }
+    }
+    struct stat link {};
+    if (::lstat(target.constData(), &link) != 0) {
+        if (errno == ENOENT)
+            return; // nothing there yet; a missing directory is reported when creating
+        throw OutputFileError(
+            QStringLiteral("%1: cannot check the output path: %2").arg(path, reason(errno)));
+    }
+    struct stat followed {};
+    if (identity(target, &followed) && S_ISDIR(followed.st_mode))
+        throw OutputFileError(QStringLiteral("%1: is a directory, not an output file").arg(path));
+    // A device, FIFO or socket (/dev/stdout, a terminal) cannot be replaced by
+    // renaming without removing the special file itself.
+    if (identity(target, &followed) && !S_ISREG(followed.st_mode))
+        throw OutputFileError(QStringLiteral("%1: is not a regular file; write to a file instead").arg(path));
+    if (!force)
+        throw OutputFileError(
+            QStringLiteral("%1: already exists%2; give --force to replace it")
+                .arg(path, S_ISLNK(link.st_mode) ? QStringLiteral(" (a symbolic link)") : QString()));
+}
+
+SafeOutputFile::SafeOutputFile(const QString &path, const QStringList &inputs, bool force)
+    : m_path(path), m_target(QFile::encodeName(path)), m_force(force)
+{
+    check(path, inputs, force);
+    // Same directory as the target, so the final rename stays on one file
+    // system and is atomic; a hidden name so it is not mistaken for output.
+    const QFileInfo info(path);
+    m_temporary = QFile::encodeName(info.absolutePath() + QStringLiteral("/.") + info.fileName()) + ".XXXXXX";
+    m_fd = ::mkstemp(m_temporary.data());
+    if (m_fd < 0) {
+        const int error = errno;
+        m_temporary.clear();
+        throw OutputFileError(QStringLiteral("%1: cannot create a temporary file in %2: %3")
+                                  .arg(path, info.absolutePath(), reason(error)));
+    }
+    // mkstemp makes the file 0600; give it the mode an ordinary create would.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(m_fd, 0666 & ~mask);
+}
+
+SafeOutputFile::~SafeOutputFile()
+{
+    discard();
+}
+
+void SafeOutputFile::discard()
+{
+    if (m_fd >= 0)
+        ::close(m_fd);
+    m_fd = -1;
+    if (!m_temporary.isEmpty())
+        ::unlink(m_temporary.constData());
+    m_temporary.clear();
+}
+
+void SafeOutputFile::fail(const QString &what, int error)
+{
+    discard();
+    throw OutputFileError(QStringLiteral("%1: %2: %3").arg(m_path, what, reason(error)));
+}
+
+void SafeOutputFile::write(const QByteArray &bytes)
+{
+    if (m_fd < 0)
+        throw OutputFileError(QStringLiteral("%1: write after the file was closed").arg(m_path));
+    const char *p = bytes.constData();
+    std::size_t left = std::size_t(bytes.size());
+    while (left > 0) {
+        const ssize_t n = ::write(m_fd, p, left);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            fail(QStringLiteral("cannot write"), errno);
+        if (n == 0) // not expected from a regular file; never spin on it
+            fail(QStringLiteral("cannot write"), ENOSPC);
+        p += n;
+        left -= std::size_t(n);
+    }
+}
+
+void SafeOutputFile::commit()
+{
+    if (m_fd < 0)
+        throw OutputFileError(QStringLiteral("%1: committed twice or after a failure").arg(m_path));
+    // On disk before it gets the target's name: a crash then leaves either the
+    // old file or the complete new one.
+    if (::fsync(m_fd) != 0)
+        fail(QStringLiteral("cannot flush to disk"), errno);
+    const int fd = m_fd;
+    m_fd = -1;
+    if (::close(fd) != 0)
+        fail(QStringLiteral("cannot close"), errno);
+    int renamed = -1;
+    if (m_force) {
+        renamed = ::rename(m_temporary.constData(), m_target.constData());
+    } else {
+        // No replacing: a file created at the target since check() is kept.
+        renamed =
+            ::renameat2(AT_FDCWD, m_temporary.constData(), AT_FDCWD, m_target.constData(), RENAME_NOREPLACE);
+        if (renamed != 0 && (errno == EINVAL || errno == ENOSYS)) { // file system without it
+            renamed = ::link(m_temporary.constData(), m_target.constData());
+            if (renamed == 0)
+                ::unlink(m_temporary.constData());
+        }
+    }
+    if (renamed != 0) {
+        const int error = errno;
+        if (error == EEXIST)
+            fail(QStringLiteral("appeared while writing; give --force to replace it"), error);
+        fail(QStringLiteral("cannot move the finished file into place"), error);
+    }
+    m_temporary.clear();
+}
+
+} // namespace sare::cli

@@ -1,0 +1,59 @@
+#pragma once
+// An output file of a `sare` command that cannot destroy anything
+// (DESIGN §11: nothing already stored is lost or overwritten):
+//  - an existing path (a file, even a dangling symbolic link) is refused
+//    unless `force` is set; a directory, device, FIFO or socket always;
+//  - an input of the command is refused even with `force`, also when reached
+//    through a symbolic link or a hard link (same device and inode);
+//  - the bytes go to a temporary file in the target's directory, which is
+//    flushed to disk and renamed into place by commit(); until then the target
+//    is untouched, and a failure or a destructor without commit() removes the
+//    temporary file, so no partial output is ever left under the target name;
+//  - a symbolic link at the target is replaced, never written through;
+//  - without `force` the rename cannot replace a file that appeared meanwhile
+//    (link(2) fails with EEXIST instead of clobbering it).
+// Every failure throws OutputFileError with a message naming the path and the
+// operating system's reason (strerror of errno, never "Unknown error").
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+#include <stdexcept>
+
+namespace sare::cli {
+
+class OutputFileError : public std::runtime_error {
+public:
+    explicit OutputFileError(const QString &message) : std::runtime_error(message.toStdString()) {}
+    QString message() const { return QString::fromStdString(what()); }
+};
+
+class SafeOutputFile {
+public:
+    // Checks the target against the rules above and creates the temporary file.
+    // `inputs`: paths the command reads; those that do not exist are ignored.
+    SafeOutputFile(const QString &path, const QStringList &inputs, bool force);
+    ~SafeOutputFile(); // removes the temporary file unless committed
+    SafeOutputFile(const SafeOutputFile &) = delete;
+    SafeOutputFile &operator=(const SafeOutputFile &) = delete;
+
+    // Only the checks, for failing before any work is done (no file is created).
+    static void check(const QString &path, const QStringList &inputs, bool force);
+
+    void write(const QByteArray &bytes); // all of it, or throws
+    void commit();                       // fsync, close, rename into place; throws on failure
+
+    const QString &path() const { return m_path; }
+
+private:
+    [[noreturn]] void fail(const QString &what, int error);
+    void discard();
+
+    QString m_path;
+    QByteArray m_target; // m_path, encoded for the file system
+    QByteArray m_temporary;
+    bool m_force = false;
+    int m_fd = -1;
+};
+
+} // namespace sare::cli
