@@ -1,2 +1,21 @@
 # Speed is measured by `sare bench emg|import|control`; this folder holds
 # scripts that run those commands and cross-check against other tools.
+
+# End to end, side by side: `sare emg summary` against pandas.read_csv +
+# scipy.signal.sosfiltfilt on the same 2-channel 10 kHz 2-minute CSV, same
+# answers checked (see the script's header). A target, not a test: speed is
+# measured, never asserted in ctest. The SciPy side needs python3-scipy and
+# python3-pandas; without them only sare's time is printed.
+#   cmake --build build/release --target bench_emg_summary_vs_scipy
+# /usr/bin first: Debian's interpreter is the one apt's python3-scipy and
+# python3-pandas install into (a pyenv or venv python3 earlier on PATH may lack
+# them). Override with -DSARE_BENCH_PYTHON=/path/to/python3.
+find_program(SARE_BENCH_PYTHON NAMES python3 HINTS /usr/bin)
+if(SARE_BENCH_PYTHON)
+  add_custom_target(bench_emg_summary_vs_scipy
+    COMMAND ${SARE_BENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/emg_summary_vs_scipy.py
+            --sare $<TARGET_FILE:sare> --workdir ${CMAKE_CURRENT_BINARY_DIR}
+    DEPENDS sare
+    USES_TERMINAL
+    COMMENT "sare emg summary vs pandas + SciPy, end to end")
+endif()
