@@ -6,6 +6,7 @@
 #include "core/storage/EdfRecovery.h"
 
 #include <QJsonObject>
+#include <QJsonValue>
 
 namespace sare::cli {
 
@@ -15,8 +16,11 @@ const char *const kRecoverUsage = R"(usage: sare recover FILE.edf [--json]
 
 Repairs an EDF+ recording whose writer died: keeps every complete data record,
 drops a partial last one, writes the true record count, restores annotations
-from FILE.edf.events and checks that the file reopens. An intact file is left
-as it is. Exit 0 on success, 1 if the file cannot be read or is not EDF.)";
+from FILE.edf.events and checks that the file reopens. All of it is done on a
+copy next to the file, which replaces the file only once it reads back; the
+original is kept as FILE.edf.bak (its journal as FILE.edf.bak.events). On any
+failure the file is left as it was. An intact file is left as it is.
+Exit 0 on success, 1 if the file cannot be read or repaired.)";
 
 QJsonObject toJson(const storage::EdfRepairReport &r)
 {
@@ -33,6 +37,7 @@ QJsonObject toJson(const storage::EdfRepairReport &r)
         {QStringLiteral("annotations_not_restored"), r.annotationsNotRestored},
         {QStringLiteral("journal_lines_rejected"), r.journalLinesRejected},
         {QStringLiteral("journal_removed"), r.journalRemoved},
+        {QStringLiteral("backup"), r.backupPath.isEmpty() ? QJsonValue() : QJsonValue(r.backupPath)},
     };
 }
 
@@ -61,6 +66,8 @@ QString toText(const storage::EdfRepairReport &r)
     if (r.journalLinesRejected > 0)
         text += QStringLiteral("\n  journal:             %1 malformed or cut-short lines ignored")
                     .arg(r.journalLinesRejected);
+    if (!r.backupPath.isEmpty())
+        text += QStringLiteral("\n  original kept as:    %1").arg(r.backupPath);
     return text;
 }
 

@@ -20,6 +20,7 @@ set(SARE_STORAGE_RECORDER_SOURCES
   EdfRecorderSetup.h EdfRecorderSetup.cpp
   EdfRecorder.h EdfRecorder.cpp
   EdfRewriter.h EdfRewriter.cpp
+  SafeFileReplace.h SafeFileReplace.cpp
   EdfRecovery.h EdfRecovery.cpp)
 
 sare_core_library(sare_storage

@@ -4,8 +4,10 @@
 #include "core/storage/TextFile.h"
 
 #include <QtEndian>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace sare::storage {
 
@@ -91,11 +93,7 @@ Recording EdfDiscontinuousReader::read(const EdfHeader &h) const
         const EdfSignalHeader &sig = h.signalList[s];
         if (sig.isAnnotation)
             continue;
-        if (sig.digitalMax == sig.digitalMin || h.recordDurationS <= 0)
-            throw ImportError::inFile(
-                h.path,
-                QStringLiteral("signal '%1' has digital minimum = maximum or records of 0 s").arg(sig.label),
-                QStringLiteral("digital maximum"));
+        // EdfHeader::read refused digital minimum >= maximum and records of 0 s.
         Channel ch;
         ch.name = sig.label;
         ch.unit = sig.unit;
@@ -164,13 +162,23 @@ Recording EdfDiscontinuousReader::read(const EdfHeader &h) const
     for (std::size_t b = 0; b < rec.blocks.size(); ++b) {
         rec.blocks[b].recordedAt = rec.start.addMSecs(std::llround(realOnsets[b] * 1000.0));
     }
+    // Each annotation goes to the last block that starts at or before it: the
+    // first block whose start is later, found by binary search over the running
+    // maximum of the block starts (the same block a front-to-back scan finds, also
+    // for records out of order), so many blocks and annotations stay O(n log n).
+    std::vector<double> laterStartBound(realOnsets.size(), -std::numeric_limits<double>::infinity());
+    for (std::size_t b = 1; b < realOnsets.size(); ++b)
+        laterStartBound[b] = std::max(laterStartBound[b - 1], realOnsets[b]);
+    rec.events.reserve(annotations.size());
     for (const Annotation &a : annotations) {
         const double real = a.onsetS - firstOnset;
-        std::size_t b = 0;
-        while (b + 1 < realOnsets.size() && realOnsets[b + 1] <= real)
-            ++b;
-        const double joined = realOnsets.empty() ? real : rec.blocks[b].startS + (real - realOnsets[b]);
-        rec.events.push_back({joined, a.durationS, a.text, {}});
+        if (realOnsets.empty()) {
+            rec.events.push_back({real, a.durationS, a.text, {}});
+            continue;
+        }
+        const auto later = std::upper_bound(laterStartBound.begin() + 1, laterStartBound.end(), real);
+        const auto b = std::size_t(later - laterStartBound.begin()) - 1;
+        rec.events.push_back({rec.blocks[b].startS + (real - realOnsets[b]), a.durationS, a.text, {}});
     }
     progress.finish();
     return rec;

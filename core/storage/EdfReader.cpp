@@ -55,7 +55,24 @@ EdfReader::EdfReader(ImportOptions options) : m_options(std::move(options)) {}
 
 Recording EdfReader::read(const QString &path) const
 {
+    return reportingOutOfMemory(path, [&] { return readChecked(path); });
+}
+
+Recording EdfReader::readChecked(const QString &path) const
+{
     const EdfHeader checked = EdfHeader::read(path); // names the field or record EDFlib would only refuse
+    // The header's sizes were checked against the file, so this product cannot overflow.
+    qint64 declaredSamples = 0;
+    for (const EdfSignalHeader &s : checked.signalList)
+        declaredSamples += s.isAnnotation ? 0 : checked.records * s.samplesPerRecord;
+    if (declaredSamples > m_options.maxSamples)
+        throw ImportError::inFile(path,
+                                  QStringLiteral("%1 samples (%2 data records) exceed the import limit of %3 "
+                                                 "samples; a larger recording must be split")
+                                      .arg(declaredSamples)
+                                      .arg(checked.records)
+                                      .arg(m_options.maxSamples),
+                                  QStringLiteral("number of data records"));
     if (checked.discontinuous)
         return EdfDiscontinuousReader(m_options).read(checked);
 

@@ -12,6 +12,7 @@
 //   "x.edf: record 523: file ends 12 bytes into the record (296 bytes each) ..."
 // EDF+D: records are joined into continuous channels and each jump in the
 // records' start times is kept in Recording::blocks.
+// More than ImportOptions::maxSamples samples is refused before any is decoded.
 
 #include "core/storage/ImportOptions.h"
 #include "core/storage/Recording.h"
@@ -31,6 +32,8 @@ public:
     static bool looksLikeEdf(std::string_view head);
 
 private:
+    Recording readChecked(const QString &path) const;
+
     ImportOptions m_options;
 };
 

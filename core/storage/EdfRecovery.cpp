@@ -1,51 +1,34 @@
 #include "core/storage/EdfRecovery.h"
 
 #include "core/storage/EdfAnnotationJournal.h"
+#include "core/storage/EdfHeader.h"
+#include "core/storage/EdfReader.h"
 #include "core/storage/EdfRewriter.h"
+#include "core/storage/ImportError.h"
+#include "core/storage/SafeFileReplace.h"
 
 #include <QFile>
 #include <QFileInfo>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <edflib.h>
-#include <fcntl.h>
 #include <memory>
-#include <unistd.h>
 
 namespace sare::storage {
 
 namespace {
 
-QString systemError()
+// Writes the true record count into the repair copy (already cut to the complete records).
+void writeRecordCount(const QString &copy, qint64 records)
 {
-    return QString::fromLocal8Bit(std::strerror(errno));
-}
-
-void syncPath(const QString &path)
-{
-    const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY | O_CLOEXEC);
-    if (fd >= 0) {
-        ::fsync(fd);
-        ::close(fd);
-    }
-}
-
-// Drops the partial trailing record and writes the true record count.
-void fixRecordCount(const EdfFileLayout &layout, qint64 records)
-{
-    QFile file(layout.path);
+    QFile file(copy);
     if (!file.open(QIODevice::ReadWrite))
         throw EdfFileError(
-            QStringLiteral("%1: cannot open for repair: %2").arg(layout.path, file.errorString()));
+            QStringLiteral("%1: cannot open the repair copy: %2").arg(copy, file.errorString()));
     const QByteArray count = QByteArray::number(records).leftJustified(8, ' ');
-    if (!file.resize(layout.headerBytes + records * layout.recordBytes()) ||
-        !file.seek(EdfFileLayout::kRecordCountOffset) || file.write(count) != count.size() || !file.flush())
-        throw EdfFileError(QStringLiteral("%1: cannot repair: %2").arg(layout.path, file.errorString()));
-    if (::fsync(file.handle()) != 0)
-        throw EdfFileError(QStringLiteral("%1: cannot sync the repair: %2").arg(layout.path, systemError()));
+    if (!file.seek(EdfFileLayout::kRecordCountOffset) || file.write(count) != count.size() || !file.flush())
+        throw EdfFileError(
+            QStringLiteral("%1: cannot write the record count: %2").arg(copy, file.errorString()));
 }
 
 // Journal entries that the file does not hold yet (each file annotation matches one entry).
@@ -63,34 +46,26 @@ std::vector<EdfAnnotationEntry> missingFrom(std::vector<EdfAnnotationEntry> inFi
     return missing;
 }
 
-// Rebuilds the file with the merged annotations and swaps it in atomically.
-EdfRewriteResult mergeAnnotations(const QString &path, std::vector<EdfAnnotationEntry> all)
+// The repaired copy must read back as the importers read it before it may
+// replace anything: EDFlib opens it and every signal's last sample is readable
+// (EDF+D, which EDFlib does not open, goes through sare's own reader).
+void verifyReadable(const QString &copy, const EdfFileLayout &layout, EdfRepairReport &report)
 {
-    std::stable_sort(all.begin(), all.end(), [](const EdfAnnotationEntry &a, const EdfAnnotationEntry &b) {
-        return a.onset100us < b.onset100us;
-    });
-    const QString temporary = path + QStringLiteral(".repair-tmp");
-    QFile::remove(temporary); // left by a repair that was itself interrupted
-    const EdfRewriteResult result = rewriteEdfWithAnnotations(path, temporary, all);
-    syncPath(temporary);
-    if (std::rename(QFile::encodeName(temporary).constData(), QFile::encodeName(path).constData()) != 0) {
-        const QString why = systemError();
-        QFile::remove(temporary);
-        throw EdfFileError(QStringLiteral("%1: cannot replace with the repaired copy: %2").arg(path, why));
+    const QString &original = report.path;
+    try {
+        if (layout.discontinuous) {
+            report.annotationsInFile = int(EdfReader().read(copy).events.size());
+            return;
+        }
+        EdfHeader::read(copy); // the importer's header rules, without decoding every sample
+    } catch (const ImportError &e) {
+        throw EdfFileError(
+            QStringLiteral("the result does not read back: %1").arg(e.text().replace(copy, original)));
     }
-    syncPath(QFileInfo(path).absolutePath());
-    return result;
-}
-
-// EDFlib opens the file and every signal's last sample is readable.
-void verifyReadable(const QString &path, EdfRepairReport &report)
-{
     auto header = std::make_unique<edf_hdr_struct>();
-    if (edfopen_file_readonly(QFile::encodeName(path).constData(), header.get(),
+    if (edfopen_file_readonly(QFile::encodeName(copy).constData(), header.get(),
                               EDFLIB_READ_ALL_ANNOTATIONS) != 0)
-        throw EdfFileError(QStringLiteral("%1: still not readable by EDFlib after repair (error %2)")
-                               .arg(path)
-                               .arg(header->filetype));
+        throw EdfFileError(QStringLiteral("EDFlib cannot open the result (error %1)").arg(header->filetype));
     bool readable = header->datarecords_in_file == report.recordsKept;
     std::vector<double> last;
     for (int s = 0; readable && s < header->edfsignals; ++s) {
@@ -103,7 +78,66 @@ void verifyReadable(const QString &path, EdfRepairReport &report)
     report.annotationsInFile = int(header->annotations_in_file);
     edfclose_file(header->handle);
     if (!readable)
-        throw EdfFileError(QStringLiteral("%1: EDFlib cannot read every signal after repair").arg(path));
+        throw EdfFileError(QStringLiteral("EDFlib cannot read every signal of the result"));
+}
+
+// The journal goes with the backup (FILE.edf.bak.events) when the file was
+// replaced, so the backup pair is exactly what was found; a journal whose
+// entries the file already held is simply removed.
+bool retireJournal(const QString &journal, const QString &backup)
+{
+    if (!backup.isEmpty()) {
+        const QString kept = EdfAnnotationJournal::pathFor(backup);
+        if (!QFileInfo::exists(kept) && QFile::rename(journal, kept))
+            return true;
+    }
+    return QFile::remove(journal);
+}
+
+// Makes the repaired version in scratch files and returns the one that holds
+// it (target itself when nothing needs to change); each result is read back.
+QString buildRepaired(const QString &target, const EdfFileLayout &layout, const QString &journal,
+                      bool hasJournal, const ScratchFile &countFixed, const ScratchFile &merged,
+                      EdfRepairReport &report)
+{
+    const qint64 records = report.recordsKept;
+    QString candidate = target;
+    if (!layout.consistent()) {
+        report.bytesDropped = layout.trailingBytes();
+        report.samplesDropped = layout.samplesInTrailingBytes();
+        copyFilePrefix(target, countFixed.path(), layout.headerBytes + records * layout.recordBytes());
+        writeRecordCount(countFixed.path(), records);
+        candidate = countFixed.path();
+    }
+    verifyReadable(candidate, layout, report); // before EDFlib reads its annotations below
+
+    if (hasJournal) {
+        const EdfAnnotationJournal::Contents contents = EdfAnnotationJournal::read(journal);
+        report.journalLinesRejected = contents.rejectedLines;
+        if (layout.discontinuous && !contents.entries.empty())
+            throw EdfFileError(
+                QStringLiteral("cannot merge the journal %1 into an EDF+D (discontinuous) file")
+                    .arg(journal));
+        std::vector<EdfAnnotationEntry> all = readEdfAnnotations(candidate);
+        const std::vector<EdfAnnotationEntry> missing = missingFrom(all, contents.entries);
+        if (!missing.empty()) {
+            if (!layout.edfPlus)
+                throw EdfFileError(
+                    QStringLiteral("plain EDF has no annotation signal for the journal %1").arg(journal));
+            all.insert(all.end(), missing.begin(), missing.end());
+            std::stable_sort(all.begin(), all.end(),
+                             [](const EdfAnnotationEntry &a, const EdfAnnotationEntry &b) {
+                                 return a.onset100us < b.onset100us;
+                             });
+            const EdfRewriteResult result = rewriteEdfWithAnnotations(candidate, merged.path(), all);
+            report.annotationsNotRestored = result.annotationsNotWritten;
+            report.annotationsRestored = int(missing.size()) - result.annotationsNotWritten;
+            candidate = merged.path();
+            verifyReadable(candidate, layout, report);
+        }
+    }
+
+    return candidate;
 }
 
 } // namespace
@@ -139,40 +173,37 @@ EdfRepairReport EdfRecovery::repair(const QString &path)
                 .arg(path)
                 .arg(std::max<qint64>(0, layout.fileSizeBytes - layout.headerBytes))
                 .arg(layout.recordBytes()));
-    if (!layout.consistent()) {
-        report.bytesDropped = layout.trailingBytes();
-        report.samplesDropped = layout.samplesInTrailingBytes();
-        fixRecordCount(layout, records);
-        report.repaired = true;
-    }
     report.recordsKept = records;
     report.durationKeptS = double(records) * layout.recordDurationS;
 
-    if (QFileInfo::exists(journal)) {
-        const EdfAnnotationJournal::Contents contents = EdfAnnotationJournal::read(journal);
-        report.journalLinesRejected = contents.rejectedLines;
-        std::vector<EdfAnnotationEntry> all = readEdfAnnotations(path);
-        const std::vector<EdfAnnotationEntry> missing = missingFrom(all, contents.entries);
-        if (!missing.empty()) {
-            if (layout.discontinuous)
-                throw EdfFileError(
-                    QStringLiteral("%1: cannot merge the journal %2 into an EDF+D (discontinuous) file")
-                        .arg(path, journal));
-            if (!layout.edfPlus)
-                throw EdfFileError(QStringLiteral("%1: plain EDF has no annotation signal for the journal %2")
-                                       .arg(path, journal));
-            all.insert(all.end(), missing.begin(), missing.end());
-            const EdfRewriteResult merged = mergeAnnotations(path, all);
-            report.annotationsNotRestored = merged.annotationsNotWritten;
-            report.annotationsRestored = int(missing.size()) - merged.annotationsNotWritten;
-        }
-        if (!QFile::remove(journal))
+    // Every change is made to copies next to the file (a symlink's target, so
+    // the link stays a link); the original is replaced only at the very end.
+    const QFileInfo info(path);
+    const QString target = info.isSymLink() ? info.canonicalFilePath() : path;
+    ScratchFile countFixed(target + QStringLiteral(".repair-tmp"));
+    ScratchFile merged(target + QStringLiteral(".repair-tmp2"));
+    const bool hasJournal = QFileInfo::exists(journal);
+    QString candidate = target; // the file whose content the repair ends with
+    try {
+        candidate = buildRepaired(target, layout, journal, hasJournal, countFixed, merged, report);
+    } catch (const EdfFileError &e) {
+        throw EdfFileError(QStringLiteral("%1: not repaired (left as it was): %2").arg(path, e.message()));
+    }
+
+    if (candidate != target) {
+        report.backupPath = freeBackupPath(path);
+        keepBackup(target, report.backupPath);
+        replaceWith(candidate, target);
+        (candidate == merged.path() ? merged : countFixed).release();
+        report.repaired = true;
+    }
+    if (hasJournal) {
+        if (!retireJournal(journal, report.backupPath))
             throw EdfFileError(
                 QStringLiteral("%1: repaired, but cannot remove the journal %2").arg(path, journal));
         report.journalRemoved = true;
         report.repaired = true;
     }
-    verifyReadable(path, report);
     return report;
 }
 

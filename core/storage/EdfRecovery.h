@@ -2,9 +2,16 @@
 // Repairs an EDF+ file whose writer died (kill, crash, power loss): EDFlib
 // writes the header's record count (-1 until then) and the annotations only
 // at close. Repair keeps every complete data record, drops a partial trailing
-// one, writes the true record count, merges the annotation journal
-// (EdfAnnotationJournal) into the file and checks that EDFlib reopens it.
-// Repairing an intact file is a no-op, so it is safe to run on every open.
+// one, writes the true record count and merges the annotation journal
+// (EdfAnnotationJournal) into the file.
+//
+// It never leaves a file worse than it found it: all of that happens in a copy
+// in the same directory, which must read back (sare's importer and EDFlib)
+// before it replaces the original by an atomic rename; the original is kept
+// as FILE.edf.bak (or .bak.1, ... if taken), with the journal beside it as
+// FILE.edf.bak.events. On any failure the original and its journal are left
+// as they were. Repairing an intact file is a no-op, so it is safe to run on
+// every open.
 
 #include "core/storage/EdfFileLayout.h"
 
@@ -26,6 +33,7 @@ struct EdfRepairReport {
     int annotationsNotRestored = 0; // beyond EDFlib's 64 annotation signals x records
     int journalLinesRejected = 0;   // malformed or cut-short journal lines
     bool journalRemoved = false;
+    QString backupPath; // the original as found; empty when the file was not replaced
 };
 
 class EdfRecovery {

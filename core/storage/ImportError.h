@@ -4,7 +4,9 @@
 //   "emg.txt:123: field 'Channel 2': 'abc' is not a number"
 //   "trial.edf: record 523: file ends 12 bytes into the record (296 bytes each)"
 
+#include <QByteArray>
 #include <QString>
+#include <new>
 #include <stdexcept>
 
 namespace sare::storage {
@@ -18,6 +20,10 @@ public:
     static ImportError atRecord(const QString &file, qint64 record, const QString &field,
                                 const QString &message);
     static ImportError cancelled(const QString &file);
+
+    // Bytes shown in a message: printable ASCII as is, anything else as \xNN,
+    // so a NUL or control byte can neither cut the message nor garble a terminal.
+    static QString escapedBytes(const QByteArray &bytes);
 
     const QString &file() const { return m_file; }
     Where where() const { return m_where; }
@@ -41,5 +47,19 @@ private:
     QString m_message;
     bool m_cancelled;
 };
+
+// Runs an import step and turns running out of memory into an ImportError
+// naming the file (std::bad_alloc alone says nothing about which input or why).
+template <typename Step> auto reportingOutOfMemory(const QString &file, Step &&step)
+{
+    try {
+        return step();
+    } catch (const std::bad_alloc &) {
+        throw ImportError::inFile(file, QStringLiteral("out of memory while importing; a smaller file, "
+                                                       "fewer channels or more memory is needed"));
+    } catch (const std::length_error &) {
+        throw ImportError::inFile(file, QStringLiteral("too many samples to hold in memory"));
+    }
+}
 
 } // namespace sare::storage

@@ -21,10 +21,25 @@ QString importFormatName(ImportFormat format);
 // isCancellation() set and no partial Recording is returned.
 using ImportProgress = std::function<bool(qint64 done, qint64 total)>;
 
+// Limits that turn "runs until memory is gone" into a message naming the file.
+// 512 Mi samples are 4 GiB of decoded doubles (e.g. 8 channels at 10 kHz for
+// 1.8 hours); pipes, stdin and devices are held in memory while parsed, so
+// their bytes are limited too (a larger input must be given as a file, which
+// is memory-mapped instead).
+constexpr qint64 kDefaultMaxSamples = qint64(512) << 20;
+constexpr qint64 kDefaultMaxStreamBytes = qint64(4) << 30;
+// A FIFO that no process has opened for writing yet is waited for this long,
+// then refused (opening it blindly would block forever). A writer that opened
+// it and then stalls is not detected.
+constexpr int kDefaultFifoWriterWaitMs = 10000;
+
 struct ImportOptions {
     ImportFormat format = ImportFormat::Auto;
-    double fsHz = 0.0; // CSV without a time column: sample rate; 0 = not given
+    double fsHz = 0.0; // CSV without a time column (or without a header row): sample rate; 0 = not given
     ImportProgress progress;
+    qint64 maxSamples = kDefaultMaxSamples;         // over all channels
+    qint64 maxStreamBytes = kDefaultMaxStreamBytes; // pipes, stdin ("-"), devices
+    int fifoWriterWaitMs = kDefaultFifoWriterWaitMs;
 };
 
 } // namespace sare::storage

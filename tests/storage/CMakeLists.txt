@@ -3,12 +3,17 @@
 # Importers: LabChart text, EDF/EDF+, CSV, format detection (importers helper's lines)
 sare_add_qtest(tst_labcharttextreader SOURCES tst_labcharttextreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_edfreader SOURCES tst_edfreader.cpp LIBS sare_storage)
+sare_add_qtest(tst_edfheaderrules SOURCES tst_edfheaderrules.cpp LIBS sare_storage)
+# Linear-time EDF+D: the timeout is the guard (the quadratic reader took 25 s here, this one 1 s).
+sare_add_qtest(tst_edfdiscontinuous SOURCES tst_edfdiscontinuous.cpp LIBS sare_storage TIMEOUT 15)
 sare_add_qtest(tst_csvreader SOURCES tst_csvreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_recordingreader SOURCES tst_recordingreader.cpp LIBS sare_storage)
 
 # EDF+ recorder and recovery (recorder helper's lines)
 sare_add_qtest(tst_edfrecorder SOURCES tst_edfrecorder.cpp EdfReadBack.h LIBS sare_storage)
-sare_add_qtest(tst_edfrecovery SOURCES tst_edfrecovery.cpp EdfReadBack.h LIBS sare_storage)
+sare_add_qtest(tst_edfrecovery SOURCES tst_edfrecovery.cpp EdfReadBack.h KilledRecording.h LIBS sare_storage)
+sare_add_qtest(tst_edfrecoverysafety SOURCES tst_edfrecoverysafety.cpp EdfReadBack.h KilledRecording.h
+               LIBS sare_storage NEEDS_CLI)
 # The kill test's child: records in (faster than) real time until SIGKILL.
 add_executable(recorder_child recorder_child.cpp)
 target_link_libraries(recorder_child PRIVATE sare_storage sare_build_flags)

@@ -208,7 +208,7 @@ private Q_SLOTS:
         f.close();
         const ImportError e = failure(path);
         QCOMPARE(e.field(), QString("number of data records"));
-        QCOMPARE(e.text(), path + ": field 'number of data records': 'abc' is not a whole number");
+        QCOMPARE(e.text(), path + ": field 'number of data records': byte 236: 'abc' is not a whole number");
     }
 
     void testUnclosedRecordingPointsToRecover()
