@@ -310,6 +310,7 @@ int runEmgSummary(const QStringList &args)
     std::optional<emg::EmgLiftAnalysis> analysisHolder;
     try {
         analysisHolder.emplace(pipeline, emg::LiftSegmenter(strain, onset));
+        analysisHolder->setStages(emg::EmgStages::liftsOnly()); // only peaks, iEMGs and lifts are printed
     } catch (const std::invalid_argument &e) {
         return usageFailure(QString::fromUtf8(e.what()), usage);
     }

@@ -79,7 +79,8 @@ EmgBenchmarkResult EmgBenchmark::run(const EmgBenchmarkSettings &b)
 
     // What `sare emg summary` runs once the file is read, with its defaults;
     // fresh results each time, as the command has.
-    const EmgLiftAnalysis analysis(out.pipeline, LiftSegmenter{});
+    EmgLiftAnalysis analysis(out.pipeline, LiftSegmenter{});
+    analysis.setStages(EmgStages::liftsOnly());
     std::vector<EmgChannelInput> inputs;
     for (const auto &span : spans)
         inputs.push_back({span, fs, 0.0});
@@ -96,9 +97,13 @@ EmgBenchmarkResult EmgBenchmark::run(const EmgBenchmarkSettings &b)
         const double cpuStart = threadCpuSeconds();
         const EmgChannelResult reference = plain.process(spans[c]);
         out.plainSeconds += threadCpuSeconds() - cpuStart;
+        // The summary keeps no band-passed signal or moving RMS: compare what it keeps.
+        EmgChannelResult kept = reference;
+        kept.bandpassed.clear();
+        kept.movingRms.clear();
         out.maxDifferenceRms =
             std::max({out.maxDifferenceRms, compareResults(fastResults[c], reference).worst(),
-                      compareResults(analysed[c].processed, reference).worst()});
+                      compareResults(analysed[c].processed, kept).worst()});
     }
     return out;
 }

@@ -12,9 +12,20 @@ struct EmgPeak {
     double timeS = 0.0;    // index / fs, relative to the channel's first sample
 };
 
+// The whole-signal stages a caller keeps beyond rectified and envelope, which
+// the iEMG, peak and lifts always need. `sare emg summary` keeps neither: at
+// 8 bytes per sample each, on a long recording they cost more to allocate and
+// touch than to compute.
+struct EmgStages {
+    bool bandpassed = true;
+    bool movingRms = true; // also needs EmgPipelineSettings::movingRmsWindowMs > 0
+
+    static EmgStages liftsOnly() { return {false, false}; } // what lift analysis needs
+};
+
 struct EmgChannelResult {
     double sampleRateHz = 0.0;
-    std::vector<double> bandpassed; // zero-phase band-passed (and notched) signal
+    std::vector<double> bandpassed; // zero-phase band-passed (and notched) signal; empty when not kept
     std::vector<double> rectified;  // |bandpassed|
     std::vector<double> envelope;   // zero-phase low-passed rectified signal
     std::vector<double> movingRms;  // centred moving RMS of the band-passed signal (empty when off)

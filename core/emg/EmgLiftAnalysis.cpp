@@ -48,7 +48,9 @@ ChannelLiftAnalysis EmgLiftAnalysis::analyse(std::span<const double> raw, double
                                              const std::optional<std::vector<LiftWindow>> &lifts) const
 {
     ChannelLiftAnalysis out;
-    out.processed = FastEmgPipeline(m_pipeline, sampleRateHz).process(raw);
+    FastEmgPipeline pipeline(m_pipeline, sampleRateHz);
+    pipeline.setStages(m_stages);
+    out.processed = pipeline.process(raw);
     requireFinite(out.processed, raw);
     measure(out, startOffsetS, lifts);
     return out;
@@ -67,6 +69,7 @@ EmgLiftAnalysis::analyse(const std::vector<EmgChannelInput> &channels,
         std::optional<FastEmgPipeline> pipeline;
         try {
             pipeline.emplace(m_pipeline, rate);
+            pipeline->setStages(m_stages);
         } catch (const std::invalid_argument &e) {
             throw EmgChannelError(indices.front(), e.what());
         }

@@ -67,6 +67,9 @@ public:
 
     const EmgPipelineSettings &pipelineSettings() const { return m_pipeline; }
     const LiftSegmenter &segmenter() const { return m_segmenter; }
+    // Whole-channel stages `processed` keeps besides rectified and envelope
+    // (default all; EmgStages::liftsOnly() for a summary of peaks and iEMGs).
+    void setStages(const EmgStages &stages) { m_stages = stages; }
 
     // `lifts`: windows in recording time shared by all channels (from strain);
     // nullopt: segment this channel's own envelope. Lifts that do not overlap
@@ -89,6 +92,7 @@ private:
     EmgPipelineSettings m_pipeline;
     LiftSegmenter m_segmenter;
     double m_confidenceLevel;
+    EmgStages m_stages;
 };
 
 } // namespace sare::emg

@@ -31,11 +31,13 @@ EmgResultDifference compareResults(const EmgChannelResult &candidate, const EmgC
 {
     EmgResultDifference d;
     const double envelopeRms = rootMeanSquare(reference.envelope);
-    d.bandpassedRelative = std::max(
-        maxRelative(candidate.bandpassed, reference.bandpassed, rootMeanSquare(reference.bandpassed)),
-        std::max(
-            maxRelative(candidate.rectified, reference.rectified, rootMeanSquare(reference.bandpassed)),
-            maxRelative(candidate.movingRms, reference.movingRms, rootMeanSquare(reference.bandpassed))));
+    // RMS of the rectified signal = RMS of the band-passed one (|x|^2 = x^2), and
+    // it is there also when the band-passed stage was not kept.
+    const double signalRms = rootMeanSquare(reference.rectified);
+    d.bandpassedRelative =
+        std::max(maxRelative(candidate.bandpassed, reference.bandpassed, signalRms),
+                 std::max(maxRelative(candidate.rectified, reference.rectified, signalRms),
+                          maxRelative(candidate.movingRms, reference.movingRms, signalRms)));
     d.envelopeRelative = maxRelative(candidate.envelope, reference.envelope, envelopeRms);
     const double iemgScale = std::abs(reference.iemg);
     d.iemgRelative = std::abs(candidate.iemg - reference.iemg) / (iemgScale > 0.0 ? iemgScale : 1.0);

@@ -166,7 +166,10 @@ void FastEmgPipeline::processPair(std::span<const double> a, std::span<const dou
     EmgChannelResult &outB = rb ? *rb : ra;
     for (EmgChannelResult *r : {&ra, &outB}) {
         r->sampleRateHz = m_sampleRateHz;
-        resizeForOutput(r->bandpassed, n);
+        if (m_stages.bandpassed)
+            resizeForOutput(r->bandpassed, n);
+        else
+            r->bandpassed.clear();
         resizeForOutput(r->rectified, n);
         resizeForOutput(r->envelope, n);
     }
@@ -180,14 +183,21 @@ void FastEmgPipeline::processPair(std::span<const double> a, std::span<const dou
     withSectionCount(m_bandPass.size(), [&](auto s) {
         constexpr int S = decltype(s)::value;
         forwardPass<S>(m_bandPass, unitBand, PairInput{a.data(), b.data()}, n, padBand, work);
-        backwardPass<S>(m_bandPass, unitBand, work, n, padBand, [&](std::size_t i, Lanes y) {
+        auto rectify = [&](std::size_t i, Lanes y) {
             const Lanes r = detail::absolute(y);
-            bpA[i] = y[0];
-            bpB[i] = y[1];
             rectA[i] = r[0];
             rectB[i] = r[1];
             rectifiedSum.add(r);
-        });
+        };
+        if (m_stages.bandpassed) {
+            backwardPass<S>(m_bandPass, unitBand, work, n, padBand, [&](std::size_t i, Lanes y) {
+                bpA[i] = y[0];
+                bpB[i] = y[1];
+                rectify(i, y);
+            });
+        } else {
+            backwardPass<S>(m_bandPass, unitBand, work, n, padBand, rectify);
+        }
     });
 
     Lanes best = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -219,7 +229,10 @@ void FastEmgPipeline::processPair(std::span<const double> a, std::span<const dou
         r->peak.value = best[lane];
         r->peak.index = firstIndexOf(r->envelope.data(), best[lane]);
         r->peak.timeS = double(r->peak.index) / m_sampleRateHz;
-        movingRms(r->bandpassed, rmsWindow, r->movingRms);
+        if (m_stages.movingRms)
+            movingRms(r->rectified, rmsWindow, r->movingRms);
+        else
+            r->movingRms.clear();
     }
 }
 

@@ -29,6 +29,11 @@ public:
     void process(const std::vector<std::span<const double>> &channels,
                  std::vector<EmgChannelResult> &results);
 
+    // Stages to keep (default: all). Without bandpassed, that vector stays
+    // empty; the moving RMS is computed from the rectified signal either way
+    // (|x|^2 = x^2, so the values are identical).
+    void setStages(const EmgStages &stages) { m_stages = stages; }
+
     std::size_t minimumSamples() const;
     const EmgPipelineSettings &settings() const { return m_settings; }
 
@@ -41,6 +46,7 @@ private:
     SosCascade m_bandPass;
     SosCascade m_envelope;
     std::vector<double> m_work; // interleaved forward-pass output of the current pair
+    EmgStages m_stages;
 };
 
 } // namespace sare::emg

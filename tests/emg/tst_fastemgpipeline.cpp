@@ -139,6 +139,25 @@ private slots:
         QFAIL("golden case pipeline_10k_long missing");
     }
 
+    void testDroppedStagesLeaveTheOthersUnchanged()
+    {
+        // `sare emg summary` keeps only rectified and envelope: the same bits as a full run.
+        const double fs = 10000.0;
+        const std::vector<double> a = emg(30000, fs, 5), b = emg(30000, fs, 6);
+        FastEmgPipeline full(EmgPipelineSettings{}, fs), lean(EmgPipelineSettings{}, fs);
+        lean.setStages(EmgStages::liftsOnly());
+        const std::vector<EmgChannelResult> f = full.process({a, b}), l = lean.process({a, b});
+        for (std::size_t k = 0; k < 2; ++k) {
+            QVERIFY(l[k].bandpassed.empty());
+            QVERIFY(l[k].movingRms.empty());
+            QCOMPARE(l[k].rectified, f[k].rectified);
+            QCOMPARE(l[k].envelope, f[k].envelope);
+            QCOMPARE(l[k].iemg, f[k].iemg);
+            QCOMPARE(l[k].peak.index, f[k].peak.index);
+            QVERIFY(!f[k].bandpassed.empty() && !f[k].movingRms.empty());
+        }
+    }
+
     void testRejectsTooShortInput()
     {
         FastEmgPipeline fast(EmgPipelineSettings{}, 10000.0);
