@@ -14,6 +14,7 @@ using namespace text;
 namespace {
 
 constexpr std::size_t kRowsBeforeReserve = 4096;
+constexpr std::size_t kMaxHeaderBytes = 1 << 20;
 
 char detectDelimiter(std::string_view header)
 {
@@ -65,8 +66,7 @@ public:
 
     Recording run()
     {
-        if (m_text.size() >= 3 && m_text.substr(0, 3) == "\xEF\xBB\xBF") // UTF-8 byte order mark
-            m_text.remove_prefix(3);
+        m_text = withoutByteOrderMark(m_text);
         LineCursor lines(m_text);
         std::string_view line;
         while (lines.next(line) && trimmed(line).empty()) {
@@ -75,7 +75,11 @@ public:
             throw ImportError::inFile(m_file,
                                       QStringLiteral("no header row (the file holds only empty lines)"));
         m_headerLine = lines.lineNumber();
-        readHeader(line);
+        checkHeaderIsText(line);
+        if (isAllNumbers(line))
+            readHeaderlessFirstRow(line);
+        else
+            readHeader(line);
 
         qint64 blankLine = 0;
         while (lines.next(line)) {
@@ -89,8 +93,7 @@ public:
                 throw ImportError::atLine(m_file, blankLine, {},
                                           QStringLiteral("empty line inside the data"));
             parseRow(line, lines.lineNumber());
-            if (++m_rows == kRowsBeforeReserve)
-                reserveForRest(lines.offset());
+            countRow(lines.lineNumber(), lines.offset());
         }
         if (m_rows == 0)
             throw ImportError::atLine(m_file, m_headerLine, {},
@@ -103,6 +106,76 @@ public:
     }
 
 private:
+    // A binary file or a single endless line (an all-zero file given with
+    // --format csv) must not be decoded as a header of gigabytes.
+    void checkHeaderIsText(std::string_view line) const
+    {
+        const std::string_view head = line.substr(0, kMaxHeaderBytes);
+        if (head.find('\0') != std::string_view::npos)
+            throw ImportError::atLine(m_file, m_headerLine, {},
+                                      QStringLiteral("binary content (NUL bytes), not CSV text"));
+        if (line.size() > kMaxHeaderBytes)
+            throw ImportError::atLine(m_file, m_headerLine, {},
+                                      QStringLiteral("first row is %1 bytes long without a line break; "
+                                                     "not a CSV header row")
+                                          .arg(line.size()));
+    }
+
+    bool isAllNumbers(std::string_view line) const
+    {
+        FieldCursor f(line, detectDelimiter(line));
+        std::string_view field;
+        double v = 0.0;
+        while (f.next(field)) {
+            if (parseNumber(field, v) != FieldValue::Number)
+                return false;
+        }
+        return true;
+    }
+
+    // The first row holds numbers only: it is data, not a header (taking it
+    // as one would silently lose a sample per channel). Without names or a
+    // time column the rate must come from the caller.
+    void readHeaderlessFirstRow(std::string_view line)
+    {
+        if (m_options.fsHz <= 0)
+            throw ImportError::atLine(
+                m_file, m_headerLine, {},
+                QStringLiteral("no header row: the first row holds numbers only (%1); add a header "
+                               "row naming the columns (time_s,EMG 1,...), or give the sample rate (--fs) "
+                               "to read every column as a channel named Column 1, Column 2, ...")
+                    .arg(quoteForMessage(line)));
+        m_headerless = true;
+        m_delimiter = detectDelimiter(line);
+        FieldCursor f(line, m_delimiter);
+        std::string_view field;
+        while (f.next(field)) {
+            Channel ch;
+            ch.name = QStringLiteral("Column %1").arg(m_rec.channels.size() + 1);
+            m_rec.channels.push_back(std::move(ch));
+        }
+        m_columns = m_rec.channels.size();
+        for (Channel &ch : m_rec.channels)
+            m_targets.push_back(&ch.samples);
+        m_sampleLimitRows = std::size_t(std::max<qint64>(0, m_options.maxSamples)) / m_columns;
+        parseRow(line, m_headerLine);
+        countRow(m_headerLine, line.size());
+    }
+
+    void countRow(qint64 lineNumber, std::size_t consumed)
+    {
+        if (++m_rows > m_sampleLimitRows)
+            throw ImportError::atLine(
+                m_file, lineNumber, {},
+                QStringLiteral("more than %1 samples (%2 columns x %3 rows), the import "
+                               "limit; a larger recording must be split")
+                    .arg(m_options.maxSamples)
+                    .arg(m_columns)
+                    .arg(m_rows));
+        if (m_rows == kRowsBeforeReserve)
+            reserveForRest(consumed);
+    }
+
     void readHeader(std::string_view line)
     {
         m_delimiter = detectDelimiter(line);
@@ -124,6 +197,7 @@ private:
             ++index;
         }
         m_columns = std::size_t(index);
+        m_sampleLimitRows = std::size_t(std::max<qint64>(0, m_options.maxSamples)) / m_columns;
         if (m_rec.channels.empty())
             throw ImportError::atLine(m_file, m_headerLine, {},
                                       QStringLiteral("header row names no channel besides the time column"));
@@ -143,8 +217,9 @@ private:
         for (std::size_t col = 0; col < m_columns; ++col) {
             if (!f.next(field))
                 throw ImportError::atLine(m_file, lineNumber, {},
-                                          QStringLiteral("row has %1 columns but the header (line %2) has %3")
+                                          QStringLiteral("row has %1 columns but the %2 (line %3) has %4")
                                               .arg(col)
+                                              .arg(firstRowName())
                                               .arg(m_headerLine)
                                               .arg(m_columns));
             double v = 0.0;
@@ -164,10 +239,16 @@ private:
             if (!trimmed(field).empty())
                 throw ImportError::atLine(
                     m_file, lineNumber, {},
-                    QStringLiteral("row has more columns than the header (line %1) has (%2)")
+                    QStringLiteral("row has more columns than the %1 (line %2) has (%3)")
+                        .arg(firstRowName())
                         .arg(m_headerLine)
                         .arg(m_columns));
         }
+    }
+
+    QString firstRowName() const
+    {
+        return m_headerless ? QStringLiteral("first row") : QStringLiteral("header");
     }
 
     QString columnName(std::size_t col) const
@@ -181,7 +262,8 @@ private:
     void reserveForRest(std::size_t consumed)
     {
         const double bytesPerRow = double(consumed) / double(m_rows);
-        const auto rows = std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16;
+        const auto rows =
+            std::min(std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16, m_sampleLimitRows + 1);
         for (auto *target : m_targets)
             target->reserve(rows);
     }
@@ -256,6 +338,8 @@ private:
     int m_timeColumn = -1;
     std::size_t m_columns = 0;
     std::size_t m_rows = 0;
+    std::size_t m_sampleLimitRows = 0; // rows that stay within ImportOptions::maxSamples
+    bool m_headerless = false;
     std::vector<double> m_times;
     std::vector<std::vector<double> *> m_targets; // per column: where its values go
 };
@@ -266,13 +350,15 @@ CsvReader::CsvReader(ImportOptions options) : m_options(std::move(options)) {}
 
 Recording CsvReader::read(const QString &path) const
 {
-    const TextFile file(path);
-    return parse(file.bytes(), path);
+    return reportingOutOfMemory(TextFile::displayName(path), [&] {
+        const TextFile file(path, m_options);
+        return CsvParser(file.bytes(), file.name(), m_options).run();
+    });
 }
 
 Recording CsvReader::parse(std::string_view text, const QString &sourceName) const
 {
-    return CsvParser(text, sourceName, m_options).run();
+    return reportingOutOfMemory(sourceName, [&] { return CsvParser(text, sourceName, m_options).run(); });
 }
 
 } // namespace sare::storage

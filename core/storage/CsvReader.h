@@ -14,6 +14,11 @@
 //   both a time column and fsHz, they must agree within 0.1 %.
 // - Empty fields and "NaN" are gaps (NaN, counted in Channel::gapSamples);
 //   other text is an error naming line and column. Empty lines may only trail.
+// - A first row of numbers only is data, not a header: with fsHz it is read
+//   as channels "Column 1", "Column 2", ... (no time column); without fsHz it
+//   is an error saying so. It is never dropped as a header.
+// - A UTF-8 byte order mark is skipped. More than ImportOptions::maxSamples
+//   samples is an error naming the line, not an exhausted memory.
 
 #include "core/storage/ImportOptions.h"
 #include "core/storage/Recording.h"

@@ -18,7 +18,8 @@ constexpr std::size_t kRowsBeforeReserve = 4096;
 class LabChartParser {
 public:
     LabChartParser(std::string_view text, const QString &file, const ImportOptions &options)
-        : m_text(text), m_file(file), m_progress(options.progress, qint64(text.size()), file)
+        : m_text(text), m_file(file), m_progress(options.progress, qint64(text.size()), file),
+          m_maxSamples(options.maxSamples)
     {
     }
 
@@ -26,6 +27,7 @@ public:
     {
         m_rec.sourcePath = m_file;
         m_rec.format = QStringLiteral("labchart");
+        m_text = withoutByteOrderMark(m_text); // editors and some exports prepend one
         LineCursor lines(m_text);
         std::string_view line, key, values;
         bool lastWasData = false;
@@ -52,6 +54,13 @@ public:
             m_offset = lines.offset();
             parseRow(line);
             lastWasData = true;
+            if (m_rec.channels.front().samples.size() > m_sampleLimitRows)
+                throw ImportError::atLine(m_file, m_line, {},
+                                          QStringLiteral("more than %1 samples (%2 channels x %3 rows), the "
+                                                         "import limit; a larger recording must be split")
+                                              .arg(m_maxSamples)
+                                              .arg(m_channels)
+                                              .arg(m_rec.channels.front().samples.size()));
         }
         if (m_channels == 0)
             throw ImportError::inFile(m_file, m_pending.isEmpty()
@@ -70,6 +79,8 @@ private:
         if (m_channels == 0) {
             m_first = m_pending;
             m_channels = std::size_t(m_first.titles.size());
+            m_sampleLimitRows =
+                std::size_t(std::max<qint64>(0, m_maxSamples)) / std::max<std::size_t>(1, m_channels);
             m_rec.start = m_first.recordedAt;
             for (std::size_t c = 0; c < m_channels; ++c) {
                 Channel ch;
@@ -297,7 +308,8 @@ private:
     void reserveForRest(std::size_t rowsSoFar)
     {
         const double bytesPerRow = double(m_offset) / double(rowsSoFar);
-        const auto rows = std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16;
+        const auto rows =
+            std::min(std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16, m_sampleLimitRows + 1);
         for (Channel &ch : m_rec.channels)
             ch.samples.reserve(rows);
     }
@@ -309,6 +321,8 @@ private:
     LabChartHeader m_pending, m_first, m_current;
     std::size_t m_offset = 0; // bytes consumed up to the current row
     std::size_t m_channels = 0;
+    qint64 m_maxSamples;
+    std::size_t m_sampleLimitRows = 0; // rows per channel within ImportOptions::maxSamples
     qint64 m_line = 0;
     qint64 m_rowsInBlock = 0;
     bool m_hasTime = true;
@@ -323,18 +337,21 @@ LabChartTextReader::LabChartTextReader(ImportOptions options) : m_options(std::m
 
 Recording LabChartTextReader::read(const QString &path) const
 {
-    const TextFile file(path);
-    return parse(file.bytes(), path);
+    return reportingOutOfMemory(TextFile::displayName(path), [&] {
+        const TextFile file(path, m_options);
+        return LabChartParser(file.bytes(), file.name(), m_options).run();
+    });
 }
 
 Recording LabChartTextReader::parse(std::string_view text, const QString &sourceName) const
 {
-    return LabChartParser(text, sourceName, m_options).run();
+    return reportingOutOfMemory(sourceName,
+                                [&] { return LabChartParser(text, sourceName, m_options).run(); });
 }
 
 bool LabChartTextReader::looksLikeLabChart(std::string_view head)
 {
-    LineCursor lines(head);
+    LineCursor lines(withoutByteOrderMark(head));
     std::string_view line, key, values;
     int checked = 0;
     while (lines.next(line) && checked++ < 64) {

@@ -24,6 +24,8 @@
 // - Recording::start is the first block's ExcelDateTime; with TimeFormat=
 //   StartOfBlock the time of the first row becomes Channel::startOffsetS.
 //   Comment times follow the joined timeline.
+// - A UTF-8 byte order mark before the first line is skipped. More than
+//   ImportOptions::maxSamples samples is an error naming the line.
 
 #include "core/storage/ImportOptions.h"
 #include "core/storage/Recording.h"

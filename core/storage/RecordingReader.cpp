@@ -4,6 +4,7 @@
 #include "core/storage/EdfReader.h"
 #include "core/storage/ImportError.h"
 #include "core/storage/LabChartTextReader.h"
+#include "core/storage/TextFile.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -19,15 +20,28 @@ RecordingReader::RecordingReader(ImportOptions options) : m_options(std::move(op
 
 Recording RecordingReader::read(const QString &path) const
 {
-    const ImportFormat format =
-        m_options.format == ImportFormat::Auto ? detectFormat(path) : m_options.format;
-    switch (format) {
-    case ImportFormat::Edf: return EdfReader(m_options).read(path);
-    case ImportFormat::LabChart: return LabChartTextReader(m_options).read(path);
-    case ImportFormat::Csv:
-    case ImportFormat::Auto: break;
-    }
-    return CsvReader(m_options).read(path);
+    return reportingOutOfMemory(TextFile::displayName(path), [&] {
+        // One read of the input serves sniffing and parsing, so a pipe or stdin
+        // is not half consumed by the sniffing (a regular file is only mapped here).
+        const TextFile file(path, m_options);
+        const std::string_view bytes = file.bytes();
+        const ImportFormat format = m_options.format == ImportFormat::Auto
+                                        ? detectFormat(bytes.substr(0, std::size_t(kSniffBytes)), file.name())
+                                        : m_options.format;
+        switch (format) {
+        case ImportFormat::Edf:
+            if (!file.isRegularFile())
+                throw ImportError::inFile(file.name(),
+                                          QStringLiteral("EDF cannot be read from a pipe or device "
+                                                         "(EDFlib opens the file by name); save "
+                                                         "it to a file first"));
+            return EdfReader(m_options).read(path);
+        case ImportFormat::LabChart: return LabChartTextReader(m_options).parse(bytes, file.name());
+        case ImportFormat::Csv:
+        case ImportFormat::Auto: break;
+        }
+        return CsvReader(m_options).parse(bytes, file.name());
+    });
 }
 
 ImportFormat RecordingReader::detectFormat(const QString &path)

@@ -87,6 +87,12 @@ private:
     bool m_more;
 };
 
+// Text editors (and Excel's "CSV UTF-8") start files with the UTF-8 byte order mark.
+inline std::string_view withoutByteOrderMark(std::string_view text)
+{
+    return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 QString decodeText(std::string_view bytes);      // UTF-8, falling back to Latin-1
 QString quoteForMessage(std::string_view field); // 'abc', shortened when long
 std::string_view trimmed(std::string_view s);

@@ -1,6 +1,9 @@
 #pragma once
-// A whole input file as one byte range: memory-mapped when the system allows,
-// read fully otherwise. Text importers parse straight from these bytes.
+// A whole input as one byte range, read exactly once: a regular file is
+// memory-mapped (read fully if mapping fails); a pipe, FIFO, device or stdin
+// ("-") is read into memory up to ImportOptions::maxStreamBytes, so format
+// sniffing and parsing see the same bytes and nothing is consumed twice.
+// Text importers parse straight from these bytes.
 
 #include "core/storage/ImportOptions.h"
 
@@ -12,17 +15,32 @@ namespace sare::storage {
 
 class TextFile {
 public:
-    // Throws ImportError when the file cannot be opened or read, or is empty.
-    explicit TextFile(const QString &path);
+    static constexpr const char *kStdinPath = "-";
+
+    // Throws ImportError when the input cannot be opened or read, is empty, is
+    // over a limit, or is a stream whose first bytes are binary but not EDF
+    // (/dev/zero, say: refused at once rather than read until the limit).
+    explicit TextFile(const QString &path, const ImportOptions &options = {});
     TextFile(const TextFile &) = delete;
     TextFile &operator=(const TextFile &) = delete;
 
     std::string_view bytes() const { return m_bytes; }
+    // "-" is shown as "<stdin>"; every other path as given.
+    const QString &name() const { return m_name; }
+    // False for pipes, FIFOs, devices and stdin: readers that need to open
+    // the path again (EDFlib) cannot read those.
+    bool isRegularFile() const { return m_regular; }
+
+    static QString displayName(const QString &path);
 
 private:
+    void readStream(int fd, const ImportOptions &options);
+
+    QString m_name;
     QFile m_file;
-    QByteArray m_copy; // used when mapping fails
+    QByteArray m_copy; // a stream's bytes, or a file that could not be mapped
     std::string_view m_bytes;
+    bool m_regular = true;
 };
 
 // Calls the caller's progress callback every few megabytes; throws

@@ -8,6 +8,7 @@ sare_add_qtest(tst_edfheaderrules SOURCES tst_edfheaderrules.cpp LIBS sare_stora
 sare_add_qtest(tst_edfdiscontinuous SOURCES tst_edfdiscontinuous.cpp LIBS sare_storage TIMEOUT 15)
 sare_add_qtest(tst_csvreader SOURCES tst_csvreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_recordingreader SOURCES tst_recordingreader.cpp LIBS sare_storage)
+sare_add_qtest(tst_importstreams SOURCES tst_importstreams.cpp LIBS sare_storage)
 
 # EDF+ recorder and recovery (recorder helper's lines)
 sare_add_qtest(tst_edfrecorder SOURCES tst_edfrecorder.cpp EdfReadBack.h LIBS sare_storage)

@@ -1,4 +1,5 @@
-// CsvReader on generated files: time column or --fs, separators, gaps and the
+// CsvReader on generated files: time column or --fs, separators, gaps, a
+// headerless file, a byte order mark, the sample limit and the
 // errors that must name file, line and column.
 
 #include "core/storage/CsvReader.h"
@@ -143,6 +144,64 @@ private Q_SLOTS:
         QCOMPARE(failure(empty).text(), empty + ": file is empty");
         QCOMPARE(failure(write("hole.csv", "time,a\n0,1\n\n0.2,1\n")).line(), qint64(3));
         QVERIFY(failure(write("header.csv", "time,a\n")).text().contains("no data rows"));
+    }
+
+    void testHeaderlessFileIsRefusedWithoutARateAndNeverLosesItsFirstRow()
+    {
+        const QString path = write("noheader.csv", "0.5,1.5\n0.25,-2\n0.125,3\n");
+        const ImportError e = failure(path);
+        QCOMPARE(e.line(), qint64(1));
+        QVERIFY2(e.text().contains("no header row: the first row holds numbers only"), qPrintable(e.text()));
+        QVERIFY2(e.text().contains("--fs"), qPrintable(e.text()));
+    }
+
+    void testHeaderlessFileWithARateIsReadWithGeneratedNames()
+    {
+        ImportOptions options;
+        options.fsHz = 1000;
+        const Recording r =
+            CsvReader(options).read(write("noheader-fs.csv", "\xEF\xBB\xBF" "0.5;1.5\n0.25;-2\n0.125;3\n"));
+        QCOMPARE(r.channels.size(), std::size_t(2));
+        QCOMPARE(r.channels[0].name, QString("Column 1"));
+        QCOMPARE(r.channels[1].name, QString("Column 2"));
+        QCOMPARE(r.channels[0].samples, std::vector<double>({0.5, 0.25, 0.125})); // the first row is data
+        QCOMPARE(r.channels[1].samples, std::vector<double>({1.5, -2.0, 3.0}));
+        QCOMPARE(r.channels[0].sampleRateHz, 1000.0);
+        QCOMPARE(failure(write("noheader-short.csv", "1,2\n3\n"), 1000).text(),
+                 m_dir.filePath("noheader-short.csv") +
+                     ":2: row has 1 columns but the first row (line 1) has 2");
+    }
+
+    void testByteOrderMarkBeforeTheHeaderIsSkipped()
+    {
+        const Recording r = CsvReader().read(write("bom.csv", "\xEF\xBB\xBFtime_s,EMG\n0,1\n0.001,2\n"));
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QCOMPARE(r.channels[0].name, QString("EMG"));
+        QCOMPARE(r.channels[0].sampleRateHz, 1000.0);
+    }
+
+    void testMoreSamplesThanTheLimitIsRefusedNamingTheLine()
+    {
+        ImportOptions options;
+        options.maxSamples = 4; // time + 2 channels: 3 per row, the second row is too many
+        try {
+            CsvReader(options).read(write("limit.csv", "time,a,b\n0,1,2\n1,1,2\n2,1,2\n"));
+            QFAIL("the sample limit was not applied");
+        } catch (const ImportError &e) {
+            QCOMPARE(e.line(), qint64(3));
+            QVERIFY2(e.text().contains("more than 4 samples (3 columns x 2 rows)"), qPrintable(e.text()));
+        }
+    }
+
+    void testZeroFilledFileIsRefusedAtOnceAsBinary()
+    {
+        // A sparse 256 MiB file of zero bytes and no line break (like a 2 GB one):
+        // refused from its first bytes, not decoded as a header of that size.
+        const QString path = m_dir.filePath("zeros.csv");
+        QVERIFY(QFile::resize(write("zeros.csv", QByteArray(1, '\0')), qint64(256) << 20));
+        const ImportError e = failure(path);
+        QCOMPARE(e.line(), qint64(1));
+        QVERIFY2(e.text().contains("binary content"), qPrintable(e.text()));
     }
 
     void testReadsTheBenchmarkGeneratorOutputBack()

@@ -283,6 +283,30 @@ private Q_SLOTS:
         QCOMPARE(e.field(), QString("Interval"));
     }
 
+    void testByteOrderMarkIsSkipped()
+    {
+        const QByteArray text = "\xEF\xBB\xBF" + header() + "0\t1\t2\r\n0.01\t3\t4\r\n";
+        QVERIFY(LabChartTextReader::looksLikeLabChart(text.toStdString()));
+        const Recording r = LabChartTextReader().read(write("bom.txt", text));
+        QCOMPARE(r.channels.size(), std::size_t(2));
+        QCOMPARE(r.channels[0].samples, std::vector<double>({1.0, 3.0}));
+        QCOMPARE(r.channels[1].samples, std::vector<double>({2.0, 4.0}));
+    }
+
+    void testMoreSamplesThanTheLimitIsRefusedNamingTheLine()
+    {
+        sare::storage::ImportOptions options;
+        options.maxSamples = 5; // 2 channels: the third row is one too many
+        try {
+            LabChartTextReader(options).read(
+                write("limit.txt", header() + "0\t1\t2\r\n0.01\t1\t2\r\n0.02\t1\t2\r\n"));
+            QFAIL("the sample limit was not applied");
+        } catch (const ImportError &e) {
+            QCOMPARE(e.line(), qint64(12));
+            QVERIFY2(e.text().contains("more than 5 samples"), qPrintable(e.text()));
+        }
+    }
+
     void testLooksLikeLabChartRecognisesTheHeader()
     {
         QVERIFY(LabChartTextReader::looksLikeLabChart(header().toStdString()));
