@@ -22,7 +22,7 @@ int main(int argc, char **argv)
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("SARE Studio"));
     QApplication::setOrganizationName(QStringLiteral("SARE Studio"));
-    QApplication::setApplicationVersion(QStringLiteral(SARE_VERSION));
+    QApplication::setApplicationVersion(QStringLiteral(SARE_VERSION_FULL)); // About shows it
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
