@@ -11,15 +11,17 @@ It writes a CSV of 2 EMG channels at 10 kHz (default 2 minutes, ~35 MB, the
 size of a lifting trial) to a temporary directory, then times, best of
 --repeat wall-clock runs:
   - `sare emg summary --input FILE --json` as a process (import, pipeline,
-    lifts, JSON: what a user runs);
+    lifts, JSON: what a user runs), and `sare emg channels FILE` (the import
+    alone) to show the import's share;
   - pandas.read_csv + scipy.signal.sosfiltfilt computing the same peak (max of
     the 10 Hz envelope of the rectified 50-400 Hz band-pass) and iEMG
     (trapezoid of the rectified signal), once in this process (imports not
     counted, the kindest reading for Python) and once as a `python3 -c`
     process (imports counted, as a user's script pays them).
 It checks that both give the same peak and iEMG per channel (relative
-difference <= 1e-9), and prints both times, the ratios and each side's peak
-resident memory. Without python3-scipy/python3-pandas only the sare side runs.
+difference <= 1e-9), and prints wall and CPU (user + system) times, the
+ratios and each side's peak resident memory. On a shared machine the CPU
+ratio is the steadier figure: wall time also counts other processes' turns. Without python3-scipy/python3-pandas only the sare side runs.
 Speed is never a test (DESIGN §11): this is a custom target, not a ctest.
 """
 
@@ -79,11 +81,12 @@ def write_csv(path, minutes):
     return n
 
 
-def run_measured(argv):
-    """Wall seconds, stdout and the child's own peak RSS (MiB, from wait4)."""
+def run_measured(argv, env=None):
+    """Wall and CPU (user + system) seconds, stdout and peak RSS (MiB) of one
+    child process, from wait4: its own figures, not those of earlier children."""
     with tempfile.TemporaryFile() as out:
         start = time.perf_counter()
-        child = subprocess.Popen(argv, stdout=out, stderr=subprocess.PIPE)
+        child = subprocess.Popen(argv, stdout=out, stderr=subprocess.PIPE, env=env)
         _, status, usage = os.wait4(child.pid, 0)
         seconds = time.perf_counter() - start
         err = child.stderr.read()
@@ -92,13 +95,23 @@ def run_measured(argv):
         if code != 0:
             sys.exit("%s failed (%d): %s" % (argv[0], code, err.decode(errors="replace")))
         out.seek(0)
-        return seconds, out.read(), usage.ru_maxrss / 1024.0
+        return Run(seconds, usage.ru_utime + usage.ru_stime, out.read(), usage.ru_maxrss / 1024.0)
 
 
-def best_of(repeat, argv):
-    runs = [run_measured(argv) for _ in range(repeat)]
-    best = min(runs, key=lambda r: r[0])
-    return best[0], best[1], max(r[2] for r in runs)
+class Run:
+    def __init__(self, wall, cpu, out=b"", rss=0.0):
+        self.wall, self.cpu, self.out, self.rss = wall, cpu, out, rss
+
+
+def best_of(runs):
+    """Best wall and best CPU time (each its own minimum: on a shared machine
+    other processes inflate wall time, and page-cache state varies), max RSS."""
+    return Run(min(r.wall for r in runs), min(r.cpu for r in runs), runs[0].out, max(r.rss for r in runs))
+
+
+def line(label, run, repeat, note=""):
+    rss = ", peak RSS %.0f MiB" % run.rss if run.rss else ""
+    print("%-28s %6.3f s wall, %6.3f s CPU (best of %d)%s%s" % (label, run.wall, run.cpu, repeat, rss, note))
 
 
 def main():
@@ -117,9 +130,24 @@ def main():
         print("CSV: 2 channels x %d samples at 10 kHz (%.1f min), %.1f MB (written in %.1f s)"
               % (n, args.minutes, size_mb, time.perf_counter() - t0))
 
-        sare_s, sare_out, sare_rss = best_of(args.repeat, [args.sare, "emg", "summary", "--input", csv, "--json"])
-        sare = {c["name"]: c for c in json.loads(sare_out)["channels"]}
-        print("sare emg summary:        %.3f s wall (best of %d), peak RSS %.0f MiB" % (sare_s, args.repeat, sare_rss))
+        summary = best_of([run_measured([args.sare, "emg", "summary", "--input", csv, "--json"])
+                           for _ in range(args.repeat)])
+        sare = {c["name"]: c for c in json.loads(summary.out)["channels"]}
+        line("sare emg summary:", summary, args.repeat)
+        # The import alone (read, list channels): how much of the summary it is.
+        imported = best_of([run_measured([args.sare, "emg", "channels", csv, "--json"])
+                            for _ in range(args.repeat)])
+        line("  of which import (channels):", imported, args.repeat,
+             " = %.0f %% of the summary's CPU" % (100.0 * imported.cpu / summary.cpu))
+
+        # Not what users run, a pointer for the next step: the same command with
+        # glibc backing its heap by transparent huge pages. On a virtual machine
+        # first-touch page faults are a large part of the import's cost.
+        env = dict(os.environ, GLIBC_TUNABLES="glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:"
+                   "glibc.malloc.trim_threshold=4294967295")
+        huge = best_of([run_measured([args.sare, "emg", "summary", "--input", csv, "--json"], env)
+                        for _ in range(args.repeat)])
+        line("  (with malloc huge pages):", huge, args.repeat, " GLIBC_TUNABLES=glibc.malloc.hugetlb=1...")
 
         try:
             import pandas  # noqa: F401
@@ -132,14 +160,13 @@ def main():
         exec(compile(SCIPY_SCRIPT, "scipy_summary", "exec"), namespace)
         in_process = []
         for _ in range(args.repeat):
-            start = time.perf_counter()
+            wall, cpu = time.perf_counter(), time.process_time()
             reference = namespace["summary"](csv)
-            in_process.append(time.perf_counter() - start)
-        py_s = min(in_process)
-        proc_s, proc_out, py_rss = best_of(args.repeat, [sys.executable, "-c", SCIPY_SCRIPT, csv])
-        print("pandas + SciPy in-process: %.3f s wall (best of %d; imports not counted)" % (py_s, args.repeat))
-        print("pandas + SciPy as process: %.3f s wall (best of %d; imports counted), peak RSS %.0f MiB"
-              % (proc_s, args.repeat, py_rss))
+            in_process.append(Run(time.perf_counter() - wall, time.process_time() - cpu))
+        python = best_of(in_process)
+        script = best_of([run_measured([sys.executable, "-c", SCIPY_SCRIPT, csv]) for _ in range(args.repeat)])
+        line("pandas + SciPy in-process:", python, args.repeat, " (imports not counted)")
+        line("pandas + SciPy as process:", script, args.repeat, " (imports counted)")
 
         worst = 0.0
         for name, ref in reference.items():
@@ -154,8 +181,10 @@ def main():
         if worst > 1e-9:
             sys.exit("sare and SciPy disagree: relative difference %.3g > 1e-9" % worst)
         print("answers agree (max relative difference %.2g)" % worst)
-        print("speed-up: %.1fx vs in-process pandas+SciPy, %.1fx vs the script as a process (goal >= 8x)"
-              % (py_s / sare_s, proc_s / sare_s))
+        print("speed-up, wall: %.1fx vs in-process pandas+SciPy, %.1fx vs the script as a process"
+              % (python.wall / summary.wall, script.wall / summary.wall))
+        print("speed-up, CPU:  %.1fx vs in-process pandas+SciPy, %.1fx vs the script as a process (goal >= 8x)"
+              % (python.cpu / summary.cpu, script.cpu / summary.cpu))
     return 0
 
 
