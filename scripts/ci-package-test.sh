@@ -114,6 +114,18 @@ out=$(QT_QPA_PLATFORM=offscreen timeout 30 "$root/usr/bin/sare-studio" --version
 echo "$out"
 check "sare-studio --version says 'sare-studio $version (commit ...)'" \
   test "${out%% (commit *}" = "sare-studio $version"
+# The desktop entry's command line, run from the unpacked root: the program must accept
+# its options (it starts, then quits after half a second).
+exec_line=$(sed -n 's/^Exec=//p' "$root/usr/share/applications/sare-studio.desktop" | head -n 1)
+read -r -a exec_argv <<<"$exec_line"
+if [ "${exec_argv[0]:-}" = "sare-studio" ] &&
+   QT_QPA_PLATFORM=offscreen timeout 30 "$root/usr/bin/sare-studio" "${exec_argv[@]:1}" --quit-after 500 \
+     >"$work/exec.log" 2>&1; then
+  pass "the desktop entry's command starts: $exec_line"
+else
+  cat "$work/exec.log" >&2
+  fail "the desktop entry's command starts: $exec_line"
+fi
 shot="$work/sare-studio.png"
 QT_QPA_PLATFORM=offscreen timeout 60 "$root/usr/bin/sare-studio" --simulate --screenshot "$shot" \
   --quit-after 3000 >"$work/studio.log" 2>&1
