@@ -6,6 +6,7 @@
 #include "app/cli/Output.h"
 #include "app/cli/SafeOutputFile.h"
 #include "core/emg/EmgBenchmark.h"
+#include "core/emg/EmgChannelSelection.h"
 #include "core/emg/FastEmgPipeline.h"
 #include "core/storage/ImportError.h"
 #include "core/storage/RecordingReader.h"
@@ -33,7 +34,9 @@ time_s,raw,bandpassed,rectified,envelope with all 17 significant digits.
 
   --input FILE            recording (LabChart text, EDF/EDF+ or CSV)
   --format F              auto|csv|labchart|edf (default auto)
-  --channel NAME|N        channel name or 1-based index (default 1)
+  --channel NAME|N        channel name or 1-based index (default: the first
+                          channel labelled EMG that the filters can take, as
+                          "EMG 1" in sare's own recordings; else channel 1)
   --fs HZ                 sample rate of a CSV without a time column
   --output OUT.csv        where to write the stages: a new file (written to a
                           temporary file beside it, renamed into place when
@@ -116,6 +119,19 @@ void writeStages(SafeOutputFile &file, const storage::Channel &channel, const em
     file.commit();
 }
 
+// Without --channel: the first channel labelled EMG the filters can take
+// (EmgChannelSelection's rules), so sare's own recordings need no option;
+// "1" when there is none, which keeps the first channel's own error message.
+QString defaultChannel(const storage::Recording &recording, const emg::EmgPipelineSettings &settings)
+{
+    std::vector<emg::EmgChannelCandidate> candidates;
+    for (const storage::Channel &c : recording.channels)
+        candidates.push_back({c.name, c.sampleRateHz, c.samples.size(), c.gapSamples});
+    const emg::EmgChannelSelection s =
+        emg::selectEmgChannels(candidates, settings, std::nullopt, std::nullopt);
+    return s.selected.empty() ? QStringLiteral("1") : QString::number(s.selected.front() + 1);
+}
+
 int runEmgFilter(const QStringList &args)
 {
     const QString usage = QString::fromUtf8(kFilterUsage);
@@ -141,7 +157,7 @@ int runEmgFilter(const QStringList &args)
         input = cl.requiredText(QStringLiteral("input"));
         force = cl.flag(QStringLiteral("force"));
         output = cl.requiredText(QStringLiteral("output"));
-        channelName = cl.text(QStringLiteral("channel"), QStringLiteral("1"));
+        channelName = cl.text(QStringLiteral("channel"));
         const QString format = cl.text(QStringLiteral("format"), QStringLiteral("auto"));
         const auto parsedFormat = storage::importFormatFromName(format);
         if (!parsedFormat)
@@ -160,7 +176,8 @@ int runEmgFilter(const QStringList &args)
         // now rather than after a long import and filtering.
         SafeOutputFile::check(output, {input}, force);
         const storage::Recording recording = storage::RecordingReader(options).read(input);
-        const storage::Channel &channel = storage::RecordingReader::requireChannel(recording, channelName);
+        const storage::Channel &channel = storage::RecordingReader::requireChannel(
+            recording, channelName.isEmpty() ? defaultChannel(recording, settings) : channelName);
         // The moving RMS is not written, so it is not computed.
         emg::EmgPipelineSettings used = settings;
         used.movingRmsWindowMs = 0.0;

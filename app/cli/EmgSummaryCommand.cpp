@@ -8,6 +8,7 @@
 
 #include "core/emg/EmgChannelSelection.h"
 #include "core/emg/EmgLiftAnalysis.h"
+#include "core/emg/LiftSettingsJson.h"
 #include "core/storage/ImportError.h"
 #include "core/storage/RecordingReader.h"
 
@@ -159,33 +160,9 @@ QJsonObject summaryJson(const std::optional<emg::SampleSummary> &s)
 QJsonObject settingsJson(const emg::EmgPipelineSettings &pipeline, const emg::OnsetSettings &onset,
                          const emg::StrainSegmentationSettings &strain, const QString &strainChannel)
 {
-    QJsonObject lifts;
-    if (strainChannel.isEmpty()) {
-        lifts["source"] = QStringLiteral("envelope");
-        lifts["onset_rule"] = onset.rule == emg::OnsetSettings::ThresholdRule::BaselineSd
-                                  ? QStringLiteral("baseline_mean_plus_k_sd")
-                                  : QStringLiteral("baseline_plus_fraction_of_peak");
-        lifts["onset_k"] = onset.sdMultiplier;
-        lifts["onset_fraction"] = onset.peakFraction;
-        lifts["baseline_window"] = onset.baselineWindow == emg::OnsetSettings::BaselineWindow::Quietest
-                                       ? QStringLiteral("quietest")
-                                       : QStringLiteral("first");
-        lifts["baseline_s"] = onset.baselineWindowS;
-        lifts["min_active_s"] = onset.minActiveDurationS;
-        lifts["merge_gap_s"] = onset.mergeGapS;
-    } else {
-        lifts["source"] = QStringLiteral("strain");
-        lifts["strain_channel"] = strainChannel;
-        lifts["strain_polarity"] = strain.polarity == emg::StrainSegmentationSettings::Polarity::Rising
-                                       ? QStringLiteral("rising")
-                                       : QStringLiteral("falling");
-        lifts["strain_upper_fraction"] = strain.upperFraction;
-        lifts["strain_lower_fraction"] = strain.lowerFraction;
-        lifts["min_lift_s"] = strain.minDurationS;
-    }
     QJsonObject o;
     o["pipeline"] = pipeline.toJson();
-    o["lifts"] = lifts;
+    o["lifts"] = emg::liftSettingsJson(onset, strain, strainChannel);
     o["amplitude_normalisation"] = QStringLiteral("none");
     o["iemg_unit"] = QStringLiteral("signal unit x s");
     o["confidence_level"] = 0.95;

@@ -29,6 +29,7 @@ sare_core_library(sare_emg
     EmgLiftAnalysis.h EmgLiftAnalysis.cpp
     EmgChannelSelection.h EmgChannelSelection.cpp
     EmgBenchmark.h EmgBenchmark.cpp
+    LiftSettingsJson.h LiftSettingsJson.cpp
   LIBS Boost::headers)
 # No FMA contraction anywhere (also on AArch64, where GCC would contract by
 # default): results stay those of the written operation order, as SciPy's.

@@ -1,5 +1,5 @@
-// `sare emg summary` choosing its channels: by label in sare's own EDF+
-// recordings, channels the filters cannot take skipped with the reason
+// `sare emg summary` (and `emg filter`) choosing channels: by label in sare's
+// own EDF+ recordings, channels the filters cannot take skipped with the reason
 // (text and JSON skipped[]), and results that overflow reported as an error
 // naming the channel rather than a NaN iEMG with exit 0.
 
@@ -79,6 +79,17 @@ private Q_SLOTS:
             runSare({"emg", "summary", "--input", m_edf, "--channel", "SKS pressure", "--channel", "EMG 1"});
         QVERIFY2(text.exitCode == 0, text.err.constData());
         QVERIFY2(text.out.contains("skipped SKS pressure: sampled at 500 Hz"), text.out.constData());
+    }
+
+    void testFilterPicksTheEmgChannelByLabelToo()
+    {
+        const QString out = m_dir.filePath("stages.csv");
+        const Run r = runSare({"emg", "filter", "--input", m_edf, "--output", out, "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o.value("channel").toString(), QString("EMG 1"));
+        QCOMPARE(o.value("fs_hz").toDouble(), 10000.0);
+        QVERIFY(QFile::exists(out));
     }
 
     void testNothingToSummariseListsEveryReason()
