@@ -33,6 +33,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # bus plugins (socketcan, virtualcan) are in libqt6serialbus6 on Debian 12, which
 # shlibdeps already adds (there is no separate libqt6serialbus6-plugins package).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6sql6-sqlite")
+# Qt's socketcan plugin loads libsocketcan when it is there, to read the bus state and
+# set the bit rate; without it every connection logs "Cannot load library libsocketcan".
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libsocketcan2")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "can-utils, systemd")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 include(CPack)
