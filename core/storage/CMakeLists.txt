@@ -5,6 +5,7 @@ set(SARE_STORAGE_IMPORT_SOURCES
   ImportOptions.h ImportOptions.cpp
   TextFile.h TextFile.cpp
   TextFields.h TextFields.cpp
+  SampleMemory.h SampleMemory.cpp
   LabChartHeader.h LabChartHeader.cpp
   LabChartTextReader.h LabChartTextReader.cpp
   CsvReader.h CsvReader.cpp

@@ -1,6 +1,7 @@
 #include "core/storage/CsvReader.h"
 
 #include "core/storage/ImportError.h"
+#include "core/storage/SampleMemory.h"
 #include "core/storage/TextFields.h"
 #include "core/storage/TextFile.h"
 
@@ -215,6 +216,13 @@ private:
         std::string_view field;
         std::size_t channel = 0;
         for (std::size_t col = 0; col < m_columns; ++col) {
+            double v = 0.0;
+            if (f.nextPlainNumber(v)) { // the common case, in one pass over the bytes
+                m_targets[col]->push_back(v);
+                if (int(col) != m_timeColumn)
+                    ++channel;
+                continue;
+            }
             if (!f.next(field))
                 throw ImportError::atLine(m_file, lineNumber, {},
                                           QStringLiteral("row has %1 columns but the %2 (line %3) has %4")
@@ -222,7 +230,6 @@ private:
                                               .arg(firstRowName())
                                               .arg(m_headerLine)
                                               .arg(m_columns));
-            double v = 0.0;
             const FieldValue kind = parseNumber(field, v);
             const bool isTime = int(col) == m_timeColumn;
             if (kind == FieldValue::NotNumber || (isTime && kind != FieldValue::Number))
@@ -265,7 +272,7 @@ private:
         const auto rows =
             std::min(std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16, m_sampleLimitRows + 1);
         for (auto *target : m_targets)
-            target->reserve(rows);
+            reserveSamples(*target, rows);
     }
 
     qint64 lineOfRow(std::size_t row) const { return m_headerLine + 1 + qint64(row); }

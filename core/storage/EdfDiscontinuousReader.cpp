@@ -1,6 +1,7 @@
 #include "core/storage/EdfDiscontinuousReader.h"
 
 #include "core/storage/ImportError.h"
+#include "core/storage/SampleMemory.h"
 #include "core/storage/TextFile.h"
 
 #include <QtEndian>
@@ -100,7 +101,7 @@ Recording EdfDiscontinuousReader::read(const EdfHeader &h) const
         ch.sampleRateHz = sig.samplesPerRecord / h.recordDurationS;
         ch.physicalMin = sig.physicalMin;
         ch.physicalMax = sig.physicalMax;
-        ch.samples.reserve(std::size_t(h.records * sig.samplesPerRecord));
+        reserveSamples(ch.samples, std::size_t(h.records * sig.samplesPerRecord));
         channelOf[s] = rec.channels.size();
         rec.channels.push_back(std::move(ch));
         // The EDF scaling: physical = (digital - dmin) * (pmax - pmin) / (dmax - dmin) + pmin.

@@ -3,6 +3,7 @@
 #include "core/storage/EdfDiscontinuousReader.h"
 #include "core/storage/EdfHeader.h"
 #include "core/storage/ImportError.h"
+#include "core/storage/SampleMemory.h"
 
 #include <QFile>
 #include <charconv>
@@ -118,6 +119,7 @@ Recording EdfReader::readChecked(const QString &path) const
         ch.sampleRateHz = double(p.smp_in_datarecord) / recordS;
         ch.physicalMin = p.phys_min;
         ch.physicalMax = p.phys_max;
+        reserveSamples(ch.samples, std::size_t(p.smp_in_file));
         ch.samples.resize(std::size_t(p.smp_in_file));
         for (qint64 at = 0; at < p.smp_in_file; at += kReadChunkSamples) {
             const int n = int(std::min(kReadChunkSamples, p.smp_in_file - at));

@@ -1,7 +1,6 @@
 #include "core/storage/ImportBenchmark.h"
 
-#include "core/storage/CsvReader.h"
-#include "core/storage/LabChartTextReader.h"
+#include "core/storage/RecordingReader.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -19,6 +18,7 @@ namespace {
 constexpr int kChannels = 8;
 constexpr double kRateHz = 10000.0;
 constexpr std::size_t kFlushBytes = 4 << 20;
+constexpr int kRuns = 3;
 
 // Values shaped like an EMG export: a few mV of noise-like signal printed with
 // LabChart's usual 7 significant digits.
@@ -79,23 +79,35 @@ double threadCpuSeconds()
     return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
-template <typename Reader> ImportBenchmarkResult measure(const QString &format, const QString &path)
+// The reader users run: RecordingReader with format detection, as every
+// `sare emg` command opens its input. Best of kRuns reads (each maps the file
+// anew), so a burst of load from other processes does not set the figure.
+ImportBenchmarkResult measure(const QString &format, const QString &path)
 {
-    QElapsedTimer timer;
-    timer.start();
-    const double cpuStart = threadCpuSeconds();
-    const Recording rec = Reader().read(path);
-    const double cpuSeconds = threadCpuSeconds() - cpuStart;
-    const double seconds = double(timer.nsecsElapsed()) * 1e-9;
     ImportBenchmarkResult r;
     r.format = format;
     r.megabytes = double(QFileInfo(path).size()) / 1e6;
-    r.seconds = seconds;
-    r.mbPerS = seconds > 0 ? r.megabytes / seconds : 0.0;
-    r.cpuSeconds = cpuSeconds;
-    r.mbPerCpuS = cpuSeconds > 0 ? r.megabytes / cpuSeconds : 0.0;
-    for (const Channel &c : rec.channels)
-        r.samples += qint64(c.samples.size());
+    for (int run = 0; run < kRuns; ++run) {
+        QElapsedTimer timer;
+        timer.start();
+        const double cpuStart = threadCpuSeconds();
+        const Recording rec = RecordingReader().read(path);
+        const double cpuSeconds = threadCpuSeconds() - cpuStart;
+        const double seconds = double(timer.nsecsElapsed()) * 1e-9;
+        if (rec.format != format)
+            throw std::runtime_error(QStringLiteral("%1: detected as %2, written as %3")
+                                         .arg(path, rec.format, format)
+                                         .toStdString());
+        if (run == 0 || seconds < r.seconds)
+            r.seconds = seconds;
+        if (run == 0 || cpuSeconds < r.cpuSeconds)
+            r.cpuSeconds = cpuSeconds;
+        r.samples = 0;
+        for (const Channel &c : rec.channels)
+            r.samples += qint64(c.samples.size());
+    }
+    r.mbPerS = r.seconds > 0 ? r.megabytes / r.seconds : 0.0;
+    r.mbPerCpuS = r.cpuSeconds > 0 ? r.megabytes / r.cpuSeconds : 0.0;
     return r;
 }
 
@@ -152,8 +164,8 @@ std::vector<ImportBenchmarkResult> ImportBenchmark::run(const QString &directory
     writeLabChartText(labchart, megabytes);
     writeCsv(csv, megabytes);
     std::vector<ImportBenchmarkResult> results;
-    results.push_back(measure<LabChartTextReader>(QStringLiteral("labchart"), labchart));
-    results.push_back(measure<CsvReader>(QStringLiteral("csv"), csv));
+    results.push_back(measure(QStringLiteral("labchart"), labchart));
+    results.push_back(measure(QStringLiteral("csv"), csv));
     return results;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/storage/ImportError.h"
 #include "core/storage/LabChartHeader.h"
+#include "core/storage/SampleMemory.h"
 #include "core/storage/TextFields.h"
 #include "core/storage/TextFile.h"
 
@@ -169,11 +170,14 @@ private:
         std::size_t found = 0;
         double timeS = 0.0;
         if (m_hasTime) {
-            f.next(field);
             ++found;
-            if (parseNumber(field, timeS) != FieldValue::Number)
-                throw ImportError::atLine(m_file, m_line, QStringLiteral("time"),
-                                          QStringLiteral("%1 is not a number").arg(quoteForMessage(field)));
+            if (!f.nextPlainNumber(timeS)) {
+                f.next(field);
+                if (parseNumber(field, timeS) != FieldValue::Number)
+                    throw ImportError::atLine(
+                        m_file, m_line, QStringLiteral("time"),
+                        QStringLiteral("%1 is not a number").arg(quoteForMessage(field)));
+            }
             if (f.atEnd())
                 failColumns(found);
             if (!f.rest().empty() && f.rest().front() == '#') { // a comment without samples
@@ -189,11 +193,16 @@ private:
         if (m_rowsInBlock == 0)
             m_rec.blocks.back().startS = sampleTime(row);
         for (std::size_t c = 0; c < m_channels; ++c) {
+            Channel &ch = m_rec.channels[c];
+            double v = 0.0;
+            if (f.nextPlainNumber(v)) { // the common case, in one pass over the bytes
+                ++found;
+                ch.samples.push_back(v);
+                continue;
+            }
             if (!f.next(field) || (!field.empty() && field.front() == '#'))
                 failColumns(found);
             ++found;
-            Channel &ch = m_rec.channels[c];
-            double v = 0.0;
             const FieldValue kind = parseNumber(field, v);
             if (kind == FieldValue::Number) {
                 ch.samples.push_back(v);
@@ -311,7 +320,7 @@ private:
         const auto rows =
             std::min(std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16, m_sampleLimitRows + 1);
         for (Channel &ch : m_rec.channels)
-            ch.samples.reserve(rows);
+            reserveSamples(ch.samples, rows);
     }
 
     std::string_view m_text;

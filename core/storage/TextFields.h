@@ -6,6 +6,7 @@
 #include <QString>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <string_view>
@@ -46,6 +47,47 @@ enum class FieldValue { Number, Missing, NotNumber };
 // anything else, including inf, is NotNumber.
 FieldValue parseNumberSlow(std::string_view field, double &out);
 
+// Clinger's fast path, for the plain decimals exports are made of ("-0.1234567",
+// "12.5e-3"): at most 19 digits give an exact integer m, and with m < 2^53 and
+// |e| <= 22 both m and 10^|e| are exact doubles, so one multiplication or
+// division rounds once and equals std::from_chars' correctly rounded result.
+// Returns where the number ends, or nullptr when the text does not start with
+// such a number (the caller falls back to the general parser).
+inline const char *parsePlainDecimal(const char *p, const char *end, double &out)
+{
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const bool negative = p < end && *p == '-';
+    p += negative ? 1 : 0;
+    std::uint64_t m = 0;
+    int digits = 0, exp10 = 0;
+    for (; p < end && unsigned(*p - '0') < 10; ++p, ++digits)
+        m = m * 10 + unsigned(*p - '0');
+    if (p < end && *p == '.') {
+        for (++p; p < end && unsigned(*p - '0') < 10; ++p, ++digits, --exp10)
+            m = m * 10 + unsigned(*p - '0');
+    }
+    if (digits == 0 || digits > 19)
+        return nullptr;
+    if (p < end && (*p == 'e' || *p == 'E')) {
+        ++p;
+        const bool negativeExp = p < end && *p == '-';
+        p += p < end && (*p == '-' || *p == '+') ? 1 : 0;
+        int e = 0, expDigits = 0;
+        for (; p < end && unsigned(*p - '0') < 10 && expDigits < 4; ++p, ++expDigits)
+            e = e * 10 + (*p - '0');
+        if (expDigits == 0 || (p < end && unsigned(*p - '0') < 10))
+            return nullptr;
+        exp10 += negativeExp ? -e : e;
+    }
+    if (m > (std::uint64_t(1) << 53) || exp10 < -22 || exp10 > 22)
+        return nullptr;
+    const double v = exp10 < 0 ? double(m) / kPow10[-exp10] : double(m) * kPow10[exp10];
+    out = negative ? -v : v;
+    return p;
+}
+
 inline FieldValue parseNumber(std::string_view field, double &out)
 {
     const char *end = field.data() + field.size();
@@ -77,6 +119,27 @@ public:
         field = m_rest.substr(0, len);
         m_rest.remove_prefix(len + 1);
         return true; // a delimiter was consumed: one more (maybe empty) field follows
+    }
+    // The next field when it is a plain decimal ending at the delimiter or the
+    // line's end: parsed in the same pass that finds its end. Returns false
+    // and consumes nothing otherwise; the caller then takes next() and parseNumber().
+    bool nextPlainNumber(double &out)
+    {
+        if (!m_more)
+            return false;
+        const char *begin = m_rest.data(), *end = begin + m_rest.size();
+        const char *stop = parsePlainDecimal(begin, end, out);
+        if (!stop)
+            return false;
+        if (stop == end) {
+            m_rest = std::string_view();
+            m_more = false;
+            return true;
+        }
+        if (*stop != m_delimiter)
+            return false;
+        m_rest = std::string_view(stop + 1, std::size_t(end - stop - 1));
+        return true;
     }
     bool atEnd() const { return !m_more; }
     std::string_view rest() const { return m_more ? m_rest : std::string_view(); }

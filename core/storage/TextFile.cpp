@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -103,8 +104,13 @@ TextFile::TextFile(const QString &path, const ImportOptions &options) : m_name(d
     const qint64 size = m_file.size();
     if (size <= 0)
         throw ImportError::inFile(path, QStringLiteral("file is empty"));
-    if (const uchar *mapped = m_file.map(0, size)) {
+    if (uchar *mapped = m_file.map(0, size)) {
         m_bytes = std::string_view(reinterpret_cast<const char *>(mapped), std::size_t(size));
+#ifdef MADV_POPULATE_READ
+        // One call maps every page of the file instead of a page fault per 64 KiB
+        // as the parser walks it (those faults cost as much as the parsing itself).
+        ::madvise(mapped, std::size_t(size), MADV_POPULATE_READ);
+#endif
         return;
     }
     m_copy = m_file.readAll();

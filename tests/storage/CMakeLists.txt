@@ -9,6 +9,7 @@ sare_add_qtest(tst_edfdiscontinuous SOURCES tst_edfdiscontinuous.cpp LIBS sare_s
 sare_add_qtest(tst_csvreader SOURCES tst_csvreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_recordingreader SOURCES tst_recordingreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_importstreams SOURCES tst_importstreams.cpp LIBS sare_storage)
+sare_add_qtest(tst_textfields SOURCES tst_textfields.cpp LIBS sare_storage)
 
 # EDF+ recorder and recovery (recorder helper's lines)
 sare_add_qtest(tst_edfrecorder SOURCES tst_edfrecorder.cpp EdfReadBack.h LIBS sare_storage)
