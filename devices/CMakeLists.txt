@@ -8,6 +8,7 @@ add_library(sare_devices STATIC
   FrameCodec.h FrameCodec.cpp
   DbcParser.h DbcParser.cpp
   MonotonicClock.h MonotonicClock.cpp
+  InProcessCanBus.h InProcessCanBus.cpp
   LinkSettings.h LinkSettings.cpp
   LinkStatistics.h LinkStatistics.cpp
   SampleSink.h
@@ -17,4 +18,5 @@ target_include_directories(sare_devices PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sare_devices PUBLIC sare_core sare_resources Qt6::SerialBus Qt6::Network
                                    PRIVATE sare_build_flags)
 
+add_subdirectory(runtime)
 add_subdirectory(sim)

@@ -1,5 +1,7 @@
 #include "devices/LinkSettings.h"
 
+#include "devices/InProcessCanBus.h"
+
 #include <QCanBus>
 #include <QUrl>
 #include <stdexcept>
@@ -29,11 +31,26 @@ LinkSettings LinkSettings::fromConnectionString(const QString &connection)
     LinkSettings s;
     s.connectionString = connection.trimmed();
     const QString text = s.connectionString;
-    if (text == QLatin1String("sim") || text.startsWith(QLatin1String("sim:"))) {
-        const int port = text == QLatin1String("sim") ? kSimDefaultPort : parsePort(text.mid(4), text);
+    if (text == QLatin1String("sim")) {
+        // A private bus: nothing outside this session can join it (docs/architecture.md).
+        s.plugin = QLatin1String(InProcessCanBus::kPluginName);
+        s.interfaceName = InProcessCanBus::uniqueName();
+        s.simulated = true;
+        s.frameTimestamps = true;
+    } else if (text.startsWith(QLatin1String("sim:"))) {
+        // The simulated suit on a virtualcan port that other tools (SavvyCAN) can watch; the
+        // session refuses a port another process already serves (SuitSession::connect).
+        const int port = parsePort(text.mid(4), text);
         s.plugin = QStringLiteral("virtualcan");
         s.interfaceName = QStringLiteral("tcp://127.0.0.1:%1/can0").arg(port);
         s.simulated = true;
+        s.frameTimestamps = true;
+        s.exclusivePort = port;
+    } else if (text.startsWith(QLatin1String("inprocess:"))) {
+        s.plugin = QLatin1String(InProcessCanBus::kPluginName);
+        s.interfaceName = text.mid(10);
+        if (s.interfaceName.isEmpty())
+            fail(QStringLiteral("connection '%1': no bus name after 'inprocess:'").arg(text));
     } else {
         const qsizetype colon = text.indexOf(QLatin1Char(':'));
         if (colon <= 0)
@@ -54,7 +71,8 @@ LinkSettings LinkSettings::fromConnectionString(const QString &connection)
                 parsePort(QString::number(url.port()), text);
         }
     }
-    const QStringList plugins = QCanBus::instance()->plugins();
+    QStringList plugins = QCanBus::instance()->plugins();
+    plugins << QLatin1String(InProcessCanBus::kPluginName);
     if (!plugins.contains(s.plugin))
         fail(QStringLiteral("connection '%1': no CAN bus plugin '%2' (installed: %3)")
                  .arg(text, s.plugin, plugins.join(QStringLiteral(", "))));

@@ -7,8 +7,10 @@
 //   virtualcan:tcp://127.0.0.1:PORT/can0      Qt's virtualcan over localhost TCP; the first
 //                                             device to open a port becomes its server
 //   virtualcan:can0                           virtualcan on its default port 35468
-//   sim | sim:PORT                            the in-process simulated suit: virtualcan on
-//                                             127.0.0.1:PORT (default 35468) channel can0
+//   sim                                       the simulated suit on a private in-process bus
+//   sim:PORT                                  the simulated suit on virtualcan 127.0.0.1:PORT,
+//                                             refused when another process serves that port
+//   inprocess:NAME                            an in-process bus (InProcessCanBus.h)
 //   <plugin>:<interface>                      any other installed Qt CAN bus plugin
 
 #include "devices/SuitMessages.h"
@@ -17,13 +19,15 @@
 
 namespace sare::devices {
 
-constexpr int kSimDefaultPort = 35468; // virtualcan's own default: SavvyCAN etc. can watch the sim bus
-
 struct LinkSettings {
     QString connectionString; // as given
     QString plugin;           // Qt CAN bus plugin, e.g. "socketcan", "virtualcan"
     QString interfaceName;    // the plugin's interface, e.g. "can0", "tcp://127.0.0.1:35468/can0"
     bool simulated = false;   // chosen by "sim": the simulated nodes are expected on this bus
+    // Receive time = the frame's own timestamp (a simulated node stamps its frames with its
+    // timeline), instead of the host clock at read time; see docs/architecture.md, "Time".
+    bool frameTimestamps = false;
+    int exclusivePort = 0; // sim:PORT: the TCP port must not already be served by another process
 
     NodeId localNode = NodeId::Host;      // who this link speaks for (sim nodes may use Sks/Actuator)
     int bitrateBitsPerSecond = 1'000'000; // the bus's bitrate, for the load estimate (set by the system)

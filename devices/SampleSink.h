@@ -19,6 +19,8 @@ public:
     virtual void onHeartbeat(const HostHeartbeat &) {} // likewise
     virtual void onFrameRejected(RejectReason, const QString &) {} // CRC/counter/range faults
     virtual void onNodeOnlineChanged(NodeId, bool) {}
+    // Every frame read (before decoding) or written, for the raw frame log.
+    virtual void onRawFrame(const QCanBusFrame &, bool /*transmitted*/, control::TimeUs /*wallUs*/) {}
 };
 
 } // namespace sare::devices

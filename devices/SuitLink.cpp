@@ -1,5 +1,6 @@
 #include "devices/SuitLink.h"
 
+#include "devices/InProcessCanBus.h"
 #include "devices/MonotonicClock.h"
 #include "devices/SuitProtocol.h"
 
@@ -69,8 +70,7 @@ void SuitLink::open()
     setState(m_everConnected ? State::Reconnecting : State::Connecting,
              QStringLiteral("connecting to %1 (attempt %2)").arg(m_settings.connectionString).arg(m_attempt));
     QString error;
-    QCanBusDevice *device =
-        QCanBus::instance()->createDevice(m_settings.plugin, m_settings.interfaceName, &error);
+    QCanBusDevice *device = createCanDevice(m_settings.plugin, m_settings.interfaceName, &error);
     if (!device) {
         handleLoss(QStringLiteral("cannot create %1 device '%2': %3")
                        .arg(m_settings.plugin, m_settings.interfaceName, error));
@@ -180,11 +180,25 @@ void SuitLink::setState(State newState, const QString &text)
     emit stateChanged(newState, text);
 }
 
+void SuitLink::drainReceived()
+{
+    readFrames();
+}
+
 void SuitLink::readFrames()
 {
     while (m_device && m_device->framesAvailable()) {
         const QCanBusFrame frame = m_device->readFrame();
-        const control::TimeUs nowUs = monotonicNowUs();
+        const control::TimeUs wallUs = monotonicNowUs();
+        m_frameWallUs = wallUs;
+        // The receive time the controller judges by: the frame's own stamp when its sender
+        // keeps a timeline (a simulated node), else the host clock now.
+        const control::TimeUs nowUs = m_settings.frameTimestamps ? frame.timeStamp().seconds() * 1'000'000 +
+                                                                       frame.timeStamp().microSeconds()
+                                                                 : wallUs;
+        m_frameUs = nowUs;
+        if (SampleSink *sink = m_sink.load())
+            sink->onRawFrame(frame, false, wallUs);
         if (frame.frameType() == QCanBusFrame::ErrorFrame) {
             ++m_statistics.busErrors;
             emit busError(m_device->interpretErrorFrame(frame));
@@ -198,7 +212,7 @@ void SuitLink::readFrames()
             emit frameRejected(result.reason, result.detail);
             continue;
         }
-        markSeen(senderOf(result.message), nowUs);
+        markSeen(senderOf(result.message), wallUs);
         dispatch(result.message);
     }
 }
@@ -298,6 +312,8 @@ bool SuitLink::writeFrame(const QCanBusFrame &frame)
         return false;
     }
     m_traffic.countTx(frame);
+    if (SampleSink *sink = m_sink.load())
+        sink->onRawFrame(frame, true, monotonicNowUs());
     return true;
 }
 

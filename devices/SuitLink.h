@@ -55,6 +55,12 @@ public:
 
     LinkStatistics lastStatistics() const; // copy of the last statisticsUpdated
 
+    // Link thread only: reads every frame the device already holds (so timeouts are judged
+    // after them), and the host clock at which the frame being handled was read.
+    void drainReceived();
+    control::TimeUs frameReadWallUs() const { return m_frameWallUs; }
+    control::TimeUs frameReceivedUs() const { return m_frameUs; } // the time it is judged at
+
 public Q_SLOTS:
     void open();  // link thread: connect, and keep reconnecting until close()
     void close(); // link thread: disconnect, stop retrying
@@ -102,6 +108,8 @@ private:
     bool m_everConnected = false;
     int m_backoffMs = 0;
     int m_attempt = 0;
+    control::TimeUs m_frameWallUs = 0;
+    control::TimeUs m_frameUs = 0;
     std::array<control::TimeUs, kNodeCount> m_lastSeenUs{};
     std::array<bool, kNodeCount> m_online{};
     QTimer m_reconnectTimer;

@@ -12,6 +12,7 @@
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QLoggingCategory>
+#include <cmath>
 #include <stdexcept>
 
 namespace sare::cli {
@@ -20,7 +21,7 @@ namespace {
 
 const char *const kSimulateUsage =
     R"(usage: sare simulate --scenario S --duration SEC --out FILE.edf [--subject N] [--inject FAULT@SEC ...]
-                     [--realtime] [--artefacts] [--port P] [--json]
+                     [--frame-log LOG] [--realtime] [--artefacts] [--port P] [--json]
 
   --scenario S        unloaded-unassisted | loaded-unassisted | unloaded-assisted | loaded-assisted
   --duration SEC      simulated seconds, 1 to 7200
@@ -29,26 +30,28 @@ const char *const kSimulateUsage =
   --inject FAULT@SEC  inject a fault at a simulated time (repeatable). Faults: sensor-silence,
                       sensor-frozen, bit-flips, sensor-out-of-range, actuator-fault, over-pressure,
                       status-lost, heartbeat-lost, estop
+  --frame-log LOG     also write every CAN frame the host saw, in can-utils candump -L format
   --realtime          run at 1x (default: fast lockstep, same frames, simulated time)
   --artefacts         add mains hum (50 Hz) and ECG to the synthetic EMG
-  --port P            virtualcan port on 127.0.0.1 (default 35468)
+  --port P            put the suit on virtualcan 127.0.0.1:P so other tools can watch it (default:
+                      a private in-process bus); refused when another program serves that port
   --json              print one JSON object
 
-Runs simulated nodes <-> virtualcan <-> link thread (controller + safety monitor) <-> EDF+
+Runs simulated nodes <-> CAN bus <-> suit session (link thread (controller + safety monitor) <-> EDF+
 recorder. Prints frames, lifts, state transitions, fault detection times, reaction latency
 (wall clock, frame received -> command written) and an EMG summary.)";
 
 const char *const kBenchUsage = R"(usage: sare bench control [--seconds S] [--port P] [--json]
 
   --seconds S         seconds of real-time closed loop, 1 to 3600 (default 10)
-  --port P            virtualcan port on 127.0.0.1 (default 35468)
+  --port P            virtualcan port on 127.0.0.1 (default: a private in-process bus)
   --json              print one JSON object
 
 Measures, on the host's link thread, the wall-clock time from an SKS frame received over
-virtualcan (500 Hz) to the actuator command written, with the controller assisting
+the bus (500 Hz) to the actuator command written, with the controller assisting
 (loaded-assisted scenario). Prints p50, p99, max in microseconds and the count; target p99 < 500.)";
 
-QJsonObject latencyJson(const sim::LatencyHistogram &h, double scale)
+QJsonObject latencyJson(const runtime::LatencyHistogram &h, double scale)
 {
     QJsonObject o;
     o[QStringLiteral("p50")] = double(h.percentileUs(0.50)) * scale;
@@ -83,6 +86,10 @@ QJsonObject resultJson(const sim::ClosedLoopOptions &options, const sim::ClosedL
                                               {QStringLiteral("host_sent"), double(r.hostFramesSent)},
                                               {QStringLiteral("suit_received"), double(r.suitFramesReceived)},
                                               {QStringLiteral("lockstep_stalls"), double(r.stalls)}};
+    o[QStringLiteral("host_stalls")] = double(r.hostStalls);
+    o[QStringLiteral("rings")] =
+        QJsonObject{{QStringLiteral("recorder_dropped"), double(r.recordDropped)},
+                    {QStringLiteral("frame_log_dropped"), double(r.frameLogDropped)}};
     o[QStringLiteral("lifts")] = r.lifts;
 
     QJsonArray transitions;
@@ -109,9 +116,30 @@ QJsonObject resultJson(const sim::ClosedLoopOptions &options, const sim::ClosedL
             j[QStringLiteral("host_fault")] = f.hostFault;
         j[QStringLiteral("actuator_held_after_ms")] =
             f.actuatorHeld ? QJsonValue(f.actuatorHeldAfterMs) : QJsonValue();
+        j[QStringLiteral("injected")] = true;
         faults.append(j);
     }
+    // Every fault the host latched, injected or not, with its detection time: the list cannot
+    // disagree with the controller.
+    for (const sim::LatchedFault &f : r.latchedFaults) {
+        bool explained = false;
+        for (const sim::FaultOutcome &i : r.faults)
+            explained = explained ||
+                        (i.detected && std::abs(i.injectedAtS + i.detectedAfterMs / 1000.0 - f.atS) < 1e-6);
+        if (explained)
+            continue;
+        faults.append(
+            QJsonObject{{QStringLiteral("name"), QLatin1String(control::toString(f.record.code))},
+                        {QStringLiteral("injected"), false},
+                        {QStringLiteral("detected"), true},
+                        {QStringLiteral("detected_at_s"), f.atS},
+                        {QStringLiteral("host_fault"), QLatin1String(control::toString(f.record.code))},
+                        {QStringLiteral("value"), f.record.value},
+                        {QStringLiteral("limit"), f.record.limit},
+                        {QStringLiteral("description"), QLatin1String(control::describe(f.record.code))}});
+    }
     o[QStringLiteral("faults")] = faults;
+    o[QStringLiteral("latched_faults")] = double(r.latchedFaults.size());
     o[QStringLiteral("reaction_latency_ms")] = latencyJson(r.latency, 1e-3);
     o[QStringLiteral("output")] = r.outPath;
     o[QStringLiteral("emg")] = QJsonObject{{QStringLiteral("iemg_mv_s"), r.emg.iemgVs * 1e3},
@@ -182,7 +210,8 @@ int runSimulate(const QStringList &args)
     try {
         const CommandLine cl(args,
                              {QStringLiteral("scenario"), QStringLiteral("duration"), QStringLiteral("out"),
-                              QStringLiteral("subject"), QStringLiteral("inject"), QStringLiteral("port")},
+                              QStringLiteral("subject"), QStringLiteral("inject"), QStringLiteral("port"),
+                              QStringLiteral("frame-log")},
                              {QStringLiteral("realtime"), QStringLiteral("artefacts"), QStringLiteral("json"),
                               QStringLiteral("help")});
         if (cl.flag(QStringLiteral("help"))) {
@@ -198,7 +227,10 @@ int runSimulate(const QStringList &args)
         options.durationS = cl.number(QStringLiteral("duration"), 1.0, 7200.0);
         options.outPath = cl.requiredText(QStringLiteral("out"));
         options.subjectSeed = std::uint64_t(cl.integer(QStringLiteral("subject"), 1, 1, 1'000'000));
-        options.port = cl.integer(QStringLiteral("port"), 35468, 1024, 65535);
+        if (cl.has(QStringLiteral("port")))
+            options.connection =
+                QStringLiteral("sim:%1").arg(cl.integer(QStringLiteral("port"), 35468, 1024, 65535));
+        options.frameLogPath = cl.text(QStringLiteral("frame-log"));
         options.realTime = cl.flag(QStringLiteral("realtime"));
         options.emgArtefacts = cl.flag(QStringLiteral("artefacts"));
         json = cl.flag(QStringLiteral("json"));
@@ -251,28 +283,31 @@ int runBenchControl(const QStringList &args)
         if (!cl.positional().isEmpty())
             throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
         options.durationS = cl.number(QStringLiteral("seconds"), 10.0, 1.0, 3600.0);
-        options.port = cl.integer(QStringLiteral("port"), 35468, 1024, 65535);
+        if (cl.has(QStringLiteral("port")))
+            options.connection =
+                QStringLiteral("sim:%1").arg(cl.integer(QStringLiteral("port"), 35468, 1024, 65535));
         json = cl.flag(QStringLiteral("json"));
     } catch (const UsageError &e) {
         return usageFailure(e.message(), usage);
     }
     try {
         const sim::ClosedLoopResult r = sim::runClosedLoop(options);
-        const sim::LatencyHistogram &h = r.latency;
+        const runtime::LatencyHistogram &h = r.latency;
         if (h.count() == 0)
             return runtimeFailure(QStringLiteral("bench control: no SKS frame reached the controller"));
         QJsonObject o = latencyJson(h, 1.0);
         o[QStringLiteral("unit")] = QStringLiteral("us");
         o[QStringLiteral("seconds")] = options.durationS;
         o[QStringLiteral("sample_rate_hz")] = options.sksRateHz;
-        o[QStringLiteral("target_p99_us")] = 500;
-        o[QStringLiteral("meets_target")] = h.percentileUs(0.99) < 500;
+        o[QStringLiteral("target_p99_us")] = 50; // DESIGN §11
+        o[QStringLiteral("meets_target")] = h.percentileUs(0.99) < 50;
+        o[QStringLiteral("host_stalls")] = double(r.hostStalls);
         if (json)
             printJson(o);
         else
             printText(
                 QStringLiteral("control reaction (frame received -> command written), %1 frames over %2 s:\n"
-                               "  p50 %3 us, p99 %4 us, max %5 us (target p99 < 500 us)")
+                               "  p50 %3 us, p99 %4 us, max %5 us (target p99 < 50 us)")
                     .arg(h.count())
                     .arg(options.durationS)
                     .arg(h.percentileUs(0.5))

@@ -1,71 +1,43 @@
 #pragma once
-// Composition for the GUI: the suit link on its own thread with the assist
-// controller host on that same thread, and, with --simulate, the simulated
-// suit on a third thread (it hosts the virtualcan relay, so a busy GUI cannot
-// stall the bus). The GUI reads through SuitControlPort and LiveSignals only.
+// The GUI's composition of the suit session (docs/architecture.md,
+// "Composition"): a runtime::SuitSession, plus the simulated suit as its peer
+// for --simulate, adapted to the panel's SuitControlPort. The live view
+// drains the session's live ring (LiveSignals) once per displayed frame.
 
-#include "devices/LinkStatistics.h"
 #include "devices/LiveSignals.h"
-#include "devices/SuitLink.h"
-#include "devices/sim/ControlLoopHost.h"
+#include "devices/runtime/SuitSession.h"
 #include "devices/sim/SimClock.h"
 #include "ui/SuitControlPort.h"
 
-#include <QMutex>
-#include <QObject>
-#include <QThread>
-#include <QTimer>
 #include <memory>
 
-namespace sare::devices {
-class SuitLinkThread;
-}
 namespace sare::sim {
 class SimulatedSuit;
 }
 
 namespace sare::studio {
 
-class StudioSuitSession : public QObject, public ui::SuitControlPort {
-    Q_OBJECT
+class StudioSuitSession : public ui::SuitControlPort {
 public:
-    // connection: a LinkSettings connection string ("sim", "socketcan:can0", ...).
-    StudioSuitSession(const QString &connection, devices::LiveSignals &live, QObject *parent = nullptr);
+    StudioSuitSession(const QString &connection, devices::LiveSignals &live);
     ~StudioSuitSession() override;
 
-    // Starts the simulated suit (for "sim"), the link and the controller. False with error set
-    // when the connection string is wrong or the simulated suit cannot open its bus.
     bool start(QString *error);
-    void stop();
+    void stop() { m_session->disconnectSuit(); }
 
-    void requestArm() override;
-    void requestDisarm() override;
-    void requestAcknowledge() override;
-    void requestEmergencyStop() override;
+    void requestArm() override { m_session->arm(); }
+    void requestDisarm() override { m_session->disarm(); }
+    void requestAcknowledge() override { m_session->acknowledge(); }
+    void requestEmergencyStop() override { m_session->emergencyStop(); }
     ui::SuitStatusSnapshot status() const override;
 
-    double activationThresholdKpa() const;
+    double activationThresholdKpa() const { return m_session->activeSettings().activationPressureKpa; }
+    runtime::SuitSession &session() { return *m_session; }
 
 private:
-    void drainHostRecords();
-
-    QString m_connection;
-    devices::LiveSignals &m_live;
     sim::SimClock m_clock{sim::SimClock::Mode::RealTime};
-    QThread m_simThread;
-    sim::SimulatedSuit *m_suit = nullptr; // lives on m_simThread
-    std::unique_ptr<devices::SuitLinkThread> m_linkThread;
-    std::unique_ptr<sim::ControlLoopHost> m_host;
-    sim::HostSignalQueue m_queue;
-    QTimer *m_serviceTimer = nullptr; // lives on the link thread
-    QTimer m_drainTimer;              // GUI thread
-    std::vector<sim::HostSksRecord> m_sks;
-    std::vector<sim::HostStatusRecord> m_status;
-
-    mutable QMutex m_statusMutex; // guards the three below (written by queued link signals)
-    QString m_linkText;
-    bool m_linkUp = false;
-    devices::LinkStatistics m_statistics;
+    std::unique_ptr<sim::SimulatedSuit> m_suit;
+    std::unique_ptr<runtime::SuitSession> m_session;
 };
 
 } // namespace sare::studio

@@ -69,6 +69,8 @@ public:
     void onActuatorStatus(const ActuatorStatus &status);
     void onFrameRejected(FrameRejectReason reason, TimeUs now);
     ActuatorCommand tick(TimeUs now);
+    // The host was not scheduled for a while (see SafetyMonitor::excuseHostStall).
+    void excuseHostStall(TimeUs now) { m_safety.excuseHostStall(now); }
 
     OperatorResult arm(TimeUs now);
     OperatorResult disarm(TimeUs now);

@@ -158,6 +158,14 @@ void SafetyMonitor::clearEStop(EStopSource source, TimeUs)
     m_estopSources &= std::uint8_t(~(1u << static_cast<unsigned>(source)));
 }
 
+void SafetyMonitor::excuseHostStall(TimeUs now)
+{
+    if (m_sampleSeen && m_lastSampleUs < now)
+        m_lastSampleUs = now;
+    if (m_statusSeen && m_lastStatus.receivedUs < now)
+        m_lastStatus.receivedUs = now;
+}
+
 bool SafetyMonitor::sensorSilent(TimeUs now) const
 {
     return m_sampleSeen && now - m_lastSampleUs > m_sensorTimeoutUs;

@@ -40,6 +40,10 @@ public:
     void estop(EStopSource source, TimeUs now);
     void clearEStop(EStopSource source, TimeUs now);
     void check(TimeUs now); // timeouts, when no input arrives
+    // The host itself was not scheduled until now: a gap in what it received says nothing about
+    // the nodes, so silence and status timeouts restart from now (a node that really went
+    // silent is then caught one timeout later). See docs/architecture.md, "Time".
+    void excuseHostStall(TimeUs now);
 
     bool faulted() const { return m_latched != 0; }
     FaultMask latched() const { return m_latched; }

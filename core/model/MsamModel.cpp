@@ -30,8 +30,10 @@ std::string rangeText(double lo, double hi)
 
 void requireIn(double value, double lo, double hi, const char *name)
 {
-    require(std::isfinite(value) && value >= lo && value <= hi,
-            std::string(name) + " " + std::to_string(value) + " is outside " + rangeText(lo, hi));
+    // The message is built only on failure: these checks sit on the simulator's 1 kHz step.
+    if (std::isfinite(value) && value >= lo && value <= hi)
+        return;
+    require(false, std::string(name) + " " + std::to_string(value) + " is outside " + rangeText(lo, hi));
 }
 
 } // namespace

@@ -186,7 +186,8 @@ bool EdfRecorder::append(int channelIndex, const double *samples, std::size_t co
     if (samples == nullptr)
         return fail(QStringLiteral("%1: channel %2: no sample buffer").arg(m_path).arg(channelIndex));
     ChannelState &c = m_channels[std::size_t(channelIndex)];
-    c.pending.reserve(c.pending.size() + count);
+    // No exact reserve here: it would defeat the vector's geometric growth and copy the whole
+    // pending buffer on every call (quadratic when one channel runs ahead of the others).
     for (std::size_t i = 0; i < count; ++i) {
         double v = samples[i];
         if (std::isnan(v)) {

@@ -1,10 +1,8 @@
 add_library(sare_sim STATIC
   ActuatorNode.cpp
-  ClosedLoopRecorder.cpp
+  SimulatedRunMonitor.cpp
   ClosedLoopRun.cpp
-  ControlLoopHost.cpp
   FaultInjection.cpp
-  LatencyHistogram.cpp
   LiftTrajectory.cpp
   Scenario.cpp
   SimulatedSuit.cpp
@@ -12,4 +10,4 @@ add_library(sare_sim STATIC
   SubjectProfile.cpp
   SyntheticEmg.cpp
   VirtualSubject.cpp)
-target_link_libraries(sare_sim PUBLIC sare_devices PRIVATE sare_build_flags)
+target_link_libraries(sare_sim PUBLIC sare_runtime PRIVATE sare_build_flags)

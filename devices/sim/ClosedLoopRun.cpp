@@ -1,18 +1,12 @@
 #include "devices/sim/ClosedLoopRun.h"
 
-#include "devices/LinkSettings.h"
-#include "devices/MonotonicClock.h"
-#include "devices/SuitLinkThread.h"
-#include "devices/sim/ControlLoopHost.h"
+#include "devices/runtime/SuitSession.h"
 #include "devices/sim/SimulatedSuit.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QThread>
-#include <QTimer>
-#include <cmath>
-#include <memory>
 #include <stdexcept>
 
 namespace sare::sim {
@@ -22,7 +16,7 @@ using control::TimeUs;
 
 namespace {
 
-// Pumps the calling thread's events (the virtualcan relay lives there) until done() or timeout.
+// Pumps the calling thread's events until done() or timeout.
 template <typename Done> bool pumpUntil(Done done, int timeoutMs)
 {
     QElapsedTimer waited;
@@ -36,45 +30,43 @@ template <typename Done> bool pumpUntil(Done done, int timeoutMs)
     return true;
 }
 
-// Forwards to the recorder and plays the operator: arms assisted scenarios.
-class RunObserver : public SuitObserver {
+// Plays the operator (arms assisted scenarios) and feeds the monitor; on the suit's thread.
+class Operator : public SuitObserver {
 public:
-    RunObserver(ClosedLoopRecorder &recorder, ControlLoopHost &host, const ClosedLoopOptions &options)
-        : m_recorder(recorder), m_host(host), m_options(options)
+    Operator(SimulatedRunMonitor &monitor, runtime::SuitSession &session, const ClosedLoopOptions &options)
+        : m_monitor(monitor), m_session(session), m_options(options)
     {
     }
     void onStep(const SuitStep &step) override
     {
-        m_recorder.onStep(step);
-        const double timeS = double(step.timeUs) * 1e-6;
-        if (isAssisted(m_options.scenario) && !m_armed && timeS >= m_options.armAtS) {
-            if (m_host.state() != ControllerState::Disarmed)
-                m_armed = true;
-            else if (step.timeUs - m_lastArmRequestUs >= 200'000) {
-                m_host.requestArm();
-                m_lastArmRequestUs = step.timeUs;
-            }
+        m_monitor.onStep(step);
+        if (!isAssisted(m_options.scenario) || m_armed ||
+            double(step.timeUs - m_originUs) * 1e-6 < m_options.armAtS)
+            return;
+        if (m_session.status().controllerState != ControllerState::Disarmed)
+            m_armed = true;
+        else if (step.timeUs - m_lastArmRequestUs >= 200'000) {
+            m_session.arm(); // retried until accepted (the first samples must have arrived)
+            m_lastArmRequestUs = step.timeUs;
         }
-        if (++m_steps % 100 == 0)
-            m_recorder.addTransitions(m_host.takeTransitions());
     }
-    void onFaultInjected(const ScheduledFault &f, TimeUs t) override { m_recorder.onFaultInjected(f, t); }
-    void onLiftStarted(int i, TimeUs t) override { m_recorder.onLiftStarted(i, t); }
-    void onLiftEnded(int i, TimeUs t) override { m_recorder.onLiftEnded(i, t); }
+    void onFaultInjected(const ScheduledFault &f, TimeUs t) override { m_monitor.onFaultInjected(f, t); }
+    void onLiftStarted(int i, TimeUs t) override { m_monitor.onLiftStarted(i, t); }
+    void onLiftEnded(int i, TimeUs t) override { m_monitor.onLiftEnded(i, t); }
+    void setOrigin(TimeUs originUs) { m_originUs = originUs; }
 
 private:
-    ClosedLoopRecorder &m_recorder;
-    ControlLoopHost &m_host;
+    SimulatedRunMonitor &m_monitor;
+    runtime::SuitSession &m_session;
     const ClosedLoopOptions &m_options;
     bool m_armed = false;
-    TimeUs m_lastArmRequestUs = -1'000'000;
-    std::int64_t m_steps = 0;
+    TimeUs m_originUs = 0;
+    TimeUs m_lastArmRequestUs = -1'000'000'000;
 };
 
 SimulatedSuitConfig suitConfigFor(const ClosedLoopOptions &o)
 {
     SimulatedSuitConfig c;
-    c.busInterface = QStringLiteral("tcp://127.0.0.1:%1/can0").arg(o.port);
     c.subject.profile = SubjectProfile::fromSeed(o.subjectSeed);
     c.subject.handLoadKg = isLoaded(o.scenario) ? kScenarioLoadKg : 0.0;
     c.subject.msamCoupled = isAssisted(o.scenario);
@@ -98,83 +90,56 @@ std::uint64_t total(const devices::LinkStatistics &s, bool rx)
     return n;
 }
 
+[[noreturn]] void fail(const QString &message)
+{
+    throw std::runtime_error(message.toStdString());
+}
+
 } // namespace
 
 ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
 {
     if (!(options.durationS > 0))
-        throw std::runtime_error("closed loop: duration must be positive");
-    if (options.port < 1 || options.port > 65535)
-        throw std::runtime_error("closed loop: port must be 1-65535");
+        fail(QStringLiteral("closed loop: duration must be positive"));
 
     SimClock clock(options.realTime ? SimClock::Mode::RealTime : SimClock::Mode::Stepped);
     SimulatedSuit suit(suitConfigFor(options), clock);
+    runtime::SessionOptions so;
+    so.connection = options.connection;
+    so.peer = &suit;
+    so.time = &clock;
+    so.lockstep = true; // the suit runs on this thread in both modes; only its pacing differs
+    so.clockIsSimulated = !options.realTime;
+    so.linkOnCallerThread = !options.realTime;
+    so.statisticsIntervalMs = 100;
+    runtime::SuitSession session(so);
+    SimulatedRunMonitor monitor(&session.auxiliaryInput(), suit.config().emg.sampleRateHz);
+    Operator op(monitor, session, options);
+
     QString error;
-    // The suit connects first, from this thread, so the virtualcan relay lives here.
-    if (!suit.connectBus(3000, &error))
-        throw std::runtime_error(error.toStdString());
+    if (!session.connectSuit(&error))
+        fail(error);
+    if (!pumpUntil([&] { return session.status().linkState == devices::SuitLink::State::Connected; }, 3000))
+        fail(QStringLiteral("closed loop: the host link did not connect to %1").arg(options.connection));
+    pumpUntil([] { return false; }, 20); // the virtualcan relay reads both "connect" lines
 
-    devices::LinkSettings settings = devices::LinkSettings::fromConnectionString(
-        QStringLiteral("virtualcan:tcp://127.0.0.1:%1/can0").arg(options.port));
-    settings.heartbeatIntervalMs = 0; // ControlLoopHost sends heartbeats by the SimClock
-    settings.statisticsIntervalMs = 100;
-    auto linkThread = std::make_unique<devices::SuitLinkThread>(settings);
-    devices::SuitLink *link = linkThread->link();
-
-    ControlLoopHostConfig hostConfig;
-    hostConfig.controlPeriodMs = 1000.0 / options.sksRateHz;
-    ControlLoopHost host(
-        *link, [&clock] { return clock.nowUs(); }, hostConfig);
-    HostSignalQueue queue;
-    host.setRecordQueue(&queue);
-    FrameTimeline timeline;
-    if (!options.realTime) {
-        host.setFrameTimeline(&timeline);
-        suit.setFrameTimeline(&timeline);
+    if (!options.outPath.isEmpty()) {
+        runtime::RecordingRequest request;
+        request.path = options.outPath;
+        request.info.subjectCode = QStringLiteral("SIM-%1").arg(options.subjectSeed);
+        request.info.recordingNote =
+            QStringLiteral("simulated %1").arg(QLatin1String(toString(options.scenario)));
+        request.info.adminCode = QStringLiteral("sare simulate");
+        request.syncToDisk = options.realTime; // a fast run is reproducible from its seed
+        if (!options.realTime)
+            request.silentChannelLagS = 3600.0;
+        if (!session.startRecording(request, &error))
+            fail(QStringLiteral("cannot record to %1: %2").arg(options.outPath, error));
+        session.mark(QStringLiteral("scenario start %1").arg(QLatin1String(toString(options.scenario))));
     }
-    link->setSampleSink(&host);
-
-    auto *serviceTimer = new QTimer;
-    serviceTimer->setTimerType(Qt::PreciseTimer);
-    serviceTimer->setInterval(2);
-    serviceTimer->moveToThread(linkThread->thread());
-    QObject::connect(serviceTimer, &QTimer::timeout, serviceTimer, [&host] { host.service(); });
-    linkThread->start();
-    QMetaObject::invokeMethod(serviceTimer, qOverload<>(&QTimer::start), Qt::QueuedConnection);
-
-    const auto shutDown = [&] {
-        QMetaObject::invokeMethod(serviceTimer, &QTimer::stop, Qt::BlockingQueuedConnection);
-        if (devices::SuitLink *l = linkThread->link())
-            l->setSampleSink(nullptr);
-        linkThread->stop();
-        delete serviceTimer;
-        suit.disconnectBus();
-    };
-
-    const bool linkUp = pumpUntil([&] { return link->state() == devices::SuitLink::State::Connected; }, 3000);
-    // Let the relay read both clients' "connect" lines before the first frame is routed.
-    QElapsedTimer settle;
-    settle.start();
-    while (settle.elapsed() < 50)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-    if (!linkUp) {
-        shutDown();
-        throw std::runtime_error(QStringLiteral("closed loop: the host link did not connect to %1")
-                                     .arg(settings.connectionString)
-                                     .toStdString());
-    }
-
-    ClosedLoopRecorder recorder(queue, suit.config().emg.sampleRateHz);
-    if (!options.outPath.isEmpty() &&
-        !recorder.open(options.outPath, QStringLiteral("SIM-%1").arg(options.subjectSeed),
-                       QLatin1String(toString(options.scenario)))) {
-        shutDown();
-        throw std::runtime_error(QStringLiteral("cannot record to %1: %2")
-                                     .arg(options.outPath, recorder.errorString())
-                                     .toStdString());
-    }
-    RunObserver observer(recorder, host, options);
-    suit.setObserver(&observer);
+    if (!options.frameLogPath.isEmpty() && !session.startFrameLog(options.frameLogPath, &error))
+        fail(error);
+    suit.setObserver(&op);
 
     ClosedLoopResult result;
     result.scenario = options.scenario;
@@ -184,49 +149,59 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
         QEventLoop loop;
         QObject::connect(&suit, &SimulatedSuit::finished, &loop, &QEventLoop::quit);
         suit.startRealTime(options.durationS);
+        op.setOrigin(suit.originUs());
         loop.exec();
     } else {
+        op.setOrigin(clock.nowUs());
         const FastRunResult fast = suit.runFast(options.durationS, [&] {
-            // Order matters: frames handled first, then the answers they caused.
-            const bool handled = host.framesHandled() >= suit.sinkFramesSent();
-            return handled && suit.hostFramesReceived() >= host.framesWritten();
+            return session.lockstepSettled(suit.sinkFramesSent(), suit.hostFramesReceived());
         });
         result.stalls = fast.stalls;
     }
     result.wallS = double(wall.nsecsElapsed()) * 1e-9;
     const TimeUs endUs = suit.timeUs();
+    const TimeUs originUs = suit.originUs();
     suit.setObserver(nullptr);
 
     // Let the last frames land and the link publish statistics that include them.
-    const TimeUs statsAfterUs = devices::monotonicNowUs();
-    pumpUntil([&] { return link->lastStatistics().atUs > statsAfterUs + 20'000; }, 1000);
-    const devices::LinkStatistics stats = link->lastStatistics();
+    pumpUntil([&] { return session.lockstepSettled(suit.sinkFramesSent(), suit.hostFramesReceived()); },
+              1000);
+    const qint64 statsAfter = session.status().statistics.atUs;
+    pumpUntil([&] { return session.status().statistics.atUs > statsAfter; }, 1000);
+    const runtime::SessionStatus status = session.status();
+    if (!options.outPath.isEmpty()) {
+        session.mark(QStringLiteral("scenario end"));
+        if (!session.stopRecording(&error))
+            fail(QStringLiteral("recording %1 failed: %2").arg(options.outPath, error));
+    }
+    if (!options.frameLogPath.isEmpty() && !session.stopFrameLog(&error))
+        fail(error);
 
-    result.simulatedS = double(endUs - suit.originUs()) * 1e-6;
+    result.simulatedS = double(endUs - originUs) * 1e-6;
     result.suitFramesSent = suit.framesSent();
     result.suitFramesReceived = suit.framesReceived();
-    result.hostFramesReceived = total(stats, true);
-    result.hostFramesSent = total(stats, false);
-    result.hostFramesRejected = stats.codec.rejectedTotal();
-    result.lostFrames = stats.codec.lostFrames;
+    result.hostFramesReceived = total(status.statistics, true);
+    result.hostFramesSent = total(status.statistics, false);
+    result.hostFramesRejected = status.statistics.codec.rejectedTotal();
+    result.lostFrames = status.statistics.codec.lostFrames;
     result.finalStrokeMm = suit.actuator().positionMm();
     result.finalActuatorState = suit.actuator().state();
-    shutDown();
+    result.latency = session.latency();
+    result.hostStalls = status.hostStalls;
+    result.recordDropped = status.recordDropped;
+    result.frameLogDropped = status.frameLogDropped;
+    session.pollEvents();
+    result.finalControllerState = status.controllerState;
+    session.disconnectSuit();
 
-    result.finalControllerState = host.state();
-    recorder.addTransitions(host.takeTransitions());
-    result.transitions = host.allTransitions();
-    const TimeUs originUs = suit.originUs();
-    result.latency = host.latency();
-    result.lifts = recorder.liftsCompleted();
-    if (!recorder.finish(endUs))
-        throw std::runtime_error(QStringLiteral("recording %1 failed: %2")
-                                     .arg(options.outPath, recorder.errorString())
-                                     .toStdString());
-    result.outPath = recorder.path();
-    result.emg = recorder.emgSummary();
+    result.transitions = session.transitions();
+    for (const runtime::SessionFault &f : session.faults())
+        result.latchedFaults.push_back(LatchedFault{f.record, double(f.atUs - originUs) * 1e-6});
+    result.lifts = monitor.liftsCompleted();
+    result.outPath = options.outPath;
+    result.emg = monitor.emgSummary();
 
-    const auto &injected = recorder.injected();
+    const auto &injected = monitor.injected();
     for (std::size_t i = 0; i < injected.size(); ++i) {
         FaultOutcome f;
         f.fault = injected[i].first;
@@ -240,7 +215,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
                 break;
             }
         }
-        const TimeUs held = recorder.actuatorHeldSinceUs(i);
+        const TimeUs held = monitor.actuatorHeldSinceUs(i);
         f.actuatorHeld = held >= 0;
         f.actuatorHeldAfterMs = held >= 0 ? double(held - at) / 1000.0 : 0.0;
         result.faults.push_back(f);

@@ -1,17 +1,17 @@
 #pragma once
-// One closed-loop run, composed from the real parts (DESIGN §7):
-//   SimulatedSuit (subject, SKS node, actuator node) <-> virtualcan <-> SuitLink
-//   (link thread) <-> ControlLoopHost (AssistController + SafetyMonitor, on the
-//   link thread) -> HostSignalQueue -> ClosedLoopRecorder (EDF+, suit thread).
-// Used by `sare simulate`, `sare bench control` and the closed-loop tests.
-// Call from the main thread (it hosts the virtualcan relay, see SimulatedSuit.h);
-// keep one port per process.
+// One closed-loop run of the simulated suit through a runtime::SuitSession
+// (docs/architecture.md, "Composition"): SimulatedSuit (subject, SKS node,
+// actuator node) <-> private in-process bus (or sim:PORT virtualcan) <->
+// SuitSession (link thread: SuitLink + ControlLoop; writer thread: EDF+
+// recorder and frame log). Used by `sare simulate`, `sare bench control` and
+// the closed-loop tests. Call from a thread with an event loop (the main thread).
 
 #include "core/control/ControllerState.h"
-#include "devices/sim/ClosedLoopRecorder.h"
+#include "core/control/FaultCode.h"
+#include "devices/runtime/LatencyHistogram.h"
 #include "devices/sim/FaultInjection.h"
-#include "devices/sim/LatencyHistogram.h"
 #include "devices/sim/Scenario.h"
+#include "devices/sim/SimulatedRunMonitor.h"
 
 #include <QString>
 #include <cstdint>
@@ -22,12 +22,13 @@ namespace sare::sim {
 struct ClosedLoopOptions {
     Scenario scenario = Scenario::LoadedAssisted;
     double durationS = 10.0;
-    QString outPath; // EDF+ file; empty = record nothing
+    QString outPath;      // EDF+ file; empty = record nothing
+    QString frameLogPath; // candump -L log of every frame the host saw; empty = none
     std::uint64_t subjectSeed = 1;
     std::vector<ScheduledFault> faults;
-    bool realTime = false;     // 1x; otherwise fast lockstep (SimulatedSuit.h)
-    int port = 35468;          // virtualcan port on 127.0.0.1
-    bool emgArtefacts = false; // mains hum and ECG in the EMG
+    bool realTime = false;                      // 1x; otherwise fast lockstep (SimulatedSuit.h)
+    QString connection = QStringLiteral("sim"); // "sim" (private bus) or "sim:PORT" (virtualcan)
+    bool emgArtefacts = false;                  // mains hum and ECG in the EMG
     double sksRateHz = 500.0;
     double armAtS = 0.5;       // assisted scenarios: operator arms here (retried until accepted)
     double firstLiftAtS = 1.0; // upright until the first lift
@@ -43,6 +44,12 @@ struct FaultOutcome {
     double actuatorHeldAfterMs = 0.0;
 };
 
+// A fault the host latched, whatever caused it.
+struct LatchedFault {
+    control::FaultRecord record;
+    double atS = 0.0; // from the run's start
+};
+
 struct ClosedLoopResult {
     Scenario scenario = Scenario::LoadedAssisted;
     double simulatedS = 0.0;
@@ -56,8 +63,11 @@ struct ClosedLoopResult {
     std::int64_t stalls = 0;
     int lifts = 0;
     std::vector<control::StateTransition> transitions;
-    std::vector<FaultOutcome> faults;
-    LatencyHistogram latency;
+    std::vector<FaultOutcome> faults;        // per injected fault
+    std::vector<LatchedFault> latchedFaults; // every fault the host latched
+    std::uint64_t hostStalls = 0;
+    std::uint64_t recordDropped = 0, frameLogDropped = 0, frameLogFrames = 0;
+    runtime::LatencyHistogram latency;
     EmgSummary emg;
     QString outPath;
     double finalStrokeMm = 0.0;

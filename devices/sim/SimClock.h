@@ -9,19 +9,20 @@
 // Thread-safe: read from any thread.
 
 #include "core/control/SuitSignals.h"
+#include "devices/runtime/TimeSource.h"
 
 #include <QElapsedTimer>
 #include <atomic>
 
 namespace sare::sim {
 
-class SimClock {
+class SimClock final : public runtime::TimeSource {
 public:
     enum class Mode { RealTime, Stepped };
     explicit SimClock(Mode mode = Mode::Stepped) : m_mode(mode) { m_wall.start(); }
 
     Mode mode() const { return m_mode; }
-    control::TimeUs nowUs() const
+    control::TimeUs nowUs() const override
     {
         if (m_mode == Mode::RealTime)
             return m_wall.nsecsElapsed() / 1000;

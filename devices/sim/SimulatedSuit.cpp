@@ -1,5 +1,6 @@
 #include "devices/sim/SimulatedSuit.h"
 
+#include "devices/InProcessCanBus.h"
 #include "devices/SuitProtocol.h"
 
 #include <QCanBus>
@@ -56,8 +57,7 @@ bool SimulatedSuit::connectBus(int timeoutMs, QString *error)
 {
     disconnectBus();
     QString message;
-    QCanBusDevice *device =
-        QCanBus::instance()->createDevice(m_config.busPlugin, m_config.busInterface, &message);
+    QCanBusDevice *device = devices::createCanDevice(m_config.busPlugin, m_config.busInterface, &message);
     if (!device) {
         if (error)
             *error = QStringLiteral("simulated suit: cannot create %1 device '%2': %3")
@@ -112,21 +112,31 @@ void SimulatedSuit::disconnectBus()
     m_device.clear();
 }
 
+bool SimulatedSuit::attachBus(const QString &plugin, const QString &interfaceName, QString *error)
+{
+    m_config.busPlugin = plugin;
+    m_config.busInterface = interfaceName;
+    return connectBus(3000, error);
+}
+
+void SimulatedSuit::detachBus()
+{
+    stop();
+    disconnectBus();
+}
+
 void SimulatedSuit::write(const std::vector<QCanBusFrame> &frames)
 {
-    for (const QCanBusFrame &frame : frames) {
+    for (QCanBusFrame frame : frames) {
         if (!m_device || m_device->state() != QCanBusDevice::ConnectedState) {
             ++m_writeFailures;
             continue;
         }
         const bool sinkFrame = isSinkFrame(frame.frameId());
-        // The time goes on the timeline before the frame can reach the host.
-        if (sinkFrame && m_timeline && !m_timeline->push(m_timeUs)) {
-            ++m_writeFailures;
-            continue;
-        }
+        // The host judges the frame at the simulated time it was sent (see the header).
+        frame.setTimeStamp(QCanBusFrame::TimeStamp::fromMicroSeconds(m_timeUs));
         if (!m_device->writeFrame(frame)) {
-            ++m_writeFailures; // cannot happen while connected; the timeline would be off by one
+            ++m_writeFailures;
             continue;
         }
         m_framesSent.fetch_add(1, std::memory_order_relaxed);

@@ -4,33 +4,37 @@
 // device (virtualcan by default), in-process. It lives on the thread that
 // creates it (a GUI may move it to a QThread before connectBus()).
 //
+// Every frame carries the simulated time of the step that sent it as its
+// timestamp, and the host judges it by that stamp (LinkSettings::frameTimestamps):
+// a starved simulator catches up step by step and sends a burst, not a gap.
+//
 // Two ways to run, both with real frames on a real bus connection:
 //   Real time (1x): a 1 ms precise timer steps the simulation up to the shared
 //     SimClock (RealTime mode), like hardware.
 //   Fast: the simulation steps as fast as the loop allows, in lockstep chunks
 //     with the host. Each step (1 ms of simulated time) sets the SimClock
-//     (Stepped mode) and puts its frames on the bus, pushing each frame's
-//     simulated send time on a FrameTimeline; after each chunk (chunkMs, 10 ms
-//     by default) the suit pumps this thread's events until the host has handled
-//     every frame sent and every frame the host answered with has arrived here
-//     (the `delivered` predicate the composition gives, from both sides'
-//     counters). The host takes each frame's time from the timeline, so every
+//     (Stepped mode) and puts its frames, stamped with that time, on the bus;
+//     after each chunk (chunkMs, 10 ms by default) the suit pumps this thread's
+//     events until the host has handled every frame sent and every frame the
+//     host answered with has arrived here (the `delivered` predicate the
+//     composition gives: SuitSession::lockstepSettled). The host judges each
+//     frame by its stamp, so every
 //     timeout, rate and detection time is in simulated time and the run is
 //     repeatable, while frames, codec, link thread, controller and recorder are
 //     the real ones. The price: the host's answers reach the actuator at the end
 //     of the chunk, i.e. up to chunkMs of simulated transport delay. The host's
 //     reaction latency is measured in wall-clock time regardless.
 //
-// Qt's virtualcan plugin runs its TCP relay in the thread that opened the
-// process's first virtualcan device, and serves only that first port: connect
-// the suit before the host link, from a thread that outlives every bus user
-// (the main thread), and keep one port per process.
+// On the default in-process bus (InProcessCanBus.h) nothing else applies. With
+// virtualcan (sim:PORT) Qt runs its TCP relay in the thread that opened the
+// process's first virtualcan device and serves only that first port: the
+// session attaches the suit before the host link.
 
 #include "core/model/MsamModel.h"
 #include "core/model/SksSensorModel.h"
+#include "devices/runtime/SuitPeer.h"
 #include "devices/sim/ActuatorNode.h"
 #include "devices/sim/FaultInjection.h"
-#include "devices/sim/FrameTimeline.h"
 #include "devices/sim/SimClock.h"
 #include "devices/sim/SksSensorNode.h"
 #include "devices/sim/SyntheticEmg.h"
@@ -87,7 +91,7 @@ struct FastRunResult {
     double wallSeconds = 0.0;
 };
 
-class SimulatedSuit : public QObject {
+class SimulatedSuit : public QObject, public runtime::SuitPeer {
     Q_OBJECT
 public:
     SimulatedSuit(const SimulatedSuitConfig &config, SimClock &clock, QObject *parent = nullptr);
@@ -99,7 +103,13 @@ public:
     bool busConnected() const;
 
     void setObserver(SuitObserver *observer) { m_observer = observer; }
-    void setFrameTimeline(FrameTimeline *timeline) { m_timeline = timeline; }
+
+    // SuitPeer: the session's bus; startRealTime() runs until stop() (or realTimeDurationS).
+    QObject *peerObject() override { return this; }
+    bool attachBus(const QString &plugin, const QString &interfaceName, QString *error) override;
+    void detachBus() override;
+    void startRealTime() override { startRealTime(m_realTimeDurationS); }
+    void setRealTimeDuration(double seconds) { m_realTimeDurationS = seconds; }
 
     // Fast mode (SimClock Stepped). Blocks this thread until durationS of simulated time.
     FastRunResult runFast(double durationS, const std::function<bool()> &delivered, double chunkMs = 10.0,
@@ -145,7 +155,7 @@ private:
     ActuatorNode m_actuator;
     SyntheticEmg m_emg;
     SuitObserver *m_observer = nullptr;
-    FrameTimeline *m_timeline = nullptr;
+    double m_realTimeDurationS = 30.0 * 24 * 3600;
     QPointer<QCanBusDevice> m_device;
     QTimer m_realTimeTimer;
 

@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QTcpServer>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -29,8 +30,7 @@ private slots:
         const Run r = runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
                                QStringLiteral("loaded-assisted"), QStringLiteral("--duration"),
                                QStringLiteral("4"), QStringLiteral("--out"), out, QStringLiteral("--inject"),
-                               QStringLiteral("sensor-silence@3"), QStringLiteral("--port"),
-                               QString::number(testPort()), QStringLiteral("--json")});
+                               QStringLiteral("sensor-silence@3"), QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o[QStringLiteral("scenario")].toString(), QStringLiteral("loaded-assisted"));
@@ -96,8 +96,7 @@ private slots:
         const Run r =
             runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
                      QStringLiteral("unloaded-assisted"), QStringLiteral("--duration"), QStringLiteral("1"),
-                     QStringLiteral("--out"), QStringLiteral("/nonexistent-dir/x.edf"),
-                     QStringLiteral("--port"), QString::number(testPort())});
+                     QStringLiteral("--out"), QStringLiteral("/nonexistent-dir/x.edf")});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("/nonexistent-dir/x.edf"));
     }
@@ -105,14 +104,65 @@ private slots:
     void testBenchControlReportsLatency()
     {
         const Run r = runSare({QStringLiteral("bench"), QStringLiteral("control"),
-                               QStringLiteral("--seconds"), QStringLiteral("1"), QStringLiteral("--port"),
-                               QString::number(testPort()), QStringLiteral("--json")});
+                               QStringLiteral("--seconds"), QStringLiteral("1"), QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QVERIFY(o[QStringLiteral("count")].toInteger() > 200);
         QVERIFY(o[QStringLiteral("p50")].toDouble() <= o[QStringLiteral("p99")].toDouble());
         QVERIFY(o[QStringLiteral("p99")].toDouble() <= o[QStringLiteral("max")].toDouble());
         QCOMPARE(o[QStringLiteral("unit")].toString(), QStringLiteral("us"));
+    }
+
+    void testVirtualCanPortOnRequestIsWatchable()
+    {
+        // --port puts the suit on virtualcan (so SavvyCAN or candump-like tools can watch it).
+        QTemporaryDir dir;
+        const Run r =
+            runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
+                     QStringLiteral("unloaded-unassisted"), QStringLiteral("--duration"), QStringLiteral("2"),
+                     QStringLiteral("--out"), dir.filePath(QStringLiteral("v.edf")), QStringLiteral("--port"),
+                     QString::number(testPort()), QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject frames =
+            QJsonDocument::fromJson(r.out).object()[QStringLiteral("frames")].toObject();
+        QCOMPARE(frames[QStringLiteral("rejected")].toInteger(), 0);
+        QCOMPARE(frames[QStringLiteral("received")].toInteger(), frames[QStringLiteral("sent")].toInteger());
+    }
+
+    void testPortServedByAnotherProgramIsRefused()
+    {
+        // Another program serving the port: the simulated suit must not join its bus.
+        QTcpServer other;
+        QVERIFY(other.listen(QHostAddress::LocalHost, 0));
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("x.edf"));
+        const Run r = runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
+                               QStringLiteral("unloaded-unassisted"), QStringLiteral("--duration"),
+                               QStringLiteral("1"), QStringLiteral("--out"), out, QStringLiteral("--port"),
+                               QString::number(other.serverPort())});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("already served by another program"), r.err.constData());
+        QVERIFY(!QFileInfo::exists(out));
+    }
+
+    void testEveryLatchedFaultIsListed()
+    {
+        // A fault nobody injected (E-stop from the operator is not scheduled here; an actuator
+        // fault is): faults[] carries each latched fault with its detection time.
+        QTemporaryDir dir;
+        const Run r = runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
+                               QStringLiteral("loaded-assisted"), QStringLiteral("--duration"),
+                               QStringLiteral("3"), QStringLiteral("--out"),
+                               dir.filePath(QStringLiteral("f.edf")), QStringLiteral("--inject"),
+                               QStringLiteral("actuator-fault@2"), QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        const QJsonArray faults = o[QStringLiteral("faults")].toArray();
+        QCOMPARE(o[QStringLiteral("latched_faults")].toInt(), 1);
+        QCOMPARE(faults.size(), 1);
+        QVERIFY(faults[0].toObject()[QStringLiteral("detected")].toBool());
+        QCOMPARE(o[QStringLiteral("final")].toObject()[QStringLiteral("controller_state")].toString(),
+                 QStringLiteral("fault"));
     }
 };
 

@@ -1,4 +1,5 @@
-// The closed loop: simulated suit <-> virtualcan <-> SuitLink <-> controller, in fast mode.
+// The closed loop: simulated suit <-> private in-process bus <-> suit session (link, controller,
+// recorder), in fast mode.
 // Assistance lowers LES activation and EMG as an emergent result; every injected fault is
 // detected and ends with the actuator holding; the run records a readable EDF+ file.
 #include "core/storage/EdfReader.h"
@@ -14,17 +15,11 @@ using namespace sare::sim;
 Q_DECLARE_METATYPE(sare::sim::FaultKind)
 
 namespace {
-int testPort()
-{
-    return 37000 + int(QCoreApplication::applicationPid() % 1000);
-}
-
 ClosedLoopOptions optionsFor(Scenario scenario, double seconds)
 {
     ClosedLoopOptions o;
     o.scenario = scenario;
     o.durationS = seconds;
-    o.port = testPort();
     o.subjectSeed = 3;
     return o;
 }

@@ -248,7 +248,7 @@ private Q_SLOTS:
         QCOMPARE(rx.decode(frame_layout::buildFrame(cmd, {0, 0, 3, 0, 0}, 0), 0).reason,
                  RejectReason::OutOfRange);
         const CanFrameSpec &status = *findFrame(frame_id::ActuatorStatus);
-        QCOMPARE(rx.decode(frame_layout::buildFrame(status, {0, 0, 6, 0, 0, 0, 0}, 0), 0).reason,
+        QCOMPARE(rx.decode(frame_layout::buildFrame(status, {0, 0, 7, 0, 0, 0, 0}, 0), 0).reason,
                  RejectReason::OutOfRange);
         QCOMPARE(rx.decode(frame_layout::buildFrame(status, {0, 0, 0, 0, 0, 64, 0}, 1), 0).reason,
                  RejectReason::OutOfRange); // fault bit 6 is not defined

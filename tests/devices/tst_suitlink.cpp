@@ -158,7 +158,9 @@ private Q_SLOTS:
         QCOMPARE(virt.interfaceName, QString("tcp://127.0.0.1:35999/can0"));
         const LinkSettings sim = LinkSettings::fromConnectionString("sim");
         QVERIFY(sim.simulated);
-        QCOMPARE(sim.interfaceName, QString("tcp://127.0.0.1:%1/can0").arg(kSimDefaultPort));
+        QCOMPARE(sim.plugin, QString("inprocess")); // a private bus...
+        QVERIFY(sim.interfaceName != LinkSettings::fromConnectionString("sim").interfaceName); // ...each
+        QVERIFY(sim.frameTimestamps);
         QCOMPARE(LinkSettings::fromConnectionString("sim:36001").interfaceName,
                  QString("tcp://127.0.0.1:36001/can0"));
     }

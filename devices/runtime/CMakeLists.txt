@@ -1,0 +1,11 @@
+# devices/runtime: the suit session every composition root uses (docs/architecture.md).
+add_library(sare_runtime STATIC
+  TimeSource.h SpscQueue.h SessionRecords.h SuitPeer.h
+  LatencyHistogram.h LatencyHistogram.cpp
+  ControlLoop.h ControlLoop.cpp
+  CandumpLog.h CandumpLog.cpp
+  FrameLogWriter.h FrameLogWriter.cpp
+  SessionRecorder.h SessionRecorder.cpp
+  SessionWriter.h SessionWriter.cpp
+  SuitSession.h SuitSession.cpp)
+target_link_libraries(sare_runtime PUBLIC sare_devices PRIVATE sare_build_flags)

@@ -1,0 +1,261 @@
+#include "devices/runtime/SessionRecorder.h"
+
+#include "core/control/ControllerState.h"
+#include "core/storage/EdfChannelSpec.h"
+
+#include <QMutexLocker>
+#include <algorithm>
+
+namespace sare::runtime {
+
+using control::ControllerState;
+using control::TimeUs;
+
+namespace {
+constexpr TimeUs kFastPeriodUs = 2000; // 500 Hz channels
+constexpr TimeUs kSlowPeriodUs = 5000; // 200 Hz channels
+constexpr TimeUs kSettleUs = 20'000;   // host records this old are complete (SKS and status interleave)
+constexpr const char *kFastLabels[] = {"SKS pressure", "Strain", "Curvature", "Lumbar flexion",
+                                       "Controller state"};
+constexpr const char *kSlowLabels[] = {"Actuator stroke", "Thrust", "Line pressure"};
+
+bool assisting(ControllerState s)
+{
+    return s == ControllerState::Armed || s == ControllerState::Following || s == ControllerState::Assisting;
+}
+} // namespace
+
+SessionRecorder::SessionRecorder(SpscQueue<HostRecord> &host, SpscQueue<AuxRecord> *aux)
+    : m_host(host), m_aux(aux)
+{
+    m_heldSks[0] = 300.0; // upright until the first sample
+}
+
+SessionRecorder::~SessionRecorder() = default;
+
+int SessionRecorder::channel(const char *label) const
+{
+    const QString wanted = QLatin1String(label);
+    const std::vector<storage::EdfChannelSpec> specs = storage::suitRecordingChannels(m_emgCount);
+    for (std::size_t i = 0; i < specs.size(); ++i)
+        if (specs[i].label == wanted)
+            return int(i);
+    return -1;
+}
+
+bool SessionRecorder::start(const RecordingRequest &request, QString *error)
+{
+    auto edf = std::make_unique<storage::EdfRecorder>();
+    storage::EdfRecorderOptions options;
+    options.syncToDisk = request.syncToDisk;
+    options.silentChannelLagS = request.silentChannelLagS;
+    if (!edf->open(request.path, storage::suitRecordingChannels(request.emgChannels), request.info,
+                   options)) {
+        if (error)
+            *error = edf->errorString();
+        return false;
+    }
+    m_edf = std::move(edf);
+    m_path = request.path;
+    m_originUs = request.startUs;
+    m_emgCount = request.emgChannels;
+    m_fastChannels.clear();
+    m_slowChannels.clear();
+    for (const char *label : kFastLabels)
+        m_fastChannels.push_back(channel(label));
+    for (const char *label : kSlowLabels)
+        m_slowChannels.push_back(channel(label));
+    if (request.emgChannels > 0)
+        m_emgChannel = channel("EMG 1");
+    m_hostDroppedSeen = m_host.dropped();
+    m_auxDroppedSeen = m_aux ? m_aux->dropped() : 0;
+    annotate(m_originUs, 0, QStringLiteral("recording start"));
+    return true;
+}
+
+void SessionRecorder::annotate(TimeUs timeUs, double durationS, const QString &text)
+{
+    if (!m_edf || m_failed)
+        return;
+    const double onsetS = double(std::max<TimeUs>(0, timeUs - m_originUs)) * 1e-6;
+    if (!m_edf->annotate(onsetS, durationS, text)) {
+        m_failed = true;
+        m_error = m_edf->errorString();
+    }
+}
+
+void SessionRecorder::mark(TimeUs timeUs, const QString &text)
+{
+    const QMutexLocker lock(&m_marksMutex);
+    m_marks.emplace_back(timeUs, text);
+}
+
+void SessionRecorder::handleHost(const HostRecord &r)
+{
+    ++m_hostRecords;
+    if (r.timeUs < m_originUs && r.kind != HostRecord::Kind::Transition)
+        return; // from before the recording started
+    switch (r.kind) {
+    case HostRecord::Kind::Sks:
+        m_sks.push_back(r);
+        m_newestHostUs = std::max(m_newestHostUs, r.timeUs);
+        break;
+    case HostRecord::Kind::Status:
+        m_status.push_back(r);
+        m_newestHostUs = std::max(m_newestHostUs, r.timeUs);
+        break;
+    case HostRecord::Kind::Transition: {
+        const control::StateTransition &t = r.transition;
+        if (t.timeUs < m_originUs)
+            break;
+        if (t.to == ControllerState::Armed && t.from == ControllerState::Disarmed)
+            annotate(t.timeUs, 0, QStringLiteral("assist on"));
+        if (t.to == ControllerState::Fault || t.to == ControllerState::EStop)
+            annotate(t.timeUs, 0, QStringLiteral("fault %1").arg(QLatin1String(control::toString(t.fault))));
+        if (assisting(t.from) && !assisting(t.to))
+            annotate(t.timeUs, 0, QStringLiteral("assist off"));
+        break;
+    }
+    case HostRecord::Kind::HostStall:
+        annotate(r.timeUs, r.v[0] / 1000.0, QStringLiteral("host stall %1 ms").arg(r.v[0], 0, 'f', 0));
+        break;
+    case HostRecord::Kind::Gap: break;
+    }
+}
+
+void SessionRecorder::handleAux(const AuxRecord &r)
+{
+    ++m_auxRecords;
+    if (r.timeUs < m_originUs)
+        return;
+    switch (r.kind) {
+    case AuxRecord::Kind::Emg:
+        m_newestAuxUs = std::max(m_newestAuxUs, r.timeUs);
+        if (m_emgChannel >= 0 && m_edf && !m_failed) {
+            m_emgMv.resize(r.emgV.size());
+            for (std::size_t i = 0; i < r.emgV.size(); ++i)
+                m_emgMv[i] = r.emgV[i] * 1000.0;
+            if (!m_edf->append(m_emgChannel, m_emgMv.data(), m_emgMv.size())) {
+                m_failed = true;
+                m_error = m_edf->errorString();
+            }
+        }
+        break;
+    case AuxRecord::Kind::LiftStart:
+        if (std::size_t(r.index) >= m_liftStartUs.size())
+            m_liftStartUs.resize(std::size_t(r.index) + 1, r.timeUs);
+        m_liftStartUs[std::size_t(r.index)] = r.timeUs;
+        break;
+    case AuxRecord::Kind::LiftEnd: {
+        const TimeUs start =
+            std::size_t(r.index) < m_liftStartUs.size() ? m_liftStartUs[std::size_t(r.index)] : r.timeUs;
+        annotate(start, double(r.timeUs - start) * 1e-6, QStringLiteral("lift %1").arg(r.index + 1));
+        break;
+    }
+    case AuxRecord::Kind::FaultInjected:
+        annotate(r.timeUs, 0,
+                 QStringLiteral("inject %1")
+                     .arg(QString::fromLatin1(r.label.data(), qstrnlen(r.label.data(), r.label.size()))));
+        break;
+    case AuxRecord::Kind::Truth: break;
+    }
+}
+
+void SessionRecorder::checkDrops()
+{
+    const std::uint64_t host = m_host.dropped();
+    if (host != m_hostDroppedSeen) {
+        annotate(std::max(m_originUs, m_newestHostUs), 0,
+                 QStringLiteral("gap: %1 host samples lost").arg(host - m_hostDroppedSeen));
+        m_hostDroppedSeen = host;
+    }
+    if (m_aux && m_aux->dropped() != m_auxDroppedSeen) {
+        annotate(std::max(m_originUs, m_newestHostUs), 0,
+                 QStringLiteral("gap: %1 ms of EMG lost").arg(m_aux->dropped() - m_auxDroppedSeen));
+        m_auxDroppedSeen = m_aux->dropped();
+    }
+}
+
+void SessionRecorder::writeGrid(TimeUs upToUs)
+{
+    if (!m_edf || m_failed)
+        return;
+    const auto fill = [&](std::vector<HostRecord> &records, std::size_t &read, std::array<double, 5> &held,
+                          std::int64_t &index, TimeUs period, const std::vector<int> &channels) {
+        const std::int64_t first = index;
+        std::vector<std::vector<double>> columns(channels.size());
+        for (; m_originUs + index * period <= upToUs; ++index) {
+            const TimeUs g = m_originUs + index * period;
+            while (read < records.size() && records[read].timeUs <= g)
+                held = records[read++].v;
+            for (std::size_t c = 0; c < channels.size(); ++c)
+                columns[c].push_back(held[c]);
+        }
+        if (index == first)
+            return;
+        for (std::size_t c = 0; c < channels.size() && !m_failed; ++c)
+            if (channels[c] >= 0 && !m_edf->append(channels[c], columns[c].data(), columns[c].size())) {
+                m_failed = true;
+                m_error = m_edf->errorString();
+            }
+        if (read > 4096) { // keep memory bounded over long sessions
+            records.erase(records.begin(), records.begin() + std::ptrdiff_t(read));
+            read = 0;
+        }
+    };
+    fill(m_sks, m_sksRead, m_heldSks, m_fastIndex, kFastPeriodUs, m_fastChannels);
+    fill(m_status, m_statusRead, m_heldStatus, m_slowIndex, kSlowPeriodUs, m_slowChannels);
+}
+
+void SessionRecorder::drain(TimeUs notBeforeUs)
+{
+    m_host.consume([this](const HostRecord &r) { handleHost(r); });
+    if (m_aux)
+        m_aux->consume([this](const AuxRecord &r) { handleAux(r); });
+    std::vector<std::pair<TimeUs, QString>> marks;
+    {
+        const QMutexLocker lock(&m_marksMutex);
+        marks.swap(m_marks);
+    }
+    for (const auto &[t, text] : marks)
+        annotate(t, 0, text);
+    checkDrops();
+    TimeUs upTo = m_newestHostUs - kSettleUs;
+    if (m_emgChannel >= 0 && m_newestAuxUs >= 0)
+        upTo = std::min(upTo, m_newestAuxUs); // keep the host grid beside the EMG
+    writeGrid(std::max(upTo, notBeforeUs));
+}
+
+bool SessionRecorder::finish(TimeUs endUs, QString *error)
+{
+    m_host.consume([this](const HostRecord &r) { handleHost(r); });
+    if (m_aux)
+        m_aux->consume([this](const AuxRecord &r) { handleAux(r); });
+    drain(endUs);
+    writeGrid(endUs);
+    bool ok = !m_failed;
+    if (m_edf) {
+        annotate(endUs, 0, QStringLiteral("recording end"));
+        if (!m_edf->close() && ok) {
+            ok = false;
+            m_error = m_edf->errorString();
+        }
+        m_edf.reset();
+    }
+    if (!ok && error)
+        *error = m_error;
+    return ok;
+}
+
+RecordingStats SessionRecorder::stats() const
+{
+    RecordingStats s;
+    s.hostRecords = m_hostRecords;
+    s.auxRecords = m_auxRecords;
+    s.hostDropped = m_host.dropped();
+    s.auxDropped = m_aux ? m_aux->dropped() : 0;
+    s.secondsWritten = m_edf ? m_edf->secondsWritten() : 0.0;
+    return s;
+}
+
+} // namespace sare::runtime
