@@ -14,8 +14,9 @@ sare_add_qtest(tst_textfields SOURCES tst_textfields.cpp LIBS sare_storage)
 # EDF+ recorder and recovery (recorder helper's lines)
 sare_add_qtest(tst_edfrecorder SOURCES tst_edfrecorder.cpp EdfReadBack.h LIBS sare_storage)
 sare_add_qtest(tst_edfrecovery SOURCES tst_edfrecovery.cpp EdfReadBack.h KilledRecording.h LIBS sare_storage)
+# Its CLI case skips when sare is not built (the asan preset builds core tests only), as tst_edfrecovery's do.
 sare_add_qtest(tst_edfrecoverysafety SOURCES tst_edfrecoverysafety.cpp EdfReadBack.h KilledRecording.h
-               LIBS sare_storage NEEDS_CLI)
+               LIBS sare_storage)
 # The kill test's child: records in (faster than) real time until SIGKILL.
 add_executable(recorder_child recorder_child.cpp)
 target_link_libraries(recorder_child PRIVATE sare_storage sare_build_flags)
