@@ -24,6 +24,10 @@ build=$root/build/fuzz
 harnesses=${FUZZERS:-"fuzz_frame_codec fuzz_dbc_parser fuzz_labchart fuzz_csv fuzz_edf fuzz_controller_parameters"}
 
 cd "$root"
+if ! command -v clang++-14 >/dev/null; then
+  echo "run-fuzzers: clang++-14 not found (Debian: apt-get install clang-14 libclang-rt-14-dev)" >&2
+  exit 1
+fi
 start=$SECONDS
 if [[ ! -f $build/CMakeCache.txt ]]; then
   launcher=()
