@@ -1,7 +1,5 @@
 #include "core/emg/OnsetDetector.h"
 
-#include "core/emg/LargeBuffer.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -22,18 +20,22 @@ std::size_t samplesFor(double seconds, double sampleRateHz)
     return static_cast<std::size_t>(std::llround(seconds * sampleRateHz));
 }
 
-// Start of the window of `length` samples with the lowest mean (prefix sums, O(n)).
+// Start of the window of `length` samples with the lowest mean, O(n). The
+// window sum is prefix[s + length] - prefix[s] with prefix[i + 1] = prefix[i]
+// + x[i]; two cursors run that same recurrence, one `length` ahead, so the
+// values are those of a prefix-sum array without allocating one (a long
+// recording's array cost more to allocate and touch than to compute).
 std::size_t quietestWindowStart(std::span<const double> x, std::size_t length)
 {
-    std::vector<double> prefix;
-    resizeForOutput(prefix, x.size() + 1);
-    prefix[0] = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-        prefix[i + 1] = prefix[i] + x[i];
+    double lead = 0.0, lag = 0.0;
+    for (std::size_t i = 0; i < length; ++i)
+        lead += x[i];
     std::size_t best = 0;
-    double bestSum = prefix[length] - prefix[0];
+    double bestSum = lead - lag;
     for (std::size_t s = 1; s + length <= x.size(); ++s) {
-        const double sum = prefix[s + length] - prefix[s];
+        lead += x[s + length - 1];
+        lag += x[s - 1];
+        const double sum = lead - lag;
         if (sum < bestSum) {
             bestSum = sum;
             best = s;
