@@ -13,6 +13,7 @@ add_executable(sare
   cli/SafeOutputFile.cpp
   cli/ImportCommands.cpp
   cli/CanCommands.cpp
+  cli/CanDecodeCommand.cpp
   cli/SimulateCommand.cpp
   cli/RecoverCommand.cpp)
 target_link_libraries(sare PRIVATE sare_cli_support sare_core sare_sim sare_build_flags)

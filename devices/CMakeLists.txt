@@ -7,6 +7,7 @@ add_library(sare_devices STATIC
   FrameLayout.h FrameLayout.cpp
   FrameCodec.h FrameCodec.cpp
   DbcParser.h DbcParser.cpp
+  DbcFrameDecoder.h DbcFrameDecoder.cpp
   MonotonicClock.h MonotonicClock.cpp
   InProcessCanBus.h InProcessCanBus.cpp
   LinkSettings.h LinkSettings.cpp

@@ -19,12 +19,19 @@ using devices::CanFrameSpec;
 using devices::CanSignalSpec;
 
 const char *const kCanUsage = R"(usage: sare can dbc [--json]
+       sare can decode LOG [--dbc FILE] [--json]
 
 Subcommands:
   dbc     print the suit's CAN frame table (the source of resources/can/sare.dbc):
           ID, name, sender, DLC, cycle time, worst-case frame bits, every signal with
           start bit, length, factor, offset, range and unit, and the bus load at the
           default rates (worst-case bit stuffing, 1 Mbit/s)
+
+  decode  print each frame of LOG, a can-utils candump -L log ("(seconds.micro) can0
+          110#..."; `sare simulate --frame-log` writes one, so does `candump -L can0`),
+          decoded with the DBC: time from the first frame, ID, message, every signal
+          with unit and value name; out-of-range values and wrong lengths are marked
+  --dbc FILE  decode with another DBC (default: the suit's own)
 
   --json  print one JSON object)";
 
@@ -188,6 +195,13 @@ int runCan(const QStringList &args)
     if (sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
         printText(usage);
         return ExitOk;
+    }
+    if (sub == QLatin1String("decode")) {
+        if (args.mid(1).contains(QStringLiteral("--help"))) {
+            printText(usage);
+            return ExitOk;
+        }
+        return runCanDecode(args.mid(1), usage);
     }
     if (sub != QLatin1String("dbc"))
         return usageFailure(sub.isEmpty() ? QStringLiteral("can needs a subcommand")

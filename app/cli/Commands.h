@@ -7,15 +7,16 @@
 
 namespace sare::cli {
 
-int runModel(const QStringList &args);        // ModelCommands.cpp: sare model sks|msam|lift
-int runEmg(const QStringList &args);          // EmgCommands.cpp: sare emg filter|summary|channels (dispatch)
-int runBenchEmg(const QStringList &args);     // EmgCommands.cpp: sare bench emg
-int runEmgSummary(const QStringList &args);   // EmgSummaryCommand.cpp: sare emg summary
-int runEmgChannels(const QStringList &args);  // ImportCommands.cpp: sare emg channels FILE
-int runBenchImport(const QStringList &args);  // ImportCommands.cpp: sare bench import
-int runCan(const QStringList &args);          // CanCommands.cpp: sare can dbc
-int runSimulate(const QStringList &args);     // SimulateCommand.cpp: sare simulate
-int runBenchControl(const QStringList &args); // SimulateCommand.cpp: sare bench control
-int runRecover(const QStringList &args);      // RecoverCommand.cpp: sare recover FILE.edf
+int runModel(const QStringList &args);       // ModelCommands.cpp: sare model sks|msam|lift
+int runEmg(const QStringList &args);         // EmgCommands.cpp: sare emg filter|summary|channels (dispatch)
+int runBenchEmg(const QStringList &args);    // EmgCommands.cpp: sare bench emg
+int runEmgSummary(const QStringList &args);  // EmgSummaryCommand.cpp: sare emg summary
+int runEmgChannels(const QStringList &args); // ImportCommands.cpp: sare emg channels FILE
+int runBenchImport(const QStringList &args); // ImportCommands.cpp: sare bench import
+int runCan(const QStringList &args);         // CanCommands.cpp: sare can dbc | decode
+int runCanDecode(const QStringList &args, const QString &usage); // CanDecodeCommand.cpp
+int runSimulate(const QStringList &args);                        // SimulateCommand.cpp: sare simulate
+int runBenchControl(const QStringList &args);                    // SimulateCommand.cpp: sare bench control
+int runRecover(const QStringList &args);                         // RecoverCommand.cpp: sare recover FILE.edf
 
 } // namespace sare::cli

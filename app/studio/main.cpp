@@ -1,18 +1,20 @@
 // sare-studio: the GUI composition root. Builds the window and, with
 // --simulate, the simulated suit; --screenshot renders the window to a PNG.
 
+#include "SareVersion.h"
 #include "app/studio/StudioSuitSession.h"
 #include "devices/LiveSignals.h"
 #include "ui/MainWindow.h"
 #include "ui/WindowCapture.h"
 #include "ui/screens/LiveScreen.h"
 #include "ui/screens/SuitControlPanel.h"
-#include "SareVersion.h"
 
 #include <QHBoxLayout>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTimer>
 #include <cstdio>
 #include <memory>
@@ -42,10 +44,13 @@ int main(int argc, char **argv)
     const QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                         QStringLiteral("Render the window to FILE.png, then exit."),
                                         QStringLiteral("FILE.png"));
+    const QCommandLineOption statusJson(
+        QStringLiteral("status-json"),
+        QStringLiteral("On quitting, print the session's link and controller status as one JSON line."));
     const QCommandLineOption quitAfter(
         QStringLiteral("quit-after"),
         QStringLiteral("Quit (after the screenshot, if any) after MS milliseconds."), QStringLiteral("MS"));
-    parser.addOptions({simulate, connection, screenshot, quitAfter});
+    parser.addOptions({simulate, connection, screenshot, quitAfter, statusJson});
     parser.process(app);
     if (parser.isSet(version)) {
         std::printf("sare-studio %s\n", SARE_VERSION_FULL);
@@ -110,6 +115,21 @@ int main(int argc, char **argv)
         });
     }
     const int rc = app.exec();
+    if (parser.isSet(statusJson)) {
+        // For scripts and tests (two programs side by side must not see each other's frames).
+        QJsonObject o{{QStringLiteral("connected"), bool(session)}};
+        if (session) {
+            const sare::runtime::SessionStatus st = session->session().status();
+            o[QStringLiteral("frames_received")] = double(st.statistics.codec.accepted);
+            o[QStringLiteral("frames_rejected")] = double(st.statistics.codec.rejectedTotal());
+            o[QStringLiteral("counter_gaps")] = double(st.statistics.codec.lostFrames);
+            o[QStringLiteral("controller_state")] =
+                QLatin1String(sare::control::toString(st.controllerState));
+            o[QStringLiteral("faults")] = int(session->session().faults().size());
+            o[QStringLiteral("host_stalls")] = double(st.hostStalls);
+        }
+        std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
+    }
     session.reset(); // stop the controller and the simulated suit before the buffers go
     return exitCode != 0 ? exitCode : rc;
 }

@@ -243,7 +243,8 @@ void ControlLoop::onRawFrame(const QCanBusFrame &frame, bool transmitted, TimeUs
     if (!m_outputs.frames || !m_frameLogging.load(std::memory_order_relaxed))
         return;
     FrameLogEntry e;
-    e.wallUs = wallUs;
+    // Session time: the simulated timeline for a simulated suit, so a fast run's log replays at 1x.
+    e.timeUs = m_config.frameTimestamps ? (transmitted ? m_lastFrameUs : m_link.frameReceivedUs()) : wallUs;
     e.id = frame.frameId();
     e.transmitted = transmitted;
     const QByteArray payload = frame.payload(); // shares the frame's data: no allocation

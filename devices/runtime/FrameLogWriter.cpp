@@ -1,6 +1,5 @@
 #include "devices/runtime/FrameLogWriter.h"
 
-#include "devices/MonotonicClock.h"
 #include "devices/runtime/CandumpLog.h"
 
 #include <QDateTime>
@@ -18,7 +17,7 @@ bool FrameLogWriter::open(const QString &path, const QByteArray &interfaceName, 
         return false;
     }
     m_interface = interfaceName;
-    m_epochOffsetUs = QDateTime::currentMSecsSinceEpoch() * 1000 - devices::monotonicNowUs();
+    m_epochOffsetUs = QDateTime::currentMSecsSinceEpoch() * 1000 - m_time.nowUs();
     m_ring.consume([](const FrameLogEntry &) {}); // frames from before the log opened
     m_droppedAtOpen = m_droppedSeen = m_ring.dropped();
     m_written = 0;
@@ -38,7 +37,7 @@ void FrameLogWriter::drain()
         m_droppedSeen = m_ring.dropped();
     }
     m_written += m_ring.consume([this](const FrameLogEntry &e) {
-        appendCandumpLine(m_buffer, e.wallUs + m_epochOffsetUs, m_interface, e);
+        appendCandumpLine(m_buffer, e.timeUs + m_epochOffsetUs, m_interface, e);
         m_buffer.append('\n');
     });
     if (!m_buffer.isEmpty() && !m_failed && m_file.write(m_buffer) != m_buffer.size()) {

@@ -1,12 +1,13 @@
 #pragma once
 // Writes the frame-log ring to a candump -L file on the session's writer
-// thread (docs/architecture.md, "Frame log"). Host monotonic stamps become
-// wall-clock seconds through the offset taken when the log opens. Losses of
+// thread (docs/architecture.md, "Frame log"). Session times become wall-clock
+// seconds through the offset taken when the log opens. Losses of
 // the ring are written as comment lines ("# gap: N frames lost"), which
 // canplayer and python-can skip.
 
 #include "devices/runtime/SessionRecords.h"
 #include "devices/runtime/SpscQueue.h"
+#include "devices/runtime/TimeSource.h"
 
 #include <QByteArray>
 #include <QFile>
@@ -16,7 +17,7 @@ namespace sare::runtime {
 
 class FrameLogWriter {
 public:
-    explicit FrameLogWriter(SpscQueue<FrameLogEntry> &ring) : m_ring(ring) {}
+    FrameLogWriter(SpscQueue<FrameLogEntry> &ring, const TimeSource &time) : m_ring(ring), m_time(time) {}
 
     // Refuses to overwrite an existing file. interfaceName appears on every line ("can0").
     bool open(const QString &path, const QByteArray &interfaceName, QString *error);
@@ -28,10 +29,11 @@ public:
 
 private:
     SpscQueue<FrameLogEntry> &m_ring;
+    const TimeSource &m_time;
     QFile m_file;
     QByteArray m_interface;
     QByteArray m_buffer;
-    qint64 m_epochOffsetUs = 0; // epoch µs = monotonic µs + offset
+    qint64 m_epochOffsetUs = 0; // epoch µs = session µs + offset
     std::uint64_t m_written = 0;
     std::uint64_t m_droppedAtOpen = 0, m_droppedSeen = 0;
     bool m_failed = false;

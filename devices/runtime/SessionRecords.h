@@ -36,7 +36,7 @@ struct AuxRecord {
 
 // One CAN frame as seen by the host, for the frame log.
 struct FrameLogEntry {
-    control::TimeUs wallUs = 0; // host monotonic receive/transmit time
+    control::TimeUs timeUs = 0; // session time of the receive/transmit
     std::uint32_t id = 0;
     std::uint8_t length = 0;
     bool transmitted = false;

@@ -10,7 +10,7 @@ constexpr control::TimeUs kSilentBusLagUs = 1'000'000; // a silent bus still adv
 
 SessionWriter::SessionWriter(SpscQueue<HostRecord> &host, SpscQueue<AuxRecord> *aux,
                              SpscQueue<FrameLogEntry> &frames, const TimeSource &time, int intervalMs)
-    : m_recorder(host, aux), m_frameLog(frames), m_host(host), m_aux(aux), m_time(time), m_timer(this)
+    : m_recorder(host, aux), m_frameLog(frames, time), m_host(host), m_aux(aux), m_time(time), m_timer(this)
 {
     m_timer.setInterval(intervalMs);
     connect(&m_timer, &QTimer::timeout, this, &SessionWriter::tick);
