@@ -53,6 +53,24 @@ FieldValue parseNumberSlow(std::string_view field, double &out);
 // division rounds once and equals std::from_chars' correctly rounded result.
 // Returns where the number ends, or nullptr when the text does not start with
 // such a number (the caller falls back to the general parser).
+// Eight ASCII digits at p as one number, by SWAR (the fraction of a value
+// printed with 7 significant digits is mostly one such block).
+inline bool eightDigitsAt(const char *p, std::uint64_t &value)
+{
+    std::uint64_t v = 0;
+    std::memcpy(&v, p, sizeof v); // little-endian: p[0] in the lowest byte
+    if ((((v & 0xF0F0F0F0F0F0F0F0) | (((v + 0x0606060606060606) & 0xF0F0F0F0F0F0F0F0) >> 4))) !=
+        0x3333333333333333)
+        return false;
+    v -= 0x3030303030303030;
+    v = v * 10 + (v >> 8);
+    v = (((v & 0x000000FF000000FF) * (100 + (1000000ULL << 32))) +
+         (((v >> 16) & 0x000000FF000000FF) * (1 + (10000ULL << 32)))) >>
+        32;
+    value = std::uint32_t(v);
+    return true;
+}
+
 inline const char *parsePlainDecimal(const char *p, const char *end, double &out)
 {
     static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
@@ -65,7 +83,12 @@ inline const char *parsePlainDecimal(const char *p, const char *end, double &out
     for (; p < end && unsigned(*p - '0') < 10; ++p, ++digits)
         m = m * 10 + unsigned(*p - '0');
     if (p < end && *p == '.') {
-        for (++p; p < end && unsigned(*p - '0') < 10; ++p, ++digits, --exp10)
+        ++p;
+        // (m may wrap here for more than 19 digits; such numbers are declined below.)
+        for (std::uint64_t eight = 0; end - p >= 8 && eightDigitsAt(p, eight);
+             p += 8, digits += 8, exp10 -= 8)
+            m = m * 100000000 + eight;
+        for (; p < end && unsigned(*p - '0') < 10; ++p, ++digits, --exp10)
             m = m * 10 + unsigned(*p - '0');
     }
     if (digits == 0 || digits > 19)
