@@ -9,3 +9,15 @@ sare_add_qtest(tst_emgfiltercli SOURCES tst_emgfiltercli.cpp LIBS sare_emg LABEL
 sare_add_qtest(tst_safeoutputfile
   SOURCES tst_safeoutputfile.cpp ${PROJECT_SOURCE_DIR}/app/cli/SafeOutputFile.cpp LIBS Qt6::Core LABEL app)
 sare_add_qtest(tst_emgsummaryselection SOURCES tst_emgsummaryselection.cpp LIBS Qt6::Core LABEL app)
+# Two real-time `sare simulate` and an offscreen `sare-studio --simulate` at once: no cross-talk.
+if(SARE_BUILD_GUI)
+  # Qt6::Network: the port probe that skips a port some other program holds.
+  sare_add_qtest(tst_crosstalk SOURCES tst_crosstalk.cpp LIBS Qt6::Network LABEL ui NEEDS_CLI)
+  target_compile_definitions(tst_crosstalk PRIVATE SARE_STUDIO_PATH="$<TARGET_FILE:sare-studio>")
+  add_dependencies(tst_crosstalk sare-studio)
+endif()
+# The loaded real-time soak (scripts/soak-realtime.sh), short, so CI runs its path.
+add_test(NAME soak_realtime_short
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/soak-realtime.sh 20 ${CMAKE_BINARY_DIR})
+# RUN_SERIAL: its two busy loops would skew the timing of tests running beside it.
+set_tests_properties(soak_realtime_short PROPERTIES LABELS app TIMEOUT 120 RUN_SERIAL TRUE)
