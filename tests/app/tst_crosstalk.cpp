@@ -27,6 +27,7 @@ struct Finished {
     int exitCode = -1; // -1: crashed, or hung and killed
     QByteArray out;
     QByteArray err;
+    QString processError; // QProcess's own account when it did not exit normally
 };
 
 std::unique_ptr<QProcess> startProgram(const QString &program, const QStringList &args)
@@ -43,10 +44,13 @@ Finished finish(QProcess &p)
 {
     Finished f;
     if (!p.waitForFinished(kRunTimeoutMs)) {
+        f.processError = p.state() == QProcess::NotRunning ? p.errorString() : QStringLiteral("hung, killed");
         p.kill();
         p.waitForFinished();
     } else if (p.exitStatus() == QProcess::NormalExit) {
         f.exitCode = p.exitCode();
+    } else {
+        f.processError = p.errorString();
     }
     f.out = p.readAllStandardOutput();
     f.err = p.readAllStandardError();
@@ -81,6 +85,8 @@ qint64 frame(const QJsonObject &run, const char *name)
 QString describe(const char *who, const Finished &f)
 {
     QString line = QStringLiteral("%1: exit %2").arg(QLatin1String(who)).arg(f.exitCode);
+    if (!f.processError.isEmpty())
+        line += QStringLiteral(" (%1)").arg(f.processError);
     QString error;
     const QJsonObject o = f.out.trimmed().startsWith('{') ? parseObject(f.out, &error) : QJsonObject();
     if (o.contains(QStringLiteral("frames"))) {
