@@ -61,8 +61,12 @@ for h in $harnesses; do
   if [[ -d tests/data/fuzz-regressions/$h ]]; then
     cp -R "tests/data/fuzz-regressions/$h/." "$dir/corpus/"
   fi
+  # Inputs up to the largest seed (at least 4 kB, libFuzzer's default), so that a large
+  # regression input does not slow every later run down.
+  max_len=$(find "fuzz/corpus/$h" -type f -printf '%s\n' | sort -n | tail -1)
+  max_len=$((${max_len:-0} > 4096 ? max_len : 4096))
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
-        -artifact_prefix="$dir/")
+        -max_len="$max_len" -artifact_prefix="$dir/")
   if [[ -f fuzz/$h.dict ]]; then
     args+=(-dict="fuzz/$h.dict")
   fi
