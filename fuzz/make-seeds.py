@@ -114,6 +114,20 @@ put("fuzz_edf", "edfplus_c.edf", edf([("EMG 1", 8, -1000, 1000)], 2, "EDF+C",
 put("fuzz_edf", "edfplus_d.edf", edf([("EMG 1", 8, -1000, 1000)], 3, "EDF+D",
                                      annotations=["+0\x14\x14\0", "+1\x14\x14\0", "+5.25\x14\x14\0"]))
 
+
+
+def expanded(data, signals):
+    """fuzz_edf's 'E' form of a one-signal EDF: the harness repeats the signal `signals` times."""
+    h = bytearray(data[:256])
+    h[252:256] = f"{signals:<4}".encode()
+    return b"E" + bytes(h) + data[256:512] + data[512:]
+
+
+put("fuzz_edf", "expand_2.edf", expanded(edf([("EMG 1", 8, -1000, 1000)], 2), 2))
+put("fuzz_edf", "expand_462_huge.edf",
+    expanded(edf([("EMG 1", 8, -1000, 1000)], 1)[:512].replace(b"8       " + b" " * 32, b"99999999" + b" " * 32)
+             .replace(b"1       1       1   ", b"99999999" + b"1       462 "), 462))
+
 # --- Controller parameter metadata ---------------------------------------------------------------
 put("fuzz_controller_parameters", "controller.json", (ROOT / "resources" / "params" / "controller.json").read_bytes())
 put("fuzz_controller_parameters", "small.json",

@@ -1,6 +1,7 @@
 # tests/fuzzregressions: the fuzzers' finds (tests/data/fuzz-regressions/<harness>/) and
 # seeds (fuzz/corpus/<harness>/) replayed through the normal, non-fuzz code paths.
 sare_add_qtest(tst_fuzzregressions_core SOURCES tst_fuzzregressions_core.cpp FuzzInputs.h
+               ${PROJECT_SOURCE_DIR}/fuzz/EdfInput.h
                LIBS sare_storage sare_control)
 sare_add_qtest(tst_fuzzregressions_devices SOURCES tst_fuzzregressions_devices.cpp FuzzInputs.h
                ${PROJECT_SOURCE_DIR}/fuzz/FrameInput.h LIBS sare_devices LABEL devices)

@@ -4,6 +4,7 @@
 // a crash or a sanitizer report (the asan preset runs this suite).
 
 #include "FuzzInputs.h"
+#include "fuzz/EdfInput.h"
 
 #include "core/control/ControllerParameters.h"
 #include "core/storage/CsvReader.h"
@@ -12,6 +13,7 @@
 #include "core/storage/LabChartTextReader.h"
 #include "core/storage/RecordingReader.h"
 
+#include <QTemporaryDir>
 #include <exception>
 
 using sare::storage::ImportError;
@@ -60,6 +62,18 @@ private slots:
     void edf()
     {
         QFETCH(QString, path);
+        // Inputs in fuzz_edf's expanded form ('E...', fuzz/EdfInput.h) become the file it read.
+        const QByteArray input = sare::fuzzreg::readInput(path);
+        QTemporaryDir dir;
+        if (input.startsWith('E')) {
+            const auto file = sare::fuzz::edfFileFromInput(
+                reinterpret_cast<const std::uint8_t *>(input.constData()), std::size_t(input.size()));
+            path = dir.filePath(QStringLiteral("expanded.edf"));
+            QFile out(path);
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            QCOMPARE(out.write(reinterpret_cast<const char *>(file.data()), qint64(file.size())),
+                     qint64(file.size()));
+        }
         expectCleanImport([&] { return sare::storage::EdfReader().read(path); });
         readThroughRecordingReader(path);
     }
