@@ -76,29 +76,29 @@ TimeUs ControlLoop::enter(TimeUs frameUs)
     if (frameUs > m_lastFrameUs)
         m_lastFrameUs = frameUs;
     const TimeUs now = frameUs;
-    if (!m_config.frameTimestamps) {
-        // Judged on the host clock: a long gap between two runs of this loop is the host's
-        // own stall, not the nodes' silence.
-        const TimeUs wallUs = devices::monotonicNowUs();
-        if (m_lastEntryWallUs >= 0 && wallUs - m_lastEntryWallUs > m_stallThresholdUs) {
-            m_hostStalls.fetch_add(1, std::memory_order_relaxed);
+    // A long gap between two runs of this loop is the host's own stall (the thread was not
+    // scheduled). On the host clock it is no news about the nodes: the timeouts restart. With
+    // frame timestamps the nodes' timeline already says when each frame was sent: only report it.
+    const TimeUs wallUs = devices::monotonicNowUs();
+    if (m_lastEntryWallUs >= 0 && wallUs - m_lastEntryWallUs > m_stallThresholdUs) {
+        m_hostStalls.fetch_add(1, std::memory_order_relaxed);
+        if (!m_config.frameTimestamps)
             m_controller.excuseHostStall(now);
-            const double stallMs = double(wallUs - m_lastEntryWallUs) / 1000.0;
-            HostRecord r;
-            r.kind = HostRecord::Kind::HostStall;
-            r.timeUs = now;
-            r.v[0] = stallMs;
-            record(r);
-            if (m_outputs.events) {
-                ControlEvent e;
-                e.kind = ControlEvent::Kind::HostStall;
-                e.timeUs = now;
-                e.stallMs = stallMs;
-                m_outputs.events->tryPush(e);
-            }
+        const double stallMs = double(wallUs - m_lastEntryWallUs) / 1000.0;
+        HostRecord r;
+        r.kind = HostRecord::Kind::HostStall;
+        r.timeUs = now;
+        r.v[0] = stallMs;
+        record(r);
+        if (m_outputs.events) {
+            ControlEvent e;
+            e.kind = ControlEvent::Kind::HostStall;
+            e.timeUs = now;
+            e.stallMs = stallMs;
+            m_outputs.events->tryPush(e);
         }
-        m_lastEntryWallUs = wallUs;
     }
+    m_lastEntryWallUs = wallUs;
     applyRequests(now);
     return now;
 }

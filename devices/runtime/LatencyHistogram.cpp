@@ -45,4 +45,17 @@ void LatencyHistogram::merge(const LatencyHistogram &other)
     m_maxUs.store(std::max(maxUs(), other.maxUs()), std::memory_order_relaxed);
 }
 
+void LatencyHistogram::subtract(const LatencyHistogram &earlier)
+{
+    std::uint64_t total = 0;
+    for (int i = 0; i < kBins; ++i) {
+        const std::uint32_t now = m_bins[std::size_t(i)].load(std::memory_order_relaxed);
+        const std::uint32_t then = earlier.m_bins[std::size_t(i)].load(std::memory_order_relaxed);
+        const std::uint32_t left = now > then ? now - then : 0;
+        m_bins[std::size_t(i)].store(left, std::memory_order_relaxed);
+        total += left;
+    }
+    m_count.store(total, std::memory_order_relaxed);
+}
+
 } // namespace sare::runtime

@@ -32,6 +32,8 @@ public:
     // Smallest latency with at least `fraction` of the samples at or below it (0 if empty).
     std::int64_t percentileUs(double fraction) const;
     void merge(const LatencyHistogram &other);
+    // What was recorded since `earlier`, a copy of this histogram taken before (max stays).
+    void subtract(const LatencyHistogram &earlier);
 
 private:
     std::array<std::atomic<std::uint32_t>, kBins> m_bins{};

@@ -33,6 +33,14 @@ ActuatorNode::ActuatorNode(const ActuatorNodeConfig &config, const model::MsamMo
     updateHydraulics();
 }
 
+void ActuatorNode::excuseOwnStall(TimeUs untilUs)
+{
+    if (m_commandSeen && m_lastCommandUs < untilUs)
+        m_lastCommandUs = untilUs;
+    if (m_heartbeatSeen && m_lastHeartbeatUs < untilUs)
+        m_lastHeartbeatUs = untilUs;
+}
+
 bool ActuatorNode::holdingBySelf() const
 {
     return m_watchdogTripped || m_faultBits != 0 || m_estopLatched;

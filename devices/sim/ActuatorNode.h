@@ -56,6 +56,10 @@ public:
     control::ActuatorMode mode() const { return m_mode; }
     std::uint8_t faultBits() const { return m_faultBits; }
     bool holdingBySelf() const; // watchdog, fault or E-stop hold
+    // The simulator itself was not scheduled until untilUs: the host could not have answered
+    // frames the node had not yet sent, so the watchdog counts from there (a real node is never
+    // starved; see docs/architecture.md, "Time").
+    void excuseOwnStall(control::TimeUs untilUs);
     double targetMm() const { return m_targetMm; }
     std::uint64_t commandsAccepted() const { return m_commandsAccepted; }
     const devices::CodecCounters &rxCounters() const { return m_codec.counters(); }

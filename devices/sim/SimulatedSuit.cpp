@@ -16,6 +16,8 @@ namespace sare::sim {
 using control::TimeUs;
 
 namespace {
+constexpr TimeUs kOwnStallUs = 20'000;
+
 bool isSinkFrame(std::uint32_t id)
 {
     return id == devices::frame_id::SksPressure || id == devices::frame_id::ActuatorStatus ||
@@ -242,8 +244,12 @@ FastRunResult SimulatedSuit::runFast(double durationS, const std::function<bool(
     FastRunResult result;
     QElapsedTimer wall;
     wall.start();
-    m_originUs = m_nextStepUs;
-    m_endUs = m_originUs + TimeUs(std::llround(durationS * 1e6));
+    // A later call continues the same timeline (the subject's lifts go on).
+    if (!m_started) {
+        m_originUs = m_nextStepUs;
+        m_started = true;
+    }
+    m_endUs = m_nextStepUs + TimeUs(std::llround(durationS * 1e6));
     const TimeUs chunkUs = std::max(m_stepUs, TimeUs(std::llround(chunkMs * 1000.0)));
     TimeUs chunkEndUs = m_nextStepUs + chunkUs;
     while (m_nextStepUs <= m_endUs) {
@@ -294,8 +300,16 @@ void SimulatedSuit::stop()
 
 void SimulatedSuit::realTimeTick()
 {
+    // Host frames that arrived while this thread was not scheduled are read before the
+    // catch-up steps: a starved simulator must not make its actuator think the host went
+    // quiet (a real node is never starved). Delivery on the in-process bus is a posted call.
+    if (m_device)
+        QCoreApplication::sendPostedEvents(m_device);
     const TimeUs now = m_clock.nowUs();
-    // Catch up step by step if the timer was late, so no frame is skipped.
+    // Catch up step by step if the timer was late, so no frame is skipped. A long delay is the
+    // simulator's own stall: its actuator must not blame the host for it.
+    if (now - m_nextStepUs > kOwnStallUs)
+        m_actuator.excuseOwnStall(now);
     while (m_nextStepUs <= now && m_nextStepUs <= m_endUs) {
         doStep(m_nextStepUs);
         m_nextStepUs += m_stepUs;

@@ -111,7 +111,8 @@ public:
     void startRealTime() override { startRealTime(m_realTimeDurationS); }
     void setRealTimeDuration(double seconds) { m_realTimeDurationS = seconds; }
 
-    // Fast mode (SimClock Stepped). Blocks this thread until durationS of simulated time.
+    // Fast mode (SimClock Stepped). Blocks this thread for durationS more of simulated time;
+    // a later call continues the same timeline.
     FastRunResult runFast(double durationS, const std::function<bool()> &delivered, double chunkMs = 10.0,
                           int stallTimeoutMs = 1000);
     // Real-time mode (SimClock RealTime): returns at once; emits finished() at durationS.
@@ -162,6 +163,7 @@ private:
     control::TimeUs m_stepUs;
     control::TimeUs m_timeUs = 0;
     control::TimeUs m_originUs = 0;
+    bool m_started = false;
     control::TimeUs m_nextStepUs = 0;
     control::TimeUs m_endUs = 0;
     control::TimeUs m_nextSksUs = 0;

@@ -8,3 +8,9 @@ sare_add_qtest(tst_virtualsubject SOURCES tst_virtualsubject.cpp LIBS sare_sim L
 sare_add_qtest(tst_simulatedsuit SOURCES tst_simulatedsuit.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_closedloop SOURCES tst_closedloop.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_suitlink SOURCES tst_suitlink.cpp LIBS sare_devices LABEL devices)
+# devices/runtime: rings, the in-process bus, the frame log format, the control loop and the session
+sare_add_qtest(tst_spscqueue SOURCES tst_spscqueue.cpp LIBS sare_runtime LABEL devices)
+sare_add_qtest(tst_inprocesscanbus SOURCES tst_inprocesscanbus.cpp LIBS sare_devices LABEL devices)
+sare_add_qtest(tst_candumplog SOURCES tst_candumplog.cpp LIBS sare_runtime LABEL devices)
+sare_add_qtest(tst_controlloop SOURCES tst_controlloop.cpp LIBS sare_runtime LABEL devices)
+sare_add_qtest(tst_suitsession SOURCES tst_suitsession.cpp LIBS sare_sim LABEL devices TIMEOUT 400)
