@@ -15,6 +15,7 @@ add_executable(sare
   cli/CanCommands.cpp
   cli/CanDecodeCommand.cpp
   cli/SimulateCommand.cpp
+  cli/StopSignals.h cli/StopSignals.cpp
   cli/RecoverCommand.cpp)
 target_link_libraries(sare PRIVATE sare_cli_support sare_core sare_sim sare_build_flags)
 

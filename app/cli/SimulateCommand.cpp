@@ -4,6 +4,7 @@
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
+#include "app/cli/StopSignals.h"
 
 #include "core/control/ControllerState.h"
 #include "devices/sim/ClosedLoopRun.h"
@@ -13,6 +14,7 @@
 #include <QJsonObject>
 #include <QLoggingCategory>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace sare::cli {
@@ -253,12 +255,22 @@ int runSimulate(const QStringList &args)
     }
 
     try {
+        StopSignals::install();
+        options.stopRequested = [] { return StopSignals::received() != 0; };
         const sim::ClosedLoopResult result = sim::runClosedLoop(options);
-        const QJsonObject o = resultJson(options, result);
+        QJsonObject o = resultJson(options, result);
+        o[QStringLiteral("interrupted")] = result.interrupted;
         if (json)
             printJson(o);
         else
             printText(resultText(o));
+        if (result.interrupted) {
+            // The recording is closed and readable; the shell still learns of the signal.
+            const int signal = StopSignals::received();
+            std::fprintf(stderr, "sare simulate: stopped by signal %d after %.1f s; %s is complete\n", signal,
+                         result.simulatedS, qPrintable(result.outPath));
+            return 128 + signal;
+        }
         return ExitOk;
     } catch (const std::exception &e) {
         return runtimeFailure(QString::fromUtf8(e.what()));

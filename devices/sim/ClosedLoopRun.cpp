@@ -140,6 +140,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
     if (!options.frameLogPath.isEmpty() && !session.startFrameLog(options.frameLogPath, &error))
         fail(error);
     suit.setObserver(&op);
+    suit.setStopCondition(options.stopRequested);
 
     ClosedLoopResult result;
     result.scenario = options.scenario;
@@ -169,8 +170,9 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
     const qint64 statsAfter = session.status().statistics.atUs;
     pumpUntil([&] { return session.status().statistics.atUs > statsAfter; }, 1000);
     const runtime::SessionStatus status = session.status();
+    result.interrupted = suit.stoppedEarly();
     if (!options.outPath.isEmpty()) {
-        session.mark(QStringLiteral("scenario end"));
+        session.mark(result.interrupted ? QStringLiteral("interrupted") : QStringLiteral("scenario end"));
         if (!session.stopRecording(&error))
             fail(QStringLiteral("recording %1 failed: %2").arg(options.outPath, error));
     }

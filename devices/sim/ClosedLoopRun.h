@@ -15,6 +15,7 @@
 
 #include <QString>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace sare::sim {
@@ -32,6 +33,9 @@ struct ClosedLoopOptions {
     double sksRateHz = 500.0;
     double armAtS = 0.5;       // assisted scenarios: operator arms here (retried until accepted)
     double firstLiftAtS = 1.0; // upright until the first lift
+    // Polled every simulated step: true ends the run early (a signal); the recording is closed
+    // as at a normal end, with an "interrupted" annotation.
+    std::function<bool()> stopRequested;
 };
 
 struct FaultOutcome {
@@ -73,6 +77,7 @@ struct ClosedLoopResult {
     double finalStrokeMm = 0.0;
     control::ActuatorState finalActuatorState = control::ActuatorState::Idle;
     control::ControllerState finalControllerState = control::ControllerState::Disarmed;
+    bool interrupted = false;
 };
 
 // Throws std::runtime_error with a clear message (bus, file, arguments).

@@ -253,6 +253,10 @@ FastRunResult SimulatedSuit::runFast(double durationS, const std::function<bool(
     const TimeUs chunkUs = std::max(m_stepUs, TimeUs(std::llround(chunkMs * 1000.0)));
     TimeUs chunkEndUs = m_nextStepUs + chunkUs;
     while (m_nextStepUs <= m_endUs) {
+        if (m_stop && m_stop()) {
+            m_stoppedEarly = true;
+            break;
+        }
         doStep(m_nextStepUs);
         m_nextStepUs += m_stepUs;
         ++result.steps;
@@ -310,6 +314,10 @@ void SimulatedSuit::realTimeTick()
     // simulator's own stall: its actuator must not blame the host for it.
     if (now - m_nextStepUs > kOwnStallUs)
         m_actuator.excuseOwnStall(now);
+    if (m_stop && m_stop()) {
+        m_stoppedEarly = true;
+        m_endUs = m_nextStepUs - m_stepUs; // ends below, as at the end of the run
+    }
     while (m_nextStepUs <= now && m_nextStepUs <= m_endUs) {
         doStep(m_nextStepUs);
         m_nextStepUs += m_stepUs;

@@ -110,6 +110,9 @@ public:
     void detachBus() override;
     void startRealTime() override { startRealTime(m_realTimeDurationS); }
     void setRealTimeDuration(double seconds) { m_realTimeDurationS = seconds; }
+    // Checked every step in both modes: true ends the run as if its duration were reached.
+    void setStopCondition(std::function<bool()> stop) { m_stop = std::move(stop); }
+    bool stoppedEarly() const { return m_stoppedEarly; }
 
     // Fast mode (SimClock Stepped). Blocks this thread for durationS more of simulated time;
     // a later call continues the same timeline.
@@ -157,6 +160,8 @@ private:
     SyntheticEmg m_emg;
     SuitObserver *m_observer = nullptr;
     double m_realTimeDurationS = 30.0 * 24 * 3600;
+    std::function<bool()> m_stop;
+    bool m_stoppedEarly = false;
     QPointer<QCanBusDevice> m_device;
     QTimer m_realTimeTimer;
 

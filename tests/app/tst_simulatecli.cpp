@@ -8,6 +8,8 @@
 #include <QTcpServer>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <csignal>
+#include <sys/types.h>
 
 namespace {
 int testPort()
@@ -143,6 +145,39 @@ private slots:
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("already served by another program"), r.err.constData());
         QVERIFY(!QFileInfo::exists(out));
+    }
+
+    void testSignalClosesTheRecording_data()
+    {
+        QTest::addColumn<int>("signal");
+        QTest::newRow("SIGTERM") << int(SIGTERM);
+        QTest::newRow("SIGINT") << int(SIGINT);
+        QTest::newRow("SIGHUP") << int(SIGHUP);
+    }
+    void testSignalClosesTheRecording()
+    {
+        QFETCH(int, signal);
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("cut.edf"));
+        QProcess p;
+        p.start(QStringLiteral(SARE_CLI_PATH),
+                {QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("loaded-assisted"),
+                 QStringLiteral("--duration"), QStringLiteral("60"), QStringLiteral("--realtime"),
+                 QStringLiteral("--out"), out, QStringLiteral("--json")});
+        QVERIFY(p.waitForStarted());
+        QTest::qWait(2500);
+        ::kill(pid_t(p.processId()), signal);
+        QVERIFY(p.waitForFinished(10000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit); // it handled the signal
+        QCOMPARE(p.exitCode(), 128 + signal);
+        const QJsonObject o = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        QVERIFY(o[QStringLiteral("interrupted")].toBool());
+        // The file is complete: it reads back without recovery, with its annotations.
+        const Run channels =
+            runSare({QStringLiteral("emg"), QStringLiteral("channels"), out, QStringLiteral("--json")});
+        QVERIFY2(channels.exitCode == 0, channels.err.constData());
+        QVERIFY(channels.out.contains("SKS pressure"));
+        QVERIFY(!QFileInfo::exists(out + QStringLiteral(".events"))); // the journal was merged
     }
 
     void testEveryLatchedFaultIsListed()

@@ -1,0 +1,33 @@
+#include "app/cli/StopSignals.h"
+
+#include <atomic>
+#include <csignal>
+
+namespace sare::cli {
+
+namespace {
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "used from a signal handler");
+
+extern "C" void onStopSignal(int signal)
+{
+    int none = 0;
+    g_signal.compare_exchange_strong(none, signal);
+}
+} // namespace
+
+void StopSignals::install()
+{
+    struct sigaction action {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    for (int s : {SIGINT, SIGTERM, SIGHUP})
+        sigaction(s, &action, nullptr);
+}
+
+int StopSignals::received()
+{
+    return g_signal.load();
+}
+
+} // namespace sare::cli
