@@ -16,6 +16,7 @@ else()
 endif()
 option(SARE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ${_sare_werror_default})
 option(SARE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SARE_SANITIZE_THREAD "Build with ThreadSanitizer (the tsan preset)" OFF)
 option(SARE_BUILD_GUI "Build the sare_ui library and the sare-studio GUI" ON)
 option(SARE_BUILD_TESTS "Build the QtTest suites" ON)
 # libFuzzer harnesses in fuzz/ (clang only, see the fuzz preset); the project's own
@@ -45,6 +46,10 @@ endif()
 # (GCC bug 105329, fixed in 13): a false positive we cannot fix in our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(sare_build_flags INTERFACE -Wno-restrict)
+endif()
+if(SARE_SANITIZE_THREAD)
+  target_compile_options(sare_build_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(sare_build_flags INTERFACE -fsanitize=thread)
 endif()
 if(SARE_SANITIZE)
   target_compile_options(sare_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -12,6 +12,7 @@ PACKAGES=(
   libeigen3-dev libedf-dev libboost-dev
   xvfb xauth poppler-utils fonts-dejavu-core
   help2man librsvg2-bin lintian desktop-file-utils appstream
+  clang-14 libclang-rt-14-dev
 )
 
 SUDO=""

@@ -1,6 +1,7 @@
 # One QtTest executable per test class, registered with CTest.
 # Label "core" marks the suites the sanitizer preset runs (target core_tests builds them).
 add_custom_target(core_tests)
+add_custom_target(devices_tests) # label devices: what the asan and tsan presets add
 
 # sare_add_qtest(NAME SOURCES a.cpp ... LIBS lib ... [LABEL core|devices|ui|app] [TIMEOUT s] [NEEDS_CLI])
 # NEEDS_CLI (implied by LABEL app): the test runs the built `sare` binary (SARE_CLI_PATH).
@@ -26,6 +27,8 @@ function(sare_add_qtest name)
                                           ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   if(T_LABEL STREQUAL "core")
     add_dependencies(core_tests ${name})
+  elseif(T_LABEL STREQUAL "devices")
+    add_dependencies(devices_tests ${name})
   endif()
 endfunction()
 
