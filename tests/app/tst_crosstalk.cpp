@@ -98,7 +98,9 @@ QString describe(const char *who, const Finished &f)
         QStringList faults;
         for (const QJsonValue &v : o[QStringLiteral("faults")].toArray())
             faults << v.toObject()[QStringLiteral("name")].toString();
-        line += QStringLiteral("; faults [%1]").arg(faults.join(QStringLiteral(", ")));
+        line += QStringLiteral("; faults [%1]; host_stalls %2")
+                    .arg(faults.join(QStringLiteral(", ")))
+                    .arg(o[QStringLiteral("host_stalls")].toInteger(-1));
     } else if (!f.out.isEmpty()) {
         line += QStringLiteral("; stdout: ") + QString::fromUtf8(f.out.trimmed().right(300));
     }
@@ -172,7 +174,8 @@ private slots:
             if (sim.unassisted)
                 QVERIFY2(faults.isEmpty(), qPrintable(what));
             else if (!faults.isEmpty())
-                qInfo("%s latched %lld fault(s): %s", sim.who, qint64(faults.size()),
+                qInfo("%s latched %lld fault(s) (host_stalls %lld): %s", sim.who, qint64(faults.size()),
+                      o[QStringLiteral("host_stalls")].toInteger(-1),
                       QJsonDocument(faults).toJson(QJsonDocument::Compact).constData());
             QVERIFY2(QFileInfo(sim.out).size() > 0, qPrintable(what));
         }
