@@ -44,7 +44,7 @@ LinkSettings LinkSettings::fromConnectionString(const QString &connection)
         s.plugin = QStringLiteral("virtualcan");
         s.interfaceName = QStringLiteral("tcp://127.0.0.1:%1/can0").arg(port);
         s.simulated = true;
-        s.frameTimestamps = true;
+        s.frameTimestamps = false; // virtualcan re-stamps frames on receipt: judged on the host clock
         s.exclusivePort = port;
     } else if (text.startsWith(QLatin1String("inprocess:"))) {
         s.plugin = QLatin1String(InProcessCanBus::kPluginName);

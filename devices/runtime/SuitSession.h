@@ -22,6 +22,7 @@
 #include "devices/runtime/SessionRecorder.h"
 #include "devices/runtime/SuitPeer.h"
 
+#include <QLocalServer>
 #include <QObject>
 #include <QThread>
 #include <QTimer>
@@ -123,7 +124,7 @@ Q_SIGNALS:
     void hostStalled(double milliseconds);
 
 private:
-    bool checkExclusivePort(QString *error) const;
+    bool claimExclusivePort(QString *error);
     void handleEvent(const ControlEvent &event);
 
     SessionOptions m_options;
@@ -148,6 +149,7 @@ private:
     QThread m_peerThread;
     bool m_peerAttached = false;
     QTimer m_eventTimer;
+    std::unique_ptr<QLocalServer> m_portClaim; // sim:PORT: held while connected
 
     devices::SuitLink::State m_linkState = devices::SuitLink::State::Disconnected;
     QString m_linkText;

@@ -101,6 +101,9 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
 {
     if (!(options.durationS > 0))
         fail(QStringLiteral("closed loop: duration must be positive"));
+    if (options.connection.startsWith(QLatin1String("sim:")) && !options.realTime)
+        fail(QStringLiteral("a fast run needs the private bus: virtualcan (--port) does not carry the "
+                            "simulated timeline; add --realtime to watch the suit on a port"));
 
     SimClock clock(options.realTime ? SimClock::Mode::RealTime : SimClock::Mode::Stepped);
     SimulatedSuit suit(suitConfigFor(options), clock);

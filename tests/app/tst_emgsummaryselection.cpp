@@ -49,8 +49,7 @@ private Q_SLOTS:
         // A recording as sare writes it: suit channels at 500/200 Hz and "EMG 1" at 10 kHz.
         m_edf = m_dir.filePath("trial.edf");
         const Run r =
-            runSare({"simulate", "--scenario", "loaded-unassisted", "--duration", "6", "--out", m_edf,
-                     "--port", QString::number(39000 + int(QCoreApplication::applicationPid() % 1000))});
+            runSare({"simulate", "--scenario", "loaded-unassisted", "--duration", "6", "--out", m_edf});
         QVERIFY2(r.exitCode == 0, r.err.constData());
     }
 

@@ -119,11 +119,11 @@ private slots:
     {
         // --port puts the suit on virtualcan (so SavvyCAN or candump-like tools can watch it).
         QTemporaryDir dir;
-        const Run r =
-            runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
-                     QStringLiteral("unloaded-unassisted"), QStringLiteral("--duration"), QStringLiteral("2"),
-                     QStringLiteral("--out"), dir.filePath(QStringLiteral("v.edf")), QStringLiteral("--port"),
-                     QString::number(testPort()), QStringLiteral("--json")});
+        const Run r = runSare(
+            {QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("unloaded-unassisted"),
+             QStringLiteral("--duration"), QStringLiteral("2"), QStringLiteral("--out"),
+             dir.filePath(QStringLiteral("v.edf")), QStringLiteral("--realtime"), QStringLiteral("--port"),
+             QString::number(testPort()), QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject frames =
             QJsonDocument::fromJson(r.out).object()[QStringLiteral("frames")].toObject();
@@ -138,10 +138,10 @@ private slots:
         QVERIFY(other.listen(QHostAddress::LocalHost, 0));
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("x.edf"));
-        const Run r = runSare({QStringLiteral("simulate"), QStringLiteral("--scenario"),
-                               QStringLiteral("unloaded-unassisted"), QStringLiteral("--duration"),
-                               QStringLiteral("1"), QStringLiteral("--out"), out, QStringLiteral("--port"),
-                               QString::number(other.serverPort())});
+        const Run r = runSare(
+            {QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("unloaded-unassisted"),
+             QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("--out"), out,
+             QStringLiteral("--realtime"), QStringLiteral("--port"), QString::number(other.serverPort())});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("already served by another program"), r.err.constData());
         QVERIFY(!QFileInfo::exists(out));
