@@ -21,3 +21,10 @@ add_test(NAME soak_realtime_short
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/soak-realtime.sh 20 ${CMAKE_BINARY_DIR})
 # RUN_SERIAL: its two busy loops would skew the timing of tests running beside it.
 set_tests_properties(soak_realtime_short PROPERTIES LABELS app TIMEOUT 120 RUN_SERIAL TRUE)
+
+if(SARE_BUILD_GUI)
+  # The .deb as an operator's laptop installs it: built by CPack, linted, unpacked into a
+  # temporary root and run from there (scripts/ci-package-test.sh), with every other test.
+  add_test(NAME package_installed COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci-package-test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(package_installed PROPERTIES LABELS package TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
