@@ -48,7 +48,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(sare_build_flags INTERFACE -Wno-restrict)
 endif()
 if(SARE_SANITIZE_THREAD)
-  target_compile_options(sare_build_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  # GCC warns that TSan does not model std::atomic_thread_fence (LiveSignalBuffer's seqlock);
+  # its slots are atomics, which TSan does see, so the warning is not an error here.
+  target_compile_options(sare_build_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   target_link_options(sare_build_flags INTERFACE -fsanitize=thread)
 endif()
 if(SARE_SANITIZE)
