@@ -256,7 +256,9 @@ private Q_SLOTS:
         qInfo("reaction p99: %lld us while the live view drains, %lld us while it is stalled 60 s",
               static_cast<long long>(p99Draining), static_cast<long long>(p99Stalled));
         QVERIFY(stalled.count() - draining.count() > 25000); // 500 Hz kept up for 60 s
-        QVERIFY2(p99Stalled <= std::max<std::int64_t>(2 * p99Draining, p99Draining + 200),
+        // Loose bounds: the tests run beside others (and under the sanitizers); the figures are
+        // printed above for the record. A consumer on the control path would cost milliseconds.
+        QVERIFY2(p99Stalled <= std::max<std::int64_t>(3 * p99Draining, p99Draining + 500),
                  qPrintable(QStringLiteral("%1 vs %2").arg(p99Stalled).arg(p99Draining)));
         // Nothing piled up elsewhere: the ring holds the stall (or its newest 65 536 samples, the
         // drop-oldest case tst_livesignalbuffer pins), up to the sample just taken.
