@@ -7,5 +7,6 @@ add_library(sare_runtime STATIC
   FrameLogWriter.h FrameLogWriter.cpp
   SessionRecorder.h SessionRecorder.cpp
   SessionWriter.h SessionWriter.cpp
+  VirtualCanPortClaim.h VirtualCanPortClaim.cpp
   SuitSession.h SuitSession.cpp)
 target_link_libraries(sare_runtime PUBLIC sare_devices PRIVATE sare_build_flags)

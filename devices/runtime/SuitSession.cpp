@@ -6,8 +6,6 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QHostAddress>
-#include <QTcpServer>
 #include <stdexcept>
 
 namespace sare::runtime {
@@ -36,37 +34,6 @@ SuitSession::~SuitSession()
     disconnectSuit();
 }
 
-bool SuitSession::claimExclusivePort(QString *error)
-{
-    // Qt's virtualcan makes the first device on a port its server and lets every later one
-    // join: a port another program already serves would mix two suits' frames. Two sessions
-    // racing for one port are kept apart by a claim only one process can hold (an abstract
-    // Unix socket name: no file, released when the process ends); any other program is
-    // detected by the port itself.
-    auto claim = std::make_unique<QLocalServer>();
-    claim->setSocketOptions(QLocalServer::AbstractNamespaceOption);
-    if (!claim->listen(QStringLiteral("sare-virtualcan-%1").arg(m_linkSettings.exclusivePort))) {
-        if (error)
-            *error = tr("port %1 on 127.0.0.1 is already served by another program (another SARE "
-                        "session holds it): a simulated suit never joins another program's bus; choose "
-                        "another port or use 'sim' for a private bus")
-                         .arg(m_linkSettings.exclusivePort);
-        return false;
-    }
-    QTcpServer probe;
-    if (!probe.listen(QHostAddress::LocalHost, quint16(m_linkSettings.exclusivePort))) {
-        if (error)
-            *error =
-                tr("port %1 on 127.0.0.1 is already served by another program (%2): a simulated suit "
-                   "never joins another program's bus; choose another port or use 'sim' for a private bus")
-                    .arg(m_linkSettings.exclusivePort)
-                    .arg(probe.errorString());
-        return false;
-    }
-    m_portClaim = std::move(claim);
-    return true;
-}
-
 bool SuitSession::connectSuit(QString *error)
 {
     if (m_loop)
@@ -83,7 +50,7 @@ bool SuitSession::connectSuit(QString *error)
             *error = tr("connection '%1' is a simulated suit, but none was given").arg(m_options.connection);
         return false;
     }
-    if (m_linkSettings.exclusivePort > 0 && !claimExclusivePort(error))
+    if (m_linkSettings.exclusivePort > 0 && !m_portClaim.claim(m_linkSettings.exclusivePort, error))
         return false;
     m_linkSettings.heartbeatIntervalMs = 0; // the control loop sends heartbeats by its own clock
     m_linkSettings.statisticsIntervalMs = m_options.statisticsIntervalMs;
@@ -220,7 +187,7 @@ void SuitSession::disconnectSuit()
         delete m_writer;
         m_writer = nullptr;
     }
-    m_portClaim.reset();
+    m_portClaim.release();
     m_linkState = devices::SuitLink::State::Disconnected;
 }
 

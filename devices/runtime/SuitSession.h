@@ -21,8 +21,8 @@
 #include "devices/runtime/ControlLoop.h"
 #include "devices/runtime/SessionRecorder.h"
 #include "devices/runtime/SuitPeer.h"
+#include "devices/runtime/VirtualCanPortClaim.h"
 
-#include <QLocalServer>
 #include <QObject>
 #include <QThread>
 #include <QTimer>
@@ -124,7 +124,6 @@ Q_SIGNALS:
     void hostStalled(double milliseconds);
 
 private:
-    bool claimExclusivePort(QString *error);
     void handleEvent(const ControlEvent &event);
 
     SessionOptions m_options;
@@ -149,7 +148,7 @@ private:
     QThread m_peerThread;
     bool m_peerAttached = false;
     QTimer m_eventTimer;
-    std::unique_ptr<QLocalServer> m_portClaim; // sim:PORT: held while connected
+    VirtualCanPortClaim m_portClaim; // sim:PORT: held while connected
 
     devices::SuitLink::State m_linkState = devices::SuitLink::State::Disconnected;
     QString m_linkText;
