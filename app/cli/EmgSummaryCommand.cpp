@@ -287,14 +287,15 @@ int runEmgSummary(const QStringList &args)
     std::optional<emg::EmgLiftAnalysis> analysisHolder;
     try {
         analysisHolder.emplace(pipeline, emg::LiftSegmenter(strain, onset));
-        analysisHolder->setStages(emg::EmgStages::liftsOnly()); // only peaks, iEMGs and lifts are printed
     } catch (const std::invalid_argument &e) {
         return usageFailure(QString::fromUtf8(e.what()), usage);
     }
     const emg::EmgLiftAnalysis &analysis = *analysisHolder;
 
     try {
-        const storage::Recording recording = storage::RecordingReader(importOptions).read(input);
+        // Not const: the analysis overwrites the EMG channels' samples with
+        // their rectified signal instead of allocating three more copies.
+        storage::Recording recording = storage::RecordingReader(importOptions).read(input);
 
         std::optional<std::vector<emg::LiftWindow>> sharedLifts;
         const storage::Channel *strainChannel = nullptr;
@@ -337,14 +338,14 @@ int runEmgSummary(const QStringList &args)
                                            reasons.join(QStringLiteral("; "))));
         }
 
-        std::vector<emg::EmgChannelInput> inputs;
+        std::vector<emg::EmgChannelBuffer> inputs;
         for (std::size_t i : selection.selected) {
-            const storage::Channel &c = recording.channels[i];
+            storage::Channel &c = recording.channels[i];
             inputs.push_back({c.samples, c.sampleRateHz, c.startOffsetS});
         }
         std::vector<emg::ChannelLiftAnalysis> results;
         try {
-            results = analysis.analyse(inputs, sharedLifts);
+            results = analysis.analyseInPlace(inputs, sharedLifts);
         } catch (const emg::EmgChannelError &e) {
             const storage::Channel &c = recording.channels[selection.selected.at(e.channel())];
             return runtimeFailure(

@@ -43,7 +43,10 @@ EmgChannelSelection selectEmgChannels(const std::vector<EmgChannelCandidate> &ch
 {
     std::vector<std::size_t> candidates;
     if (requested) {
-        candidates = *requested;
+        for (const std::size_t i : *requested) { // a channel named twice is analysed once
+            if (std::find(candidates.begin(), candidates.end(), i) == candidates.end())
+                candidates.push_back(i);
+        }
     } else {
         for (std::size_t i = 0; i < channels.size(); ++i) {
             if (i != strainIndex)

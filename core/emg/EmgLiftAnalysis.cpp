@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace sare::emg {
@@ -22,16 +23,54 @@ std::string number(double v)
 // Throws std::invalid_argument when the whole-channel results are not finite.
 // Finite samples can still overflow: a band-pass gain above 1 or an iEMG sum
 // of values near 1e308 gives inf, and inf - inf gives NaN.
+// `raw` is empty when the samples were overwritten (analyseInPlace).
 void requireFinite(const EmgChannelResult &r, std::span<const double> raw)
 {
     if (std::isfinite(r.iemg) && std::isfinite(r.peak.value))
         return;
-    double largest = 0.0;
-    for (double v : raw)
-        largest = std::max(largest, std::fabs(v));
+    std::string samples = "the samples";
+    if (!raw.empty()) {
+        double largest = 0.0;
+        for (double v : raw)
+            largest = std::max(largest, std::fabs(v));
+        samples = "samples of magnitude up to " + number(largest);
+    }
     throw std::invalid_argument("the results are not finite (iEMG " + number(r.iemg) + ", peak " +
-                                number(r.peak.value) + "): samples of magnitude up to " + number(largest) +
+                                number(r.peak.value) + "): " + samples +
                                 " overflow double-precision arithmetic in the filters; rescale the signal");
+}
+
+// One pipeline per sample rate, so channels of a rate share SIMD lanes;
+// indices of the channels of each rate.
+template <class Channel>
+std::map<double, std::vector<std::size_t>> byRate(const std::vector<Channel> &channels)
+{
+    std::map<double, std::vector<std::size_t>> rates;
+    for (std::size_t i = 0; i < channels.size(); ++i)
+        rates[channels[i].sampleRateHz].push_back(i);
+    return rates;
+}
+
+// The pipeline for `rate`, with every channel of `indices` long enough for it;
+// EmgChannelError names the first that is not.
+template <class Channel>
+FastEmgPipeline pipelineFor(const EmgPipelineSettings &settings, const EmgStages &stages, double rate,
+                            const std::vector<Channel> &channels, const std::vector<std::size_t> &indices)
+{
+    std::optional<FastEmgPipeline> pipeline;
+    try {
+        pipeline.emplace(settings, rate);
+        pipeline->setStages(stages);
+    } catch (const std::invalid_argument &e) {
+        throw EmgChannelError(indices.front(), e.what());
+    }
+    for (std::size_t i : indices) {
+        if (channels[i].samples.size() < pipeline->minimumSamples())
+            throw EmgChannelError(i, std::to_string(channels[i].samples.size()) +
+                                         " samples; the filters need at least " +
+                                         std::to_string(pipeline->minimumSamples()));
+    }
+    return std::move(*pipeline);
 }
 
 } // namespace
@@ -52,7 +91,7 @@ ChannelLiftAnalysis EmgLiftAnalysis::analyse(std::span<const double> raw, double
     pipeline.setStages(m_stages);
     out.processed = pipeline.process(raw);
     requireFinite(out.processed, raw);
-    measure(out, startOffsetS, lifts);
+    measure(out, out.processed.rectified, out.processed.envelope, startOffsetS, lifts);
     return out;
 }
 
@@ -61,35 +100,21 @@ EmgLiftAnalysis::analyse(const std::vector<EmgChannelInput> &channels,
                          const std::optional<std::vector<LiftWindow>> &lifts) const
 {
     std::vector<ChannelLiftAnalysis> out(channels.size());
-    // One pipeline per sample rate, so channels of a rate share SIMD lanes.
-    std::map<double, std::vector<std::size_t>> byRate;
-    for (std::size_t i = 0; i < channels.size(); ++i)
-        byRate[channels[i].sampleRateHz].push_back(i);
-    for (const auto &[rate, indices] : byRate) {
-        std::optional<FastEmgPipeline> pipeline;
-        try {
-            pipeline.emplace(m_pipeline, rate);
-            pipeline->setStages(m_stages);
-        } catch (const std::invalid_argument &e) {
-            throw EmgChannelError(indices.front(), e.what());
-        }
+    for (const auto &[rate, indices] : byRate(channels)) {
+        FastEmgPipeline pipeline = pipelineFor(m_pipeline, m_stages, rate, channels, indices);
         std::vector<std::span<const double>> spans;
-        for (std::size_t i : indices) {
-            if (channels[i].samples.size() < pipeline->minimumSamples())
-                throw EmgChannelError(i, std::to_string(channels[i].samples.size()) +
-                                             " samples; the filters need at least " +
-                                             std::to_string(pipeline->minimumSamples()));
+        for (std::size_t i : indices)
             spans.push_back(channels[i].samples);
-        }
         std::vector<EmgChannelResult> results;
-        pipeline->process(spans, results);
+        pipeline.process(spans, results);
         for (std::size_t k = 0; k < indices.size(); ++k)
             out[indices[k]].processed = std::move(results[k]);
     }
     for (std::size_t i = 0; i < channels.size(); ++i) {
         try {
             requireFinite(out[i].processed, channels[i].samples);
-            measure(out[i], channels[i].startOffsetS, lifts);
+            measure(out[i], out[i].processed.rectified, out[i].processed.envelope, channels[i].startOffsetS,
+                    lifts);
         } catch (const std::invalid_argument &e) {
             throw EmgChannelError(i, e.what());
         }
@@ -97,11 +122,39 @@ EmgLiftAnalysis::analyse(const std::vector<EmgChannelInput> &channels,
     return out;
 }
 
-void EmgLiftAnalysis::measure(ChannelLiftAnalysis &out, double startOffsetS,
+std::vector<ChannelLiftAnalysis>
+EmgLiftAnalysis::analyseInPlace(const std::vector<EmgChannelBuffer> &channels,
+                                const std::optional<std::vector<LiftWindow>> &lifts) const
+{
+    std::vector<ChannelLiftAnalysis> out(channels.size());
+    for (const auto &[rate, ofRate] : byRate(channels)) {
+        const std::vector<std::size_t> &indices =
+            ofRate; // a lambda may not capture a structured binding (clang 14)
+        FastEmgPipeline pipeline = pipelineFor(m_pipeline, EmgStages::liftsOnly(), rate, channels, indices);
+        std::vector<std::span<double>> spans;
+        for (std::size_t i : indices)
+            spans.push_back(channels[i].samples);
+        pipeline.processInPlace(spans,
+                                [&](std::size_t k, const EmgChannelResult &summary,
+                                    std::span<const double> rectified, std::span<const double> envelope) {
+                                    const std::size_t i = indices[k];
+                                    out[i].processed = summary;
+                                    try {
+                                        requireFinite(summary, {});
+                                        measure(out[i], rectified, envelope, channels[i].startOffsetS, lifts);
+                                    } catch (const std::invalid_argument &e) {
+                                        throw EmgChannelError(i, e.what());
+                                    }
+                                });
+    }
+    return out;
+}
+
+void EmgLiftAnalysis::measure(ChannelLiftAnalysis &out, std::span<const double> rectified,
+                              std::span<const double> envelope, double startOffsetS,
                               const std::optional<std::vector<LiftWindow>> &lifts) const
 {
     const double sampleRateHz = out.processed.sampleRateHz;
-    const SampleVector &envelope = out.processed.envelope;
     const std::vector<LiftWindow> windows =
         lifts ? *lifts : m_segmenter.fromEnvelope(envelope, sampleRateHz, startOffsetS);
 
@@ -110,7 +163,7 @@ void EmgLiftAnalysis::measure(ChannelLiftAnalysis &out, double startOffsetS,
         if (samples.empty())
             continue;
         out.lifts.push_back({k + 1, LiftWindow::fromSamples(samples, sampleRateHz, startOffsetS), samples,
-                             measureLift(out.processed.rectified, envelope, sampleRateHz, samples)});
+                             measureLift(rectified, envelope, sampleRateHz, samples)});
     }
     if (out.lifts.empty())
         return;

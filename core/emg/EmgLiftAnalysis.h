@@ -46,6 +46,13 @@ struct EmgChannelInput {
     double startOffsetS = 0.0; // time of the first sample in the recording
 };
 
+// A channel whose samples the analysis may overwrite (analyseInPlace).
+struct EmgChannelBuffer {
+    std::span<double> samples;
+    double sampleRateHz = 0.0;
+    double startOffsetS = 0.0;
+};
+
 // A channel the analysis failed on; `channel` is its index in the input list.
 class EmgChannelError : public std::invalid_argument {
 public:
@@ -83,10 +90,19 @@ public:
     // summary` runs. Throws EmgChannelError naming the first channel that fails.
     std::vector<ChannelLiftAnalysis> analyse(const std::vector<EmgChannelInput> &channels,
                                              const std::optional<std::vector<LiftWindow>> &lifts) const;
+    // The same results without the whole-signal vectors (processed keeps the
+    // peak and iEMG only), computed in the channels' own memory: their samples
+    // are overwritten with the rectified signal. Peak memory is the samples
+    // plus one channel's envelope, against three times the samples for
+    // analyse(); what `sare emg summary` runs on recordings of any length.
+    std::vector<ChannelLiftAnalysis>
+    analyseInPlace(const std::vector<EmgChannelBuffer> &channels,
+                   const std::optional<std::vector<LiftWindow>> &lifts) const;
 
 private:
-    // Lifts and statistics of a channel whose pipeline output is `out.processed`.
-    void measure(ChannelLiftAnalysis &out, double startOffsetS,
+    // Lifts and statistics of a channel from its pipeline output.
+    void measure(ChannelLiftAnalysis &out, std::span<const double> rectified,
+                 std::span<const double> envelope, double startOffsetS,
                  const std::optional<std::vector<LiftWindow>> &lifts) const;
 
     EmgPipelineSettings m_pipeline;

@@ -6,6 +6,7 @@
 #include "core/emg/ZeroPhaseFilter.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -39,37 +40,55 @@ struct PairInput {
     Lanes at(std::size_t i) const { return Lanes{a[i], b[i]}; }
 };
 
-// Forward pass over the odd extension of `in` (length n + 2 pad), written interleaved to `out`.
+// Where a pass writes the two channels' outputs (a == b for a lone channel).
+struct PairOutput {
+    double *a;
+    double *b;
+    void store(std::size_t i, Lanes y) const
+    {
+        a[i] = y[0];
+        b[i] = y[1];
+    }
+};
+
+// Forward pass over the odd extension of `in` (length n + 2 pad). The outputs
+// for the signal's own samples go to `out`, which may alias `in`: each input
+// is read before its slot is written, and the inputs the tail extension needs
+// are saved first. The tail's outputs go to `tail` (pad pairs); the head's
+// only warm the cascade up, as the backward pass never reads them.
 template <int S>
 void forwardPass(const SosCascade &sos, const SosState &unit, PairInput in, std::size_t n, std::size_t pad,
-                 double *out)
+                 PairOutput out, std::vector<Lanes> &tail)
 {
     const Lanes x0 = in.at(0), xLast = in.at(n - 1);
+    std::vector<Lanes> end(pad + 1); // in[n - 1 - pad .. n - 1]
+    for (std::size_t k = 0; k <= pad; ++k)
+        end[k] = in.at(n - 1 - pad + k);
     auto head = [&](std::size_t t) { return 2.0 * x0 - in.at(pad - t); };
     detail::InterleavedCascade<S> cascade(sos, unit, head(0));
-    auto store = [](double *base) {
-        return [base](std::size_t t, Lanes y) { detail::storePair(base + 2 * t, y); };
-    };
-    cascade.run(pad, head, store(out));
+    cascade.run(pad, head, [](std::size_t, Lanes) {});
     cascade.run(
-        n, [&](std::size_t t) { return in.at(t); }, store(out + 2 * pad));
+        n, [&](std::size_t t) { return in.at(t); }, [&](std::size_t t, Lanes y) { out.store(t, y); });
+    tail.resize(pad);
+    // Extension sample t is 2 x[n-1] - x[n-2-t], i.e. end[pad - 1 - t].
     cascade.run(
-        pad, [&](std::size_t t) { return 2.0 * xLast - in.at(n - 2 - t); }, store(out + 2 * (pad + n)));
+        pad, [&](std::size_t t) { return 2.0 * xLast - end[pad - 1 - t]; },
+        [&](std::size_t t, Lanes y) { tail[t] = y; });
 }
 
-// Backward pass over the forward output; `keep(i, y)` receives the outputs for
-// signal samples i = n-1 down to 0 (the padding's outputs are not needed).
+// Backward pass over a forward pass's outputs (`forward` for the signal's
+// samples, then `tail`); `keep(i, y)` receives the outputs for signal samples
+// i = n-1 down to 0 and may overwrite forward[i], which is read just before.
 template <int S, class Keep>
-void backwardPass(const SosCascade &sos, const SosState &unit, const double *forward, std::size_t n,
-                  std::size_t pad, Keep &&keep)
+void backwardPass(const SosCascade &sos, const SosState &unit, PairInput forward,
+                  const std::vector<Lanes> &tail, std::size_t n, Keep &&keep)
 {
-    const std::size_t last = n + 2 * pad - 1;
-    auto reversed = [&](std::size_t j) { return detail::loadPair(forward + 2 * j); };
-    detail::InterleavedCascade<S> cascade(sos, unit, reversed(last));
+    const std::size_t pad = tail.size();
+    detail::InterleavedCascade<S> cascade(sos, unit, pad ? tail[pad - 1] : forward.at(n - 1));
     cascade.run(
-        pad, [&](std::size_t t) { return reversed(last - t); }, [](std::size_t, Lanes) {});
+        pad, [&](std::size_t t) { return tail[pad - 1 - t]; }, [](std::size_t, Lanes) {});
     cascade.run(
-        n, [&](std::size_t t) { return reversed(last - pad - t); },
+        n, [&](std::size_t t) { return forward.at(n - 1 - t); },
         [&](std::size_t t, Lanes y) { keep(n - 1 - t, y); });
 }
 
@@ -101,6 +120,68 @@ private:
     CompensatedSum m_a, m_b;
 };
 
+// Zero-phase band-pass of a pair, rectified: forward from `in` into `rect`,
+// backward in place there (and into `bandpassed` when kept). `rect` may alias `in`.
+void bandPassRectify(const SosCascade &sos, PairInput in, PairOutput rect, const PairOutput *bandpassed,
+                     std::size_t n, LaneSum &sum)
+{
+    const std::size_t pad = sosfiltfiltPadLength(sos);
+    const SosState unit = sosStepState(sos);
+    std::vector<Lanes> tail;
+    withSectionCount(sos.size(), [&](auto s) {
+        constexpr int S = decltype(s)::value;
+        forwardPass<S>(sos, unit, in, n, pad, rect, tail);
+        auto rectify = [&](std::size_t i, Lanes y) {
+            const Lanes r = detail::absolute(y);
+            rect.store(i, r);
+            sum.add(r);
+        };
+        const PairInput forward{rect.a, rect.b};
+        if (bandpassed) {
+            backwardPass<S>(sos, unit, forward, tail, n, [&](std::size_t i, Lanes y) {
+                bandpassed->store(i, y);
+                rectify(i, y);
+            });
+        } else {
+            backwardPass<S>(sos, unit, forward, tail, n, rectify);
+        }
+    });
+}
+
+// Zero-phase envelope of a rectified pair into `envelope` (not aliasing
+// `rect`, which stays); returns each lane's maximum.
+Lanes lowPass(const SosCascade &sos, PairInput rect, PairOutput envelope, std::size_t n)
+{
+    const std::size_t pad = sosfiltfiltPadLength(sos);
+    const SosState unit = sosStepState(sos);
+    std::vector<Lanes> tail;
+    Lanes best = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    withSectionCount(sos.size(), [&](auto s) {
+        constexpr int S = decltype(s)::value;
+        forwardPass<S>(sos, unit, rect, n, pad, envelope, tail);
+        backwardPass<S>(sos, unit, PairInput{envelope.a, envelope.b}, tail, n, [&](std::size_t i, Lanes y) {
+            envelope.store(i, y);
+            best = y > best ? y : best; // one maxpd; the index is found afterwards
+        });
+    });
+    return best;
+}
+
+// The first sample holding the maximum, as std::max_element would pick.
+std::size_t firstIndexOf(std::span<const double> envelope, double value)
+{
+    std::size_t i = 0;
+    while (i + 1 < envelope.size() && envelope[i] != value)
+        ++i;
+    return i;
+}
+
+// Trapezoid of a rectified signal from its plain sum (eq. of DESIGN §8's iEMG).
+double trapezoid(double sum, std::span<const double> rectified, double sampleRateHz)
+{
+    return (sum - 0.5 * (rectified.front() + rectified.back())) / sampleRateHz;
+}
+
 } // namespace
 
 FastEmgPipeline::FastEmgPipeline(const EmgPipelineSettings &settings, double sampleRateHz)
@@ -130,24 +211,40 @@ std::vector<EmgChannelResult> FastEmgPipeline::process(const std::vector<std::sp
     return results;
 }
 
-void FastEmgPipeline::process(const std::vector<std::span<const double>> &channels,
-                              std::vector<EmgChannelResult> &results)
+std::vector<std::pair<std::size_t, std::optional<std::size_t>>>
+FastEmgPipeline::lanePairs(const std::vector<std::size_t> &lengths)
 {
-    results.resize(channels.size());
-    std::vector<bool> done(channels.size(), false);
-    for (std::size_t i = 0; i < channels.size(); ++i) {
+    std::vector<std::pair<std::size_t, std::optional<std::size_t>>> pairs;
+    std::vector<bool> done(lengths.size(), false);
+    for (std::size_t i = 0; i < lengths.size(); ++i) {
         if (done[i])
             continue;
         done[i] = true;
         std::size_t partner = i + 1;
-        while (partner < channels.size() && (done[partner] || channels[partner].size() != channels[i].size()))
+        while (partner < lengths.size() && (done[partner] || lengths[partner] != lengths[i]))
             ++partner;
-        if (partner < channels.size()) {
+        if (partner < lengths.size()) {
             done[partner] = true;
-            processPair(channels[i], channels[partner], results[i], &results[partner]);
+            pairs.emplace_back(i, partner);
         } else {
-            processPair(channels[i], channels[i], results[i], nullptr);
+            pairs.emplace_back(i, std::nullopt);
         }
+    }
+    return pairs;
+}
+
+void FastEmgPipeline::process(const std::vector<std::span<const double>> &channels,
+                              std::vector<EmgChannelResult> &results)
+{
+    results.resize(channels.size());
+    std::vector<std::size_t> lengths;
+    for (const auto &c : channels)
+        lengths.push_back(c.size());
+    for (const auto &[i, partner] : lanePairs(lengths)) {
+        if (partner)
+            processPair(channels[i], channels[*partner], results[i], &results[*partner]);
+        else
+            processPair(channels[i], channels[i], results[i], nullptr);
     }
 }
 
@@ -156,10 +253,6 @@ void FastEmgPipeline::processPair(std::span<const double> a, std::span<const dou
 {
     const std::size_t n = a.size();
     requireLongerThanPad(n, minimumSamples() - 1);
-    const std::size_t padBand = sosfiltfiltPadLength(m_bandPass);
-    const std::size_t padEnvelope = sosfiltfiltPadLength(m_envelope);
-    const SosState unitBand = sosStepState(m_bandPass);
-    const SosState unitEnvelope = sosStepState(m_envelope);
 
     // Lane b writes to the same arrays as lane a when there is no partner: it
     // computes the same values from the same input.
@@ -173,50 +266,13 @@ void FastEmgPipeline::processPair(std::span<const double> a, std::span<const dou
         resizeForOutput(r->rectified, n);
         resizeForOutput(r->envelope, n);
     }
-    resizeForOutput(m_work, 2 * (n + 2 * std::max(padBand, padEnvelope)));
-    double *work = m_work.data();
-    double *bpA = ra.bandpassed.data(), *bpB = outB.bandpassed.data();
-    double *rectA = ra.rectified.data(), *rectB = outB.rectified.data();
-    double *envA = ra.envelope.data(), *envB = outB.envelope.data();
-
+    const PairOutput rect{ra.rectified.data(), outB.rectified.data()};
+    const PairOutput bandpassed{ra.bandpassed.data(), outB.bandpassed.data()};
     LaneSum rectifiedSum;
-    withSectionCount(m_bandPass.size(), [&](auto s) {
-        constexpr int S = decltype(s)::value;
-        forwardPass<S>(m_bandPass, unitBand, PairInput{a.data(), b.data()}, n, padBand, work);
-        auto rectify = [&](std::size_t i, Lanes y) {
-            const Lanes r = detail::absolute(y);
-            rectA[i] = r[0];
-            rectB[i] = r[1];
-            rectifiedSum.add(r);
-        };
-        if (m_stages.bandpassed) {
-            backwardPass<S>(m_bandPass, unitBand, work, n, padBand, [&](std::size_t i, Lanes y) {
-                bpA[i] = y[0];
-                bpB[i] = y[1];
-                rectify(i, y);
-            });
-        } else {
-            backwardPass<S>(m_bandPass, unitBand, work, n, padBand, rectify);
-        }
-    });
-
-    Lanes best = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-    withSectionCount(m_envelope.size(), [&](auto s) {
-        constexpr int S = decltype(s)::value;
-        forwardPass<S>(m_envelope, unitEnvelope, PairInput{rectA, rectB}, n, padEnvelope, work);
-        backwardPass<S>(m_envelope, unitEnvelope, work, n, padEnvelope, [&](std::size_t i, Lanes y) {
-            envA[i] = y[0];
-            envB[i] = y[1];
-            best = y > best ? y : best; // one maxpd; the index is found afterwards
-        });
-    });
-    // The first sample holding the maximum, as std::max_element would pick.
-    auto firstIndexOf = [n](const double *env, double value) {
-        std::size_t i = 0;
-        while (i + 1 < n && env[i] != value)
-            ++i;
-        return i;
-    };
+    bandPassRectify(m_bandPass, PairInput{a.data(), b.data()}, rect,
+                    m_stages.bandpassed ? &bandpassed : nullptr, n, rectifiedSum);
+    const Lanes best = lowPass(m_envelope, PairInput{rect.a, rect.b},
+                               PairOutput{ra.envelope.data(), outB.envelope.data()}, n);
 
     const std::size_t rmsWindow = m_settings.movingRmsWindowSamples(m_sampleRateHz);
     EmgChannelResult *results[2] = {&ra, rb};
@@ -224,15 +280,48 @@ void FastEmgPipeline::processPair(std::span<const double> a, std::span<const dou
         EmgChannelResult *r = results[lane];
         if (!r)
             continue;
-        const double sum = rectifiedSum.lane(lane) - 0.5 * (r->rectified.front() + r->rectified.back());
-        r->iemg = sum / m_sampleRateHz;
+        r->iemg = trapezoid(rectifiedSum.lane(lane), r->rectified, m_sampleRateHz);
         r->peak.value = best[lane];
-        r->peak.index = firstIndexOf(r->envelope.data(), best[lane]);
+        r->peak.index = firstIndexOf(r->envelope, best[lane]);
         r->peak.timeS = double(r->peak.index) / m_sampleRateHz;
         if (m_stages.movingRms)
             movingRms(r->rectified, rmsWindow, r->movingRms);
         else
             r->movingRms.clear();
+    }
+}
+
+void FastEmgPipeline::processInPlace(const std::vector<std::span<double>> &channels, const Visitor &visit)
+{
+    std::vector<std::size_t> lengths;
+    for (const auto &c : channels) {
+        requireLongerThanPad(c.size(), minimumSamples() - 1);
+        lengths.push_back(c.size());
+    }
+    std::vector<double> iemg(channels.size());
+    for (const auto &[i, partner] : lanePairs(lengths)) {
+        const std::span<double> a = channels[i], b = partner ? channels[*partner] : channels[i];
+        LaneSum sum;
+        bandPassRectify(m_bandPass, PairInput{a.data(), b.data()}, PairOutput{a.data(), b.data()}, nullptr,
+                        a.size(), sum);
+        iemg[i] = trapezoid(sum.lane(0), a, m_sampleRateHz);
+        if (partner)
+            iemg[*partner] = trapezoid(sum.lane(1), b, m_sampleRateHz);
+    }
+    // One channel at a time into one buffer: a pair would need two.
+    SampleVector envelope;
+    for (std::size_t k = 0; k < channels.size(); ++k) {
+        const std::span<const double> rect = channels[k];
+        resizeForOutput(envelope, rect.size());
+        const Lanes best = lowPass(m_envelope, PairInput{rect.data(), rect.data()},
+                                   PairOutput{envelope.data(), envelope.data()}, rect.size());
+        EmgChannelResult summary;
+        summary.sampleRateHz = m_sampleRateHz;
+        summary.iemg = iemg[k];
+        summary.peak.value = best[0];
+        summary.peak.index = firstIndexOf(envelope, best[0]);
+        summary.peak.timeS = double(summary.peak.index) / m_sampleRateHz;
+        visit(k, summary, rect, envelope);
     }
 }
 

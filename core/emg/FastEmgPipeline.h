@@ -7,11 +7,18 @@
 // backward pass. Results agree with EmgPipeline to rounding (direct form I
 // instead of SciPy's transposed form II after the first two samples): the
 // tests and `sare bench emg` check max |difference| <= 1e-9 x RMS.
+// No whole-signal scratch: each pass writes its outputs where the next one
+// reads them (docs/architecture.md, "Large blocks"), so process() touches only its
+// results, and processInPlace() only the samples and one channel's envelope.
 
 #include "core/emg/EmgChannelResult.h"
 #include "core/emg/EmgPipelineSettings.h"
 
+#include <cstddef>
+#include <functional>
+#include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace sare::emg {
@@ -20,7 +27,6 @@ class FastEmgPipeline {
 public:
     FastEmgPipeline(const EmgPipelineSettings &settings, double sampleRateHz);
 
-    // Not for concurrent calls on one object: it keeps a scratch buffer between calls.
     EmgChannelResult process(std::span<const double> raw);
     // All channels share this pipeline's sample rate; channels of equal length are paired.
     std::vector<EmgChannelResult> process(const std::vector<std::span<const double>> &channels);
@@ -28,6 +34,18 @@ public:
     // the sizes repeat, as in a benchmark or a stream of equal-length trials).
     void process(const std::vector<std::span<const double>> &channels,
                  std::vector<EmgChannelResult> &results);
+
+    // For callers that keep no whole-signal output (a summary of a long
+    // recording): overwrites each channel's samples with its rectified signal,
+    // then computes one channel's envelope at a time into a buffer reused for
+    // the next and calls visit(k, summary, rectified, envelope). `summary` has
+    // the iEMG and peak and no vectors; the spans are valid during the call.
+    // Peak memory beyond the samples: one envelope. Throws
+    // std::invalid_argument, before anything is overwritten, for a channel
+    // shorter than minimumSamples().
+    using Visitor = std::function<void(std::size_t channel, const EmgChannelResult &summary,
+                                       std::span<const double> rectified, std::span<const double> envelope)>;
+    void processInPlace(const std::vector<std::span<double>> &channels, const Visitor &visit);
 
     // Stages to keep (default: all). Without bandpassed, that vector stays
     // empty; the moving RMS is computed from the rectified signal either way
@@ -40,12 +58,14 @@ public:
 private:
     void processPair(std::span<const double> a, std::span<const double> b, EmgChannelResult &ra,
                      EmgChannelResult *rb);
+    // Channels paired for the two SIMD lanes: equal lengths share; a lone one has no partner.
+    static std::vector<std::pair<std::size_t, std::optional<std::size_t>>>
+    lanePairs(const std::vector<std::size_t> &lengths);
 
     EmgPipelineSettings m_settings;
     double m_sampleRateHz;
     SosCascade m_bandPass;
     SosCascade m_envelope;
-    SampleVector m_work; // interleaved forward-pass output of the current pair
     EmgStages m_stages;
 };
 

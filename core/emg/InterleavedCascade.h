@@ -111,7 +111,7 @@ private:
 
     Lanes m_b0[S], m_b1[S], m_b2[S], m_a1[S], m_a2[S];
     Lanes m_z0[S], m_z1[S];
-    Lanes m_hist0[S + 1], m_hist1[S + 1]; // per stage: value two samples ago / one sample ago
+    Lanes m_hist0[S + 1] = {}, m_hist1[S + 1] = {}; // per stage: value two samples ago / one sample ago
     int m_started = 0;
 };
 

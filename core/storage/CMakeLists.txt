@@ -4,6 +4,7 @@ set(SARE_STORAGE_IMPORT_SOURCES
   ImportError.h ImportError.cpp
   ImportOptions.h ImportOptions.cpp
   TextFile.h TextFile.cpp
+  MappedReadWindow.h MappedReadWindow.cpp
   TextFields.h TextFields.cpp
   SampleMemory.h SampleMemory.cpp
   LabChartHeader.h LabChartHeader.cpp

@@ -1,6 +1,7 @@
 #include "core/storage/CsvReader.h"
 
 #include "core/storage/ImportError.h"
+#include "core/storage/MappedReadWindow.h"
 #include "core/storage/SampleMemory.h"
 #include "core/storage/TextFields.h"
 #include "core/storage/TextFile.h"
@@ -60,9 +61,9 @@ bool isTimeColumn(const Column &c)
 
 class CsvParser {
 public:
-    CsvParser(std::string_view text, const QString &file, const ImportOptions &options)
+    CsvParser(std::string_view text, const QString &file, const ImportOptions &options, bool mapped = false)
         : m_text(text), m_file(file), m_options(options),
-          m_progress(options.progress, qint64(text.size()), file)
+          m_progress(options.progress, qint64(text.size()), file), m_window(text, mapped)
     {
     }
 
@@ -86,6 +87,7 @@ public:
         qint64 blankLine = 0;
         for (;;) {
             m_progress.update(qint64(lines.offset()));
+            m_window.reached(m_text.data() + lines.offset());
             if (blankLine == 0 && parsePlainRow(lines)) {
                 countRow(lines.lineNumber(), lines.offset());
                 continue;
@@ -381,6 +383,7 @@ private:
     QString m_file;
     const ImportOptions &m_options;
     ProgressReporter m_progress;
+    MappedReadWindow m_window;
     Recording m_rec;
     char m_delimiter = ',';
     qint64 m_headerLine = 1;
@@ -399,10 +402,14 @@ CsvReader::CsvReader(ImportOptions options) : m_options(std::move(options)) {}
 
 Recording CsvReader::read(const QString &path) const
 {
-    return reportingOutOfMemory(TextFile::displayName(path), [&] {
-        const TextFile file(path, m_options);
-        return CsvParser(file.bytes(), file.name(), m_options).run();
-    });
+    return reportingOutOfMemory(TextFile::displayName(path),
+                                [&] { return parse(TextFile(path, m_options)); });
+}
+
+Recording CsvReader::parse(const TextFile &file) const
+{
+    return reportingOutOfMemory(
+        file.name(), [&] { return CsvParser(file.bytes(), file.name(), m_options, file.isMapped()).run(); });
 }
 
 Recording CsvReader::parse(std::string_view text, const QString &sourceName) const

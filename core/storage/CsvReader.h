@@ -27,12 +27,16 @@
 
 namespace sare::storage {
 
+class TextFile;
+
 class CsvReader {
 public:
     explicit CsvReader(ImportOptions options = {});
 
     Recording read(const QString &path) const; // throws ImportError
     Recording parse(std::string_view text, const QString &sourceName) const;
+    // The bytes of an opened input (a mapped file is kept resident only where it is being read).
+    Recording parse(const TextFile &file) const;
 
 private:
     ImportOptions m_options;

@@ -2,6 +2,7 @@
 
 #include "core/storage/ImportError.h"
 #include "core/storage/LabChartHeader.h"
+#include "core/storage/MappedReadWindow.h"
 #include "core/storage/SampleMemory.h"
 #include "core/storage/TextFields.h"
 #include "core/storage/TextFile.h"
@@ -18,9 +19,10 @@ constexpr std::size_t kRowsBeforeReserve = 4096;
 
 class LabChartParser {
 public:
-    LabChartParser(std::string_view text, const QString &file, const ImportOptions &options)
+    LabChartParser(std::string_view text, const QString &file, const ImportOptions &options,
+                   bool mapped = false)
         : m_text(text), m_file(file), m_progress(options.progress, qint64(text.size()), file),
-          m_maxSamples(options.maxSamples)
+          m_window(text, mapped), m_maxSamples(options.maxSamples)
     {
     }
 
@@ -34,6 +36,7 @@ public:
         bool lastWasData = false;
         while (lines.next(line)) {
             m_progress.update(qint64(lines.offset()));
+            m_window.reached(m_text.data() + lines.offset());
             if (line.empty())
                 continue;
             m_line = lines.lineNumber();
@@ -326,6 +329,7 @@ private:
     std::string_view m_text;
     QString m_file;
     ProgressReporter m_progress;
+    MappedReadWindow m_window;
     Recording m_rec;
     LabChartHeader m_pending, m_first, m_current;
     std::size_t m_offset = 0; // bytes consumed up to the current row
@@ -346,9 +350,14 @@ LabChartTextReader::LabChartTextReader(ImportOptions options) : m_options(std::m
 
 Recording LabChartTextReader::read(const QString &path) const
 {
-    return reportingOutOfMemory(TextFile::displayName(path), [&] {
-        const TextFile file(path, m_options);
-        return LabChartParser(file.bytes(), file.name(), m_options).run();
+    return reportingOutOfMemory(TextFile::displayName(path),
+                                [&] { return parse(TextFile(path, m_options)); });
+}
+
+Recording LabChartTextReader::parse(const TextFile &file) const
+{
+    return reportingOutOfMemory(file.name(), [&] {
+        return LabChartParser(file.bytes(), file.name(), m_options, file.isMapped()).run();
     });
 }
 

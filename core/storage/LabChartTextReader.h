@@ -34,6 +34,8 @@
 
 namespace sare::storage {
 
+class TextFile;
+
 class LabChartTextReader {
 public:
     explicit LabChartTextReader(ImportOptions options = {});
@@ -42,6 +44,8 @@ public:
     Recording read(const QString &path) const;
     // The same on text already in memory; sourceName names it in messages.
     Recording parse(std::string_view text, const QString &sourceName) const;
+    // The bytes of an opened input (a mapped file is kept resident only where it is being read).
+    Recording parse(const TextFile &file) const;
 
     // Content sniffing for RecordingReader: LabChart header keys near the top.
     static bool looksLikeLabChart(std::string_view head);

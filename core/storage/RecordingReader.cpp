@@ -36,11 +36,11 @@ Recording RecordingReader::read(const QString &path) const
                                                          "(EDFlib opens the file by name); save "
                                                          "it to a file first"));
             return EdfReader(m_options).read(path);
-        case ImportFormat::LabChart: return LabChartTextReader(m_options).parse(bytes, file.name());
+        case ImportFormat::LabChart: return LabChartTextReader(m_options).parse(file);
         case ImportFormat::Csv:
         case ImportFormat::Auto: break;
         }
-        return CsvReader(m_options).parse(bytes, file.name());
+        return CsvReader(m_options).parse(file);
     });
 }
 

@@ -106,11 +106,7 @@ TextFile::TextFile(const QString &path, const ImportOptions &options) : m_name(d
         throw ImportError::inFile(path, QStringLiteral("file is empty"));
     if (uchar *mapped = m_file.map(0, size)) {
         m_bytes = std::string_view(reinterpret_cast<const char *>(mapped), std::size_t(size));
-#ifdef MADV_POPULATE_READ
-        // One call maps every page of the file instead of a page fault per 64 KiB
-        // as the parser walks it (those faults cost as much as the parsing itself).
-        ::madvise(mapped, std::size_t(size), MADV_POPULATE_READ);
-#endif
+        m_mapped = true; // pages are asked in by the parser's MappedReadWindow, not all at once
         return;
     }
     m_copy = m_file.readAll();

@@ -3,7 +3,8 @@
 // memory-mapped (read fully if mapping fails); a pipe, FIFO, device or stdin
 // ("-") is read into memory up to ImportOptions::maxStreamBytes, so format
 // sniffing and parsing see the same bytes and nothing is consumed twice.
-// Text importers parse straight from these bytes.
+// Text importers parse straight from these bytes, the mapped ones through a
+// MappedReadWindow so that only the part being read is resident.
 
 #include "core/storage/ImportOptions.h"
 
@@ -30,6 +31,9 @@ public:
     // False for pipes, FIFOs, devices and stdin: readers that need to open
     // the path again (EDFlib) cannot read those.
     bool isRegularFile() const { return m_regular; }
+    // True when bytes() is a read-only mapping of the file (MappedReadWindow
+    // may drop its pages); false for a copy in memory.
+    bool isMapped() const { return m_mapped; }
 
     static QString displayName(const QString &path);
 
@@ -41,6 +45,7 @@ private:
     QByteArray m_copy; // a stream's bytes, or a file that could not be mapped
     std::string_view m_bytes;
     bool m_regular = true;
+    bool m_mapped = false;
 };
 
 // Calls the caller's progress callback every few megabytes; throws

@@ -66,6 +66,17 @@ private Q_SLOTS:
         QVERIFY2(s.skipped[0].reason.contains(QStringLiteral("band-pass")), qPrintable(s.skipped[0].reason));
     }
 
+    void testAChannelRequestedTwiceIsAnalysedOnce()
+    {
+        // `sare emg summary --channel 9 --channel "EMG 1"`: the analysis
+        // overwrites a channel's samples, so it must not see the channel twice.
+        const auto c = suitRecording();
+        const EmgChannelSelection s =
+            selectEmgChannels(c, EmgPipelineSettings{}, std::vector<std::size_t>{8, 0, 8}, std::nullopt);
+        QCOMPARE(s.selected, (std::vector<std::size_t>{8}));
+        QCOMPARE(s.skipped.size(), std::size_t(1));
+    }
+
     void testWithoutEmgLabelsEveryChannelButStrainIsACandidate()
     {
         const std::vector<EmgChannelCandidate> c{

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -124,6 +125,50 @@ private Q_SLOTS:
         for (std::size_t k = 0; k < single.lifts.size(); ++k)
             QCOMPARE(all[2].lifts[k].samples, single.lifts[k].samples);
         QCOMPARE(all[1].processed.sampleRateHz, 1000.0);
+    }
+
+    void testInPlaceGivesTheSameLiftsAndMeasures()
+    {
+        // What `sare emg summary` runs: the channels' own memory, one envelope
+        // at a time. Same numbers as analyse(), with own-envelope and given lifts.
+        const EmgLiftAnalysis analysis(EmgPipelineSettings{}, LiftSegmenter{});
+        const std::vector<double> a = burstyEmg(8.0, kBursts, 7), b = burstyEmg(8.0, kBursts, 8),
+                                  c = burstyEmg(4.0, {{1.5, 2.5}}, 9);
+        const std::vector<std::optional<std::vector<LiftWindow>>> liftChoices = {
+            std::nullopt, std::vector<LiftWindow>{{0.9, 2.1}, {3.4, 4.6}}};
+        for (const auto &lifts : liftChoices) {
+            const std::vector<ChannelLiftAnalysis> expected =
+                analysis.analyse({{a, kFs, 0.0}, {c, 1000.0, 0.25}, {b, kFs, 0.0}}, lifts);
+            std::vector<double> sa = a, sb = b, sc = c;
+            const std::vector<ChannelLiftAnalysis> got =
+                analysis.analyseInPlace({{sa, kFs, 0.0}, {sc, 1000.0, 0.25}, {sb, kFs, 0.0}}, lifts);
+            QCOMPARE(got.size(), expected.size());
+            for (std::size_t k = 0; k < got.size(); ++k) {
+                QVERIFY(got[k].processed.envelope.empty() && got[k].processed.rectified.empty());
+                QCOMPARE(got[k].processed.iemg, expected[k].processed.iemg);
+                QCOMPARE(got[k].processed.peak.index, expected[k].processed.peak.index);
+                QCOMPARE(got[k].lifts.size(), expected[k].lifts.size());
+                QVERIFY(!got[k].lifts.empty());
+                for (std::size_t l = 0; l < got[k].lifts.size(); ++l) {
+                    QCOMPARE(got[k].lifts[l].samples, expected[k].lifts[l].samples);
+                    QCOMPARE(got[k].lifts[l].metrics.peak, expected[k].lifts[l].metrics.peak);
+                    QCOMPARE(got[k].lifts[l].metrics.iemg, expected[k].lifts[l].metrics.iemg);
+                }
+                QCOMPARE(got[k].iemgAcrossLifts->mean, expected[k].iemgAcrossLifts->mean);
+                QCOMPARE(got[k].cycleMean, expected[k].cycleMean);
+            }
+        }
+        std::vector<double> huge(16000);
+        for (std::size_t i = 0; i < huge.size(); ++i)
+            huge[i] = (i % 2 ? 1e308 : -1e308);
+        std::vector<double> fine = a;
+        try {
+            analysis.analyseInPlace({{fine, kFs, 0.0}, {huge, kFs, 0.0}}, std::nullopt);
+            QFAIL("no error for non-finite results");
+        } catch (const EmgChannelError &e) {
+            QCOMPARE(e.channel(), std::size_t(1));
+            QVERIFY2(QByteArray(e.what()).contains("not finite"), e.what());
+        }
     }
 
     void testResultsThatOverflowAreAnErrorNamingTheChannel()

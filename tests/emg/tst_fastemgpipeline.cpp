@@ -158,6 +158,56 @@ private slots:
         }
     }
 
+    void testInPlaceGivesTheSameBitsAsProcess()
+    {
+        // `sare emg summary` runs processInPlace: the samples become the
+        // rectified signal, one envelope buffer serves every channel. Pairs
+        // (a, c) and (b, d), a lone e, and a notch for an odd section count.
+        const double fs = 4000.0;
+        EmgPipelineSettings settings;
+        settings.notchEnabled = true;
+        settings.notchHz = 50.0;
+        FastEmgPipeline full(settings, fs), lean(settings, fs);
+        const std::vector<std::vector<double>> raw = {emg(4000, fs, 11), emg(3000, fs, 12), emg(4000, fs, 13),
+                                                      emg(3000, fs, 14), emg(2500, fs, 15)};
+        const std::vector<EmgChannelResult> expected =
+            full.process(std::vector<std::span<const double>>(raw.begin(), raw.end()));
+        std::vector<std::vector<double>> samples = raw;
+        std::vector<std::size_t> visited;
+        lean.processInPlace(std::vector<std::span<double>>(samples.begin(), samples.end()),
+                            [&](std::size_t k, const EmgChannelResult &summary, std::span<const double> rect,
+                                std::span<const double> env) {
+                                visited.push_back(k);
+                                QCOMPARE(rect.data(), samples[k].data()); // the samples' own memory
+                                QVERIFY(std::equal(rect.begin(), rect.end(), expected[k].rectified.begin(),
+                                                   expected[k].rectified.end()));
+                                QVERIFY(std::equal(env.begin(), env.end(), expected[k].envelope.begin(),
+                                                   expected[k].envelope.end()));
+                                QCOMPARE(summary.iemg, expected[k].iemg);
+                                QCOMPARE(summary.peak.value, expected[k].peak.value);
+                                QCOMPARE(summary.peak.index, expected[k].peak.index);
+                                QCOMPARE(summary.peak.timeS, expected[k].peak.timeS);
+                                QCOMPARE(summary.sampleRateHz, fs);
+                                QVERIFY(summary.rectified.empty() && summary.envelope.empty());
+                            });
+        QCOMPARE(visited, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+        for (std::size_t k = 0; k < raw.size(); ++k)
+            QVERIFY(samples[k] != raw[k]); // overwritten, as documented
+    }
+
+    void testInPlaceRefusesAShortChannelBeforeOverwritingAny()
+    {
+        FastEmgPipeline fast(EmgPipelineSettings{}, 10000.0);
+        const std::vector<double> longOne = emg(5000, 10000.0, 21);
+        std::vector<double> a = longOne, tooShort(27, 0.5);
+        bool called = false;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 fast.processInPlace({std::span<double>(a), std::span<double>(tooShort)},
+                                                     [&](auto...) { called = true; }));
+        QVERIFY(!called);
+        QCOMPARE(a, longOne);
+    }
+
     void testRejectsTooShortInput()
     {
         FastEmgPipeline fast(EmgPipelineSettings{}, 10000.0);

@@ -1,10 +1,13 @@
 // CsvReader on generated files: time column or --fs, separators, gaps, a
-// headerless file, a byte order mark, the sample limit and the
+// headerless file, a byte order mark, the sample limit, large files read
+// through the mapped window, and the
 // errors that must name file, line and column.
 
 #include "core/storage/CsvReader.h"
 #include "core/storage/ImportBenchmark.h"
 #include "core/storage/ImportError.h"
+#include "core/storage/LabChartTextReader.h"
+#include "core/storage/RecordingReader.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -159,8 +162,8 @@ private Q_SLOTS:
     {
         ImportOptions options;
         options.fsHz = 1000;
-        const Recording r =
-            CsvReader(options).read(write("noheader-fs.csv", "\xEF\xBB\xBF" "0.5;1.5\n0.25;-2\n0.125;3\n"));
+        const Recording r = CsvReader(options).read(write("noheader-fs.csv", "\xEF\xBB\xBF"
+                                                                             "0.5;1.5\n0.25;-2\n0.125;3\n"));
         QCOMPARE(r.channels.size(), std::size_t(2));
         QCOMPARE(r.channels[0].name, QString("Column 1"));
         QCOMPARE(r.channels[1].name, QString("Column 2"));
@@ -213,6 +216,35 @@ private Q_SLOTS:
         QVERIFY(std::abs(r.channels[0].sampleRateHz - 10000.0) < 1e-6);
         QVERIFY(r.channels[0].samples.size() > 1000);
         QCOMPARE(r.channels[0].samples[0], 0.0); // sin(0) terms: 0.8 sin(0) + 0.3 sin(0)
+    }
+
+    void testLargeFilesReadThroughTheMappedWindowAsFromMemory()
+    {
+        // Past 17 MB the reader drops the mapped pages it has left behind
+        // (MappedReadWindow): the samples must be those of the same bytes
+        // parsed from memory, for CSV and LabChart text, read twice.
+        const QString csv = m_dir.filePath("window.csv"), labchart = m_dir.filePath("window.txt");
+        sare::storage::ImportBenchmark::writeCsv(csv, 24.0);
+        sare::storage::ImportBenchmark::writeLabChartText(labchart, 24.0);
+        for (const QString &path : {csv, labchart}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray bytes = f.readAll();
+            QVERIFY(bytes.size() > 20 * 1024 * 1024);
+            const std::string_view text(bytes.constData(), std::size_t(bytes.size()));
+            const bool isCsv = path == csv;
+            const Recording fromMemory =
+                isCsv ? CsvReader().parse(text, path) : sare::storage::LabChartTextReader().parse(text, path);
+            for (int pass = 0; pass < 2; ++pass) {
+                const Recording mapped = sare::storage::RecordingReader().read(path);
+                QCOMPARE(mapped.format, fromMemory.format);
+                QCOMPARE(mapped.channels.size(), fromMemory.channels.size());
+                for (std::size_t c = 0; c < mapped.channels.size(); ++c)
+                    QVERIFY(mapped.channels[c].samples == fromMemory.channels[c].samples);
+            }
+            QVERIFY(f.seek(0));
+            QCOMPARE(f.readAll(), bytes); // dropping pages of a read-only mapping leaves the file alone
+        }
     }
 };
 
