@@ -10,6 +10,7 @@ set(SARE_STORAGE_IMPORT_SOURCES
   LabChartHeader.h LabChartHeader.cpp
   LabChartTextReader.h LabChartTextReader.cpp
   CsvReader.h CsvReader.cpp
+  UniformTimeGrid.h UniformTimeGrid.cpp
   EdfHeader.h EdfHeader.cpp
   EdfReader.h EdfReader.cpp
   EdfDiscontinuousReader.h EdfDiscontinuousReader.cpp

@@ -5,6 +5,7 @@
 #include "core/storage/SampleMemory.h"
 #include "core/storage/TextFields.h"
 #include "core/storage/TextFile.h"
+#include "core/storage/UniformTimeGrid.h"
 
 #include <QRegularExpression>
 #include <cmath>
@@ -196,13 +197,11 @@ private:
             const Column c = parseHeaderName(field, index);
             if (isTimeColumn(c) && m_timeColumn < 0) {
                 m_timeColumn = index;
-                m_targets.push_back(&m_times);
             } else {
                 Channel ch;
                 ch.name = c.name;
                 ch.unit = c.unit;
                 m_rec.channels.push_back(std::move(ch));
-                m_targets.push_back(nullptr);
             }
             ++index;
         }
@@ -211,12 +210,11 @@ private:
         if (m_rec.channels.empty())
             throw ImportError::atLine(m_file, m_headerLine, {},
                                       QStringLiteral("header row names no channel besides the time column"));
-        // Pointers are taken once the channel vector no longer grows.
+        // Pointers are taken once the channel vector no longer grows; the
+        // time column has none: its values go to m_grid.
         std::size_t c = 0;
-        for (auto &target : m_targets) {
-            if (!target)
-                target = &m_rec.channels[c++].samples;
-        }
+        for (std::size_t col = 0; col < m_columns; ++col)
+            m_targets.push_back(int(col) == m_timeColumn ? nullptr : &m_rec.channels[c++].samples);
     }
 
     // The common row, plain decimals with the delimiter between and LF or CRLF
@@ -249,7 +247,7 @@ private:
             p = stop == end ? end : stop + 1;
         }
         for (std::size_t col = 0; col < m_columns; ++col)
-            m_targets[col]->push_back(values[col]);
+            store(col, values[col]);
         lines.skipLine(std::size_t(p - begin));
         return true;
     }
@@ -262,7 +260,7 @@ private:
         for (std::size_t col = 0; col < m_columns; ++col) {
             double v = 0.0;
             if (f.nextPlainNumber(v)) { // the common case, in one pass over the bytes
-                m_targets[col]->push_back(v);
+                store(col, v);
                 if (int(col) != m_timeColumn)
                     ++channel;
                 continue;
@@ -279,7 +277,7 @@ private:
             if (kind == FieldValue::NotNumber || (isTime && kind != FieldValue::Number))
                 throw ImportError::atLine(m_file, lineNumber, columnName(col),
                                           QStringLiteral("%1 is not a number").arg(quoteForMessage(field)));
-            m_targets[col]->push_back(v);
+            store(col, v);
             if (!isTime) {
                 if (kind == FieldValue::Missing)
                     ++m_rec.channels[channel].gapSamples;
@@ -315,8 +313,10 @@ private:
         const double bytesPerRow = double(consumed) / double(m_rows);
         const auto rows =
             std::min(std::size_t(double(m_text.size()) / bytesPerRow * 1.02) + 16, m_sampleLimitRows + 1);
-        for (auto *target : m_targets)
-            reserveSamples(*target, rows);
+        for (auto *target : m_targets) {
+            if (target)
+                reserveSamples(*target, rows);
+        }
     }
 
     qint64 lineOfRow(std::size_t row) const { return m_headerLine + 1 + qint64(row); }
@@ -326,7 +326,7 @@ private:
         double fsHz = m_options.fsHz;
         double startS = 0.0;
         if (m_timeColumn >= 0) {
-            if (m_times.size() < 2) {
+            if (m_grid.count() < 2) {
                 if (fsHz <= 0)
                     throw ImportError::atLine(
                         m_file, lineOfRow(0), QStringLiteral("time"),
@@ -334,7 +334,7 @@ private:
             } else {
                 fsHz = checkedRateFromTimes();
             }
-            startS = m_times.front();
+            startS = m_grid.first();
         } else if (fsHz <= 0) {
             throw ImportError::inFile(m_file,
                                       QStringLiteral("no 'time' or 'time_s' column and no sample rate given"),
@@ -346,28 +346,32 @@ private:
         }
     }
 
+    void store(std::size_t col, double v)
+    {
+        if (std::vector<double> *target = m_targets[col])
+            target->push_back(v);
+        else
+            m_grid.add(v);
+    }
+
     double checkedRateFromTimes() const
     {
-        const std::size_t n = m_times.size();
-        const double stepS = (m_times.back() - m_times.front()) / double(n - 1);
+        const std::size_t n = m_grid.count();
+        const double stepS = m_grid.stepS();
         if (!(stepS > 0))
             throw ImportError::atLine(m_file, lineOfRow(n - 1), QStringLiteral("time"),
                                       QStringLiteral("time does not increase (first %1 s, last %2 s)")
-                                          .arg(m_times.front())
-                                          .arg(m_times.back()));
-        for (std::size_t i = 1; i < n; ++i) {
-            const double step = m_times[i] - m_times[i - 1];
-            const double drift = m_times[i] - (m_times.front() + double(i) * stepS);
-            if (std::abs(step - stepS) > 0.5 * stepS || std::abs(drift) > 0.5 * stepS)
-                throw ImportError::atLine(
-                    m_file, lineOfRow(i), QStringLiteral("time"),
-                    QStringLiteral("%1 s after %2 s is not on the uniform %3 s grid (%4 Hz) "
-                                   "the time column gives")
-                        .arg(m_times[i])
-                        .arg(m_times[i - 1])
-                        .arg(stepS)
-                        .arg(1.0 / stepS));
-        }
+                                          .arg(m_grid.first())
+                                          .arg(m_grid.last()));
+        if (const auto v = m_grid.violation())
+            throw ImportError::atLine(
+                m_file, lineOfRow(v->row), QStringLiteral("time"),
+                QStringLiteral("%1 s after %2 s is not on the uniform %3 s grid (%4 Hz) "
+                               "the time column gives")
+                    .arg(v->timeS)
+                    .arg(v->previousS)
+                    .arg(stepS)
+                    .arg(1.0 / stepS));
         const double fsHz = 1.0 / stepS;
         if (m_options.fsHz > 0 && std::abs(m_options.fsHz - fsHz) > 1e-3 * fsHz)
             throw ImportError::inFile(
@@ -392,8 +396,8 @@ private:
     std::size_t m_rows = 0;
     std::size_t m_sampleLimitRows = 0; // rows that stay within ImportOptions::maxSamples
     bool m_headerless = false;
-    std::vector<double> m_times;
-    std::vector<std::vector<double> *> m_targets; // per column: where its values go
+    UniformTimeGrid m_grid;                       // the time column, checked as it streams past
+    std::vector<std::vector<double> *> m_targets; // per column: where its values go; nullptr: time
 };
 
 } // namespace
