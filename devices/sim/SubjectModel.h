@@ -17,7 +17,7 @@ struct SubjectModel {
     double msamMomentArmM = 0.09;             // = the SKS's height h above the bending axis
     double lesMomentArmM = 0.06;              // single-equivalent LES arm at L5-S1
     double l5s1FromHipFraction = 1.0;         // L5-S1 along de Leva's lower trunk from the hip
-    double passiveMomentFullFlexionNm = 40.0; // flexion-relaxation
+    double passiveMomentFullFlexionNm = 120.0; // flexion-relaxation (men, Dolan et al. 1994)
     double fullLumbarFlexionDeg = 60.0;
     double passiveMomentShape = 4.0;
     double liftFlexionS = 1.1; // self-paced lift timing

@@ -1,6 +1,6 @@
 // Efficiency emerges from physics and the EMG pipeline, never from a constant (issue 9):
 // null, dose-response, moment arm, release timing, the force-channel oracle, the MSAM's
-// force at peak demand, working vs faulted, and the spread over subjects. Fast lockstep
+// force at peak demand, working vs faulted (and frozen released), and the spread over subjects. Fast lockstep
 // closed-loop runs recorded to EDF+ and analysed as the paper does (EfficiencyRuns.h).
 #include "tests/devices/EfficiencyRuns.h"
 
@@ -210,8 +210,8 @@ private slots:
         for (int s = 1; s <= 2; ++s) {
             const double working = bench.efficiency(bench.options(std::uint64_t(s), true, true)).iemg;
             // Sensor silence in the first lift, released (the safe state pressurises: slack);
-            // an actuator fault at rest, pressurised (held slack). See docs/architecture.md
-            // for a fault that freezes the MSAM released.
+            // an actuator fault at rest, pressurised (held slack). The next test takes a fault
+            // that freezes the MSAM released.
             for (const auto &[kind, atS] :
                  {std::pair{FaultKind::SensorSilence, 3.0}, std::pair{FaultKind::ActuatorFault, 5.3}}) {
                 ClosedLoopOptions o = bench.options(std::uint64_t(s), true, true);
@@ -224,13 +224,37 @@ private slots:
         }
     }
 
+    void testFaultFreezingTheMsamReleasedGivesNoMoreThanTheWorkingSuitLoses()
+    {
+        // An actuator fault in the first lift, while the MSAM is released (3.0 s; 2.6 s gives
+        // the same run), freezes it released: the actuator can no longer pressurise, so the
+        // stretched MSAM pulls on every later lift like a spring, and nothing is lost before
+        // the 280 kPa activation or during the 0.45 s release. Measured: 1.6 and 2.1 points
+        // above the working suit for subjects 1 and 2 (docs/architecture.md, safe states).
+        // The bound: the spring must still assist (not below the working suit by more than
+        // the 1 % EMG noise of a 60 s pair) and gain no more than 4 points, about twice the
+        // working suit's loss; a strategy that assisted better faulted than working (the
+        // old one: five times) fails it.
+        for (int s = 1; s <= 2; ++s) {
+            const double working = bench.efficiency(bench.options(std::uint64_t(s), true, true)).iemg;
+            ClosedLoopOptions o = bench.options(std::uint64_t(s), true, true);
+            o.faults = {{FaultKind::ActuatorFault, 3.0}};
+            const double faulted = bench.efficiency(o).iemg;
+            qInfo("subject %d: working %s, frozen released %s", s, qPrintable(pct(working)),
+                  qPrintable(pct(faulted)));
+            QVERIFY2(faulted > working - 0.01, qPrintable(pct(faulted - working)));
+            QVERIFY2(faulted < working + 0.04, qPrintable(pct(faulted - working)));
+        }
+    }
+
     void testSpreadOverFiveSubjectsWithinDocumentedBand()
     {
-        // Band from the documented parameter ranges (resources/subjects/subject-model.json), not
-        // a target: the first-principles estimate for the release strategy is about 9-10 % with
-        // a 6 cm arm and no passive tissue, and the MSAM's moment scales with its arm (8-11 cm,
-        // x 1.3-1.8 on force and arm together) and the LES demand falls by the passive moment
-        // (20-60 N·m at full flexion): 10-35 % for iEMG and peak, loaded and unloaded.
+        // Band from the documented parameters (resources/subjects/subject-model.json), not a
+        // target: the first-principles estimate for the release strategy is about 9-10 % with
+        // a 6 cm arm and no passive tissue; the MSAM's moment scales with its arm (8-11 cm,
+        // x 1.3-1.8 on force and arm together: 23-35 % measured above at 8 and 11 cm) and the
+        // LES demand falls by the passive moment (77-120 N·m at full flexion, women to men,
+        // Dolan et al. 1994): 10-40 % for iEMG and peak, loaded and unloaded.
         for (bool loaded : {true, false}) {
             std::vector<double> iemg, peak;
             for (int s = 1; s <= 5; ++s) {
@@ -241,8 +265,8 @@ private slots:
             qInfo("%s: E_iEMG %s ± %s, E_peak %s ± %s", loaded ? "loaded" : "unloaded",
                   qPrintable(pct(mean(iemg))), qPrintable(pct(sd(iemg))), qPrintable(pct(mean(peak))),
                   qPrintable(pct(sd(peak))));
-            QVERIFY2(mean(iemg) > 0.10 && mean(iemg) < 0.35, qPrintable(pct(mean(iemg))));
-            QVERIFY2(mean(peak) > 0.10 && mean(peak) < 0.35, qPrintable(pct(mean(peak))));
+            QVERIFY2(mean(iemg) > 0.10 && mean(iemg) < 0.40, qPrintable(pct(mean(iemg))));
+            QVERIFY2(mean(peak) > 0.10 && mean(peak) < 0.40, qPrintable(pct(mean(peak))));
             QVERIFY(sd(iemg) > 0.0);
             QVERIFY(sd(peak) > 0.0);
         }
