@@ -13,13 +13,12 @@
 
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
+#include "core/trialdb/TrialResume.h"
 
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLoggingCategory>
-
-#include <set>
 
 namespace sare::cli {
 
@@ -190,28 +189,18 @@ int resumeTrial(const QStringList &args)
     const auto db = openDatabase(cl);
     TrialRegistration registration(*db);
     const storage::TrialStore &store = registration.store();
-    std::optional<StoredTrial> t = store.trial(trialId);
-    if (!t)
-        return runtimeFailure(QStringLiteral("no trial %1 in %2").arg(trialId).arg(db->path()));
-    if (t->state == storage::TrialState::Complete)
-        return runtimeFailure(QStringLiteral("trial %1 is complete; nothing to resume").arg(trialId));
-    if (t->state == storage::TrialState::Running && !ownerIsGone(*t))
-        return runtimeFailure(QStringLiteral("trial %1 is still running (process %2 on %3)")
-                                  .arg(trialId)
-                                  .arg(t->ownerPid)
-                                  .arg(t->ownerHost));
+    // The same rules as the Trials screen's Resume: only an interrupted trial (or one whose
+    // process is gone) continues, at the first scenario of its order without a counted run.
     QString error;
+    const std::optional<trialdb::ResumePoint> point = trialdb::resumePointOf(store, trialId, &error);
+    if (!point)
+        return runtimeFailure(QStringLiteral("%1: %2").arg(db->path(), error));
+    const StoredTrial *const t = &point->trial;
+    const storage::TrialSessionRecord *const session = &point->session;
+    const trial::TrialProtocol &protocol = point->protocol;
+    const int next = point->nextScenario;
     if (!storage::TrialStore(*db).markInterrupted(trialId, QStringLiteral("its process ended"), &error))
         return runtimeFailure(error);
-    const std::optional<storage::TrialSessionRecord> session = store.session(t->sessionId);
-    const trial::TrialProtocol protocol =
-        trial::parseProtocol(session->protocolJson, QStringLiteral("session %1").arg(session->id));
-    std::set<QString> done;
-    for (const storage::StoredScenarioRun &r : countingRuns(store, *t))
-        done.insert(r.scenario);
-    int next = 0;
-    while (next < t->order.size() && done.count(t->order[next]))
-        ++next;
     const QDir dir(outDir);
     if (dir.exists() && !dir.isEmpty())
         return runtimeFailure(QStringLiteral("%1 is not empty").arg(outDir));

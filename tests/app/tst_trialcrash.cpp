@@ -336,6 +336,18 @@ private slots:
         QVERIFY(!QDir(tmp.filePath("o")).exists());
         r = runSare({"trial", "list", "--db", tmp.filePath("s.sqlite")});
         QVERIFY2(r.out.contains("S01  running"), r.out.constData());
+        {
+            // An operator's abort is final: resume refuses it, as the Trials screen does.
+            auto db = sare::storage::StudioDatabase::open(tmp.filePath("s.sqlite"), &error);
+            QVERIFY2(sare::storage::TrialStore(*db).setTrialState(1, sare::storage::TrialState::Aborted,
+                                                                  "stopped by the operator", &error),
+                     qPrintable(error));
+        }
+        r = runSare({"trial", "resume", "--db", tmp.filePath("s.sqlite"), "--trial", "1", "--out",
+                     tmp.filePath("o")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("trial 1 is aborted, not interrupted"), r.err.constData());
+        QVERIFY(!QDir(tmp.filePath("o")).exists());
         r = runSare({"trial", "resume", "--db", tmp.filePath("s.sqlite"), "--trial", "x", "--out",
                      tmp.filePath("o")});
         QCOMPARE(r.exitCode, 2);
