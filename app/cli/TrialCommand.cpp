@@ -124,6 +124,14 @@ QByteArray eventsCsv(const std::vector<SimulatedSubject> &subjects)
 
 } // namespace
 
+void abandonTrial(TrialRegistration &registration, const QString &why)
+{
+    QString error;
+    if (!registration.abandon(why, &error))
+        std::fprintf(stderr, "sare trial: cannot mark trial %lld interrupted: %s\n", registration.trialId(),
+                     qPrintable(error));
+}
+
 void registerRecordings(SimulatedTrialOptions &options, TrialRegistration &registration)
 {
     options.recordingStarting = [&registration](const QString &path, std::optional<trial::TrialScenario> s,
@@ -301,7 +309,7 @@ int runTrialRun(const QStringList &args)
         return interrupted ? 128 + StopSignals::received() : ExitOk;
     } catch (const std::exception &e) {
         if (registration)
-            registration->abandon(QString::fromUtf8(e.what()));
+            abandonTrial(*registration, QString::fromUtf8(e.what()));
         return runtimeFailure(QString::fromUtf8(e.what()));
     }
 }

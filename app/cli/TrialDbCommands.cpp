@@ -225,7 +225,7 @@ int resumeTrial(const QStringList &args)
             const SimulatedSubject subject = runSimulatedSubject(protocol, t->subjectNumber, options);
             registration.endTrial(subject.record, StopSignals::received() != 0);
         } catch (const std::exception &e) {
-            registration.abandon(QString::fromUtf8(e.what()));
+            abandonTrial(registration, QString::fromUtf8(e.what()));
             throw;
         }
     } else {

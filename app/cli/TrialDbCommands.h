@@ -18,5 +18,7 @@ int runTrialList(const QStringList &args);
 int runTrialResume(const QStringList &args);
 int runTrialAttachEmg(const QStringList &args); // TrialAttachCommand.cpp
 void registerRecordings(SimulatedTrialOptions &options, TrialRegistration &registration);
+// After a failure: marks the trial interrupted, or says on stderr why it could not.
+void abandonTrial(TrialRegistration &registration, const QString &why);
 
 } // namespace sare::cli

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
-#include <cstdio>
 #include <stdexcept>
 
 namespace sare::trialdb {
@@ -138,12 +137,9 @@ void TrialRegistration::addResult(const report::TrialResult &result, const QJson
             error);
 }
 
-void TrialRegistration::abandon(const QString &why)
+bool TrialRegistration::abandon(const QString &why, QString *error)
 {
-    QString error;
-    if (m_trialId && !m_store.markInterrupted(m_trialId, why, &error))
-        std::fprintf(stderr, "sare trial: cannot mark trial %lld interrupted: %s\n", m_trialId,
-                     qPrintable(error));
+    return !m_trialId || m_store.markInterrupted(m_trialId, why, error);
 }
 
 std::vector<storage::StoredScenarioRun> countingRuns(const storage::TrialStore &store,

@@ -32,8 +32,9 @@ public:
     void recordingFinished(const QString &path, const trial::ScenarioRun *run, bool interrupted);
     void endTrial(const trial::TrialRecord &record, bool interrupted);
     void addResult(const report::TrialResult &result, const QJsonObject &json);
-    // After a failure: the trial under way and its run in progress become interrupted (never throws).
-    void abandon(const QString &why);
+    // After a failure: the trial under way and its run in progress become interrupted. Never
+    // throws; returns false with *error when even that cannot be written (the caller says so).
+    bool abandon(const QString &why, QString *error);
 
     qint64 sessionId() const { return m_sessionId; }
     qint64 trialId() const { return m_trialId; }

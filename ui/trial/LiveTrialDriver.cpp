@@ -55,7 +55,7 @@ template <typename Call> void LiveTrialDriver::keep(Call &&call)
     } catch (const std::exception &e) {
         const QString why = QString::fromUtf8(e.what());
         m_linkBroken = true;
-        m_link->abandon(why);
+        noteAbandonFailure(m_link->abandon(why));
         if (isRunning())
             m_haltReason = tr("the trial cannot be kept in the studio database (%1)").arg(why);
         else
@@ -110,7 +110,7 @@ bool LiveTrialDriver::start(const trial::TrialProtocol &protocol, const trial::T
         try {
             m_link->trialStarting(runner->protocol(), runner->record(), dir.absolutePath());
         } catch (const std::exception &e) {
-            m_link->abandon(QString::fromUtf8(e.what()));
+            noteAbandonFailure(m_link->abandon(QString::fromUtf8(e.what())));
             return fail(QString::fromUtf8(e.what()));
         }
     }
@@ -188,6 +188,13 @@ void LiveTrialDriver::tick()
         carryOut(m_runner->step(clockS, kNoStrain));
     }
     Q_EMIT changed();
+}
+
+void LiveTrialDriver::noteAbandonFailure(const QString &error)
+{
+    if (!error.isEmpty())
+        Q_EMIT databaseNote(
+            tr("the trial could not be marked interrupted in the studio database: %1").arg(error), true);
 }
 
 void LiveTrialDriver::keepArmed(const runtime::SessionStatus &status)

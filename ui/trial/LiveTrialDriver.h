@@ -91,7 +91,8 @@ private:
     template <typename Call> void keep(Call &&call);
     void noteChanges();
     void keepArmed(const runtime::SessionStatus &status);
-    void blockManualArming(); // the strip's Arm is off while a trial runs
+    void blockManualArming();                      // the strip's Arm is off while a trial runs
+    void noteAbandonFailure(const QString &error); // error: what TrialDatabaseLink::abandon returned
     void setUpSimulatedWorker(const trial::TrialEvent &phaseChange);
     double sessionNowS() const;
     template <typename Command> bool command(QString *error, Command &&c);

@@ -141,10 +141,12 @@ QString TrialDatabaseLink::storeResult()
     return trLink("result of session %1 stored (%2 subjects)").arg(sessionId()).arg(result.subjects.size());
 }
 
-void TrialDatabaseLink::abandon(const QString &why)
+QString TrialDatabaseLink::abandon(const QString &why)
 {
-    m_registration.abandon(why);
+    QString error;
+    const bool marked = m_registration.abandon(why, &error);
     m_closedRuns.clear();
+    return marked ? QString() : error;
 }
 
 } // namespace sare::ui

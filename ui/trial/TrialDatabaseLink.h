@@ -50,7 +50,8 @@ public:
     // of their files). Returns what became of it; throws only when the row cannot be written.
     QString storeResult();
     // After a failure: the trial and its run in progress become interrupted (never throws).
-    void abandon(const QString &why);
+    // Returns why that could not be written; empty when it was.
+    QString abandon(const QString &why);
 
     qint64 sessionId() const { return m_registration.sessionId(); }
     qint64 trialId() const { return m_registration.trialId(); }
