@@ -311,10 +311,28 @@ int runReport(const QStringList &args)
     }
 }
 
+namespace {
+
+QtMessageHandler g_previousHandler = nullptr;
+
+// The offscreen QGuiApplication asks QStandardPaths for a runtime directory it
+// never uses; without XDG_RUNTIME_DIR (a cron job, ssh without a login session)
+// Qt warns on every `sare report` and `sare trial`. That one line is dropped;
+// every other message goes where it went.
+void withoutRuntimeDirNotice(QtMsgType type, const QMessageLogContext &context, const QString &message)
+{
+    if (type == QtWarningMsg && message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+        return;
+    g_previousHandler(type, context, message);
+}
+
+} // namespace
+
 int offscreenMain(int argc, char **argv)
 {
     // Fonts need a QGuiApplication; the offscreen platform needs no display.
     qputenv("QT_QPA_PLATFORM", "offscreen");
+    g_previousHandler = qInstallMessageHandler(withoutRuntimeDirNotice);
     // Read before QGuiApplication, which takes its own options (--session among them) out of argv.
     QStringList args;
     for (int i = 0; i < argc; ++i)

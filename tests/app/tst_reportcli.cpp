@@ -94,6 +94,24 @@ private slots:
         QCOMPARE(readBytes(m_input), m_inputBytes);
     }
 
+    void testNoRuntimeDirectoryNoticeWithoutALoginSession()
+    {
+        // A cron job or a bare ssh session has no XDG_RUNTIME_DIR: the report is written
+        // with nothing on stderr (Qt's notice about it is not the user's business).
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove(QStringLiteral("XDG_RUNTIME_DIR"));
+        QProcess p;
+        p.setProcessEnvironment(env);
+        const QString pdf = m_dir.filePath(QStringLiteral("noxdg.pdf"));
+        p.start(QStringLiteral(SARE_CLI_PATH),
+                {QStringLiteral("report"), QStringLiteral("--input"), m_input, QStringLiteral("--pdf"), pdf});
+        QVERIFY(p.waitForFinished(120000));
+        const QByteArray err = p.readAllStandardError();
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY2(err.isEmpty(), err.constData());
+        QVERIFY(readBytes(pdf).startsWith("%PDF-"));
+    }
+
     void testTextOutputAndTrialDirectory()
     {
         const QString pdf = m_dir.filePath(QStringLiteral("fromdir.pdf"));
