@@ -16,6 +16,9 @@ namespace {
 // error message quoting the current line never faults a page back in.
 constexpr std::size_t kAheadBytes = 16u << 20;
 constexpr std::size_t kBehindBytes = 1u << 20;
+// A file up to this size is asked in whole and kept: dropping pages costs more
+// (TLB flushes, a system call per window) than its memory is worth.
+constexpr std::size_t kWholeFileBytes = 64u << 20;
 
 std::size_t pageSize()
 {
@@ -44,7 +47,7 @@ void MappedReadWindow::advance(std::size_t offset)
 #if defined(__linux__)
     char *const base = const_cast<char *>(m_begin);
     const std::size_t page = pageSize();
-    const std::size_t ahead = std::min(m_size, offset + kAheadBytes);
+    const std::size_t ahead = m_size <= kWholeFileBytes ? m_size : std::min(m_size, offset + kAheadBytes);
     if (ahead > m_populated) {
 #ifdef MADV_POPULATE_READ
         const std::size_t from = m_populated & ~(page - 1);
@@ -52,7 +55,7 @@ void MappedReadWindow::advance(std::size_t offset)
 #endif
         m_populated = ahead;
     }
-    if (offset > kBehindBytes) {
+    if (m_size > kWholeFileBytes && offset > kBehindBytes) {
         const std::size_t to = (offset - kBehindBytes) & ~(page - 1);
         if (to > m_released) {
             ::madvise(base + m_released, to - m_released, MADV_DONTNEED);
@@ -61,7 +64,7 @@ void MappedReadWindow::advance(std::size_t offset)
     }
 #endif
     m_next = offset + kAheadBytes / 2;
-    if (m_next >= m_size)
+    if (m_next >= m_size || m_size <= kWholeFileBytes)
         m_active = false; // everything is asked in; what is left behind goes with the mapping
 }
 

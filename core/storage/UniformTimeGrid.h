@@ -1,17 +1,16 @@
 #pragma once
 // Whether a CSV's time column lies on one uniform grid, checked as the rows
 // stream past instead of keeping the column (18 million times, 144 MB, for a
-// 30-minute 10 kHz file). The rules: with step = (last - first) / (n - 1),
-// every step between consecutive rows lies within half a step of it, and
-// every time within half a step of first + i x step. Steps are checked through
-// their smallest and largest; times through the two convex hulls of their
-// residuals from the grid of the first step: a time's distance from any
-// straight grid is largest on one of those hulls, which hold a few points
-// for a real clock (at most every row, as the stored column did).
+// 30-minute 10 kHz file). The rules: with step s = (last - first) / (n - 1),
+// every step between consecutive rows lies within s/2 of s, and every time
+// t_i within s/2 of first + i s. Steps are checked through their smallest and
+// largest. For times, |t_i - first - i s| <= s/2 is, for i >= 1,
+//   (t_i - first) / (i + 1/2)  <=  s  <=  (t_i - first) / (i - 1/2),
+// so all rows hold iff s lies between the largest left side and the smallest
+// right side: two numbers kept per row, whatever s turns out to be.
 
 #include <cstddef>
 #include <optional>
-#include <vector>
 
 namespace sare::storage {
 
@@ -32,28 +31,22 @@ public:
     };
     // A row that breaks a rule, nullopt when the times are uniform: the
     // earlier of the smallest and largest step if either is off (a gap or a
-    // glitch is named where it happens), else the time farthest off the grid. Needs count() >= 2 and stepS()
-    // > 0.
+    // glitch is named where it happens), else the time farthest off the grid
+    // (relative to its row). Needs count() >= 2 and stepS() > 0.
     std::optional<Violation> violation() const;
 
 private:
-    struct Point {
-        double x;        // row
-        double residual; // time - first - row x the first step
-        Violation row;
-    };
-    struct Step {
-        double step = 0.0;
+    struct Extreme {
+        double value = 0.0;
         Violation row{};
     };
-    static void extend(std::vector<Point> &hull, const Point &p, double side);
 
     std::size_t m_count = 0;
     double m_first = 0.0;
     double m_last = 0.0;
-    double m_referenceStep = 0.0;
-    Step m_smallest, m_largest;
-    std::vector<Point> m_upper, m_lower;
+    Extreme m_smallestStep, m_largestStep;
+    Extreme m_lowestStepBound;  // max over rows of (t_i - first) / (i + 1/2)
+    Extreme m_highestStepBound; // min over rows of (t_i - first) / (i - 1/2)
 };
 
 } // namespace sare::storage
