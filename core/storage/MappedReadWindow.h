@@ -14,9 +14,13 @@ namespace sare::storage {
 
 class MappedReadWindow {
 public:
+    // A file up to this size is asked in whole and kept: dropping pages costs
+    // more (a system call and TLB flushes per window) than its memory is worth.
+    static constexpr std::size_t kWholeFileBytes = std::size_t(64) << 20;
+
     // `bytes` must be a read-only mapping of a file when `mapped` is true:
     // dropping pages of ordinary memory would lose them. When false, nothing is done.
-    MappedReadWindow(std::string_view bytes, bool mapped);
+    MappedReadWindow(std::string_view bytes, bool mapped, std::size_t wholeFileBytes = kWholeFileBytes);
 
     // The parser has read everything before `position` (a pointer into bytes).
     void reached(const char *position)
@@ -30,6 +34,7 @@ private:
 
     const char *m_begin;
     std::size_t m_size;
+    std::size_t m_wholeFileBytes;
     bool m_active;
     std::size_t m_populated = 0; // bytes before this offset were asked in
     std::size_t m_released = 0;  // page-aligned: bytes before this offset were dropped

@@ -8,6 +8,7 @@ sare_add_qtest(tst_edfheaderrules SOURCES tst_edfheaderrules.cpp LIBS sare_stora
 sare_add_qtest(tst_edfdiscontinuous SOURCES tst_edfdiscontinuous.cpp LIBS sare_storage TIMEOUT 15)
 sare_add_qtest(tst_csvreader SOURCES tst_csvreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_uniformtimegrid SOURCES tst_uniformtimegrid.cpp LIBS sare_storage)
+sare_add_qtest(tst_mappedreadwindow SOURCES tst_mappedreadwindow.cpp LIBS sare_storage)
 sare_add_qtest(tst_recordingreader SOURCES tst_recordingreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_importstreams SOURCES tst_importstreams.cpp LIBS sare_storage)
 sare_add_qtest(tst_textfields SOURCES tst_textfields.cpp LIBS sare_storage)

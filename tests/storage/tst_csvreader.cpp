@@ -220,9 +220,9 @@ private Q_SLOTS:
 
     void testLargeFilesReadThroughTheMappedWindowAsFromMemory()
     {
-        // Past 17 MB the reader drops the mapped pages it has left behind
-        // (MappedReadWindow): the samples must be those of the same bytes
-        // parsed from memory, for CSV and LabChart text, read twice.
+        // A mapped file read through its MappedReadWindow (tst_mappedreadwindow
+        // drops pages behind on a file past the whole-file size) gives the
+        // samples of the same bytes parsed from memory, CSV and LabChart, twice.
         const QString csv = m_dir.filePath("window.csv"), labchart = m_dir.filePath("window.txt");
         sare::storage::ImportBenchmark::writeCsv(csv, 24.0);
         sare::storage::ImportBenchmark::writeLabChartText(labchart, 24.0);
