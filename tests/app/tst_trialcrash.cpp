@@ -13,6 +13,7 @@
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
 
+#include "tests/trial/ShortProtocol.h"
 #include <QCryptographicHash>
 #include <QDir>
 #include <QElapsedTimer>
@@ -38,19 +39,12 @@ constexpr int kLifts = 12;
 
 QString writeProtocol(const QTemporaryDir &dir)
 {
-    QFile in(QStringLiteral(":/protocols/paper.json"));
-    in.open(QIODevice::ReadOnly);
-    QJsonObject o = QJsonDocument::fromJson(in.readAll()).object();
-    o["lifts_per_scenario"] = kLifts; // each scenario records long enough to be killed in
-    o["relaxation_s"] = 0;
-    o["rest_s"] = 5;
-    o["baseline_s"] = 2;
-    o["order"] = "fixed";
-    const QString path = dir.filePath("protocol.json");
-    QFile out(path);
-    out.open(QIODevice::WriteOnly);
-    out.write(QJsonDocument(o).toJson());
-    return path;
+    // Each scenario records long enough to be killed in.
+    sare::test::ShortProtocol p;
+    p.liftsPerScenario = kLifts;
+    p.order = QStringLiteral("fixed");
+    p.fileName = QStringLiteral("protocol.json");
+    return sare::test::writeShortProtocol(dir, p);
 }
 
 QJsonObject readJson(const QString &path)

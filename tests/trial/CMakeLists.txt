@@ -2,10 +2,10 @@
 sare_add_qtest(tst_trialprotocol SOURCES tst_trialprotocol.cpp LIBS sare_trial LABEL core)
 sare_add_qtest(tst_liftcounter SOURCES tst_liftcounter.cpp LIBS sare_trial LABEL core)
 sare_add_qtest(tst_trialrunner SOURCES tst_trialrunner.cpp TrialDriver.h LIBS sare_trial LABEL core)
-sare_add_qtest(tst_trialcli SOURCES tst_trialcli.cpp LIBS sare_trial sare_storage LABEL app TIMEOUT 600)
+sare_add_qtest(tst_trialcli SOURCES tst_trialcli.cpp ShortProtocol.h LIBS sare_trial sare_storage LABEL app TIMEOUT 600)
 if(SARE_BUILD_GUI)
   # sare trial writes report.pdf only where it has the report (the GUI build's ui/report).
   target_compile_definitions(tst_trialcli PRIVATE SARE_HAS_REPORT_PDF)
 endif()
-sare_add_qtest(tst_externalemg SOURCES tst_externalemg.cpp LIBS sare_trialdb LABEL app TIMEOUT 300)
-sare_add_qtest(tst_concurrenttrials SOURCES tst_concurrenttrials.cpp LIBS sare_storage sare_trial LABEL app TIMEOUT 300)
+sare_add_qtest(tst_externalemg SOURCES tst_externalemg.cpp ShortProtocol.h LIBS sare_trialdb LABEL app TIMEOUT 300)
+sare_add_qtest(tst_concurrenttrials SOURCES tst_concurrenttrials.cpp ShortProtocol.h LIBS sare_storage sare_trial LABEL app TIMEOUT 300)

@@ -7,6 +7,7 @@
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
 
+#include "tests/trial/ShortProtocol.h"
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -19,18 +20,11 @@ namespace {
 
 QString writeProtocol(const QTemporaryDir &dir)
 {
-    QFile in(QStringLiteral(":/protocols/paper.json"));
-    in.open(QIODevice::ReadOnly);
-    QJsonObject o = QJsonDocument::fromJson(in.readAll()).object();
-    o["lifts_per_scenario"] = 2;
-    o["relaxation_s"] = 0;
-    o["rest_s"] = 2;
-    o["baseline_s"] = 1;
-    const QString path = dir.filePath("short.json");
-    QFile out(path);
-    out.open(QIODevice::WriteOnly);
-    out.write(QJsonDocument(o).toJson());
-    return path;
+    sare::test::ShortProtocol p;
+    p.liftsPerScenario = 2;
+    p.restS = 2;
+    p.baselineS = 1;
+    return sare::test::writeShortProtocol(dir, p);
 }
 
 } // namespace

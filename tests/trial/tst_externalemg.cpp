@@ -16,6 +16,7 @@
 #include "core/trialdb/ExternalEmg.h"
 #include "core/trialdb/TrialRegistration.h"
 
+#include "tests/trial/ShortProtocol.h"
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -33,18 +34,7 @@ namespace {
 
 QString writeProtocol(const QTemporaryDir &dir)
 {
-    QFile in(QStringLiteral(":/protocols/paper.json"));
-    in.open(QIODevice::ReadOnly);
-    QJsonObject o = QJsonDocument::fromJson(in.readAll()).object();
-    o["lifts_per_scenario"] = 3;
-    o["relaxation_s"] = 0;
-    o["rest_s"] = 5;
-    o["baseline_s"] = 2;
-    const QString path = dir.filePath("short.json");
-    QFile out(path);
-    out.open(QIODevice::WriteOnly);
-    out.write(QJsonDocument(o).toJson());
-    return path;
+    return sare::test::writeShortProtocol(dir);
 }
 
 // The lab's CSV: time from 0, the suit's EMG starting leadS later, scaled.

@@ -6,6 +6,7 @@
 #include "core/storage/RecordingReader.h"
 #include "core/trial/TrialProtocol.h"
 
+#include "tests/trial/ShortProtocol.h"
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -19,22 +20,12 @@ using sare::test::runSare;
 
 namespace {
 
-// The paper's protocol, shortened: 3 lifts, no relaxation, short rest and baseline.
 QString writeProtocol(const QTemporaryDir &dir, const QString &order, const QString &name = "short.json")
 {
-    QFile in(QStringLiteral(":/protocols/paper.json"));
-    in.open(QIODevice::ReadOnly);
-    QJsonObject o = QJsonDocument::fromJson(in.readAll()).object();
-    o["lifts_per_scenario"] = 3;
-    o["relaxation_s"] = 0;
-    o["rest_s"] = 5;
-    o["baseline_s"] = 2;
-    o["order"] = order;
-    const QString path = dir.filePath(name);
-    QFile out(path);
-    out.open(QIODevice::WriteOnly);
-    out.write(QJsonDocument(o).toJson());
-    return path;
+    sare::test::ShortProtocol p;
+    p.order = order;
+    p.fileName = name;
+    return sare::test::writeShortProtocol(dir, p);
 }
 
 QJsonObject readJson(const QString &path)
