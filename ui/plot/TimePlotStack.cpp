@@ -1,6 +1,5 @@
 #include "ui/plot/TimePlotStack.h"
 
-#include <QEvent>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -392,85 +391,6 @@ int TimePlotStack::plotAreaRight(int pane) const
 QString TimePlotStack::paneLabel(int pane, Side side) const
 {
     return valueAxis(pane, side)->label();
-}
-
-void TimePlotStack::relabelTimeAxes()
-{
-    for (std::size_t i = 0; i < m_panes.size(); ++i) {
-        QCPAxis *time = m_panes[i].rect->axis(QCPAxis::atBottom);
-        const bool bottom = i + 1 == m_panes.size();
-        time->setTickLabels(bottom);
-        time->setLabel(bottom ? tr("time (s)") : QString());
-    }
-}
-
-void TimePlotStack::applyLook()
-{
-    m_textWidths.clear();
-    // Colours and type from the widget's palette and font: light or dark, any DPI.
-    const QPalette pal = palette();
-    const QColor text = pal.color(QPalette::WindowText);
-    // Grid half way between base and text: solid lines, as dotted ones cost a stroker pass each.
-    const QColor base = pal.color(QPalette::Base);
-    const QColor grid =
-        QColor::fromRgbF(0.8f * base.redF() + 0.2f * text.redF(), 0.8f * base.greenF() + 0.2f * text.greenF(),
-                         0.8f * base.blueF() + 0.2f * text.blueF());
-    if (m_background)
-        m_background->setBrush(pal.brush(QPalette::Base));
-    QFont tickFont = font();
-    const QFontMetrics metrics(tickFont);
-    // Room for "−000.0" and a label, so the plot edge does not move with the digits.
-    const int leftMin = metrics.horizontalAdvance(QStringLiteral("\u2212000.0")) + 2 * metrics.height();
-    for (Pane &p : m_panes) {
-        p.rect->setMinimumMargins(
-            QMargins(leftMin, metrics.height() / 3, leftMin, 0)); // right: the same for ° and N
-        for (QCPAxis *axis : p.rect->axes()) {
-            axis->setBasePen(QPen(text, 1));
-            axis->setTickPen(QPen(text, 1));
-            axis->setSubTickPen(QPen(text, 1));
-            axis->setTickLabelColor(text);
-            axis->setLabelColor(text);
-            axis->setTickLabelFont(tickFont);
-            axis->setLabelFont(tickFont);
-            axis->setTickLengthIn(metrics.height() / 4);
-            axis->setSubTickLengthIn(metrics.height() / 8);
-            axis->grid()->setPen(QPen(grid, 1));
-            axis->grid()->setZeroLinePen(QPen(grid, 1));
-        }
-        p.cursor->setPen(QPen(text, 1, Qt::DashLine));
-        for (QCPItemText *t : p.bandTexts)
-            t->setFont(font());
-    }
-    // One pixel takes the raster engine's fast line path (a wider pen is stroked: 3x the cost);
-    // two on a large screen whose font is large.
-    const double width = tickFont.pointSizeF() >= 14.0 ? 2.0 : 1.0;
-    for (Series &s : m_series) {
-        QPen pen = s.graph->pen();
-        pen.setWidthF(width);
-        s.graph->setPen(pen);
-    }
-    for (Level &l : m_levels)
-        l.text->setFont(tickFont);
-}
-
-void TimePlotStack::changeEvent(QEvent *event)
-{
-    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange ||
-        event->type() == QEvent::StyleChange) {
-        applyLook();
-        if (isVisible())
-            m_plot->replot(QCustomPlot::rpQueuedReplot);
-    }
-    QWidget::changeEvent(event);
-}
-
-bool TimePlotStack::eventFilter(QObject *watched, QEvent *event)
-{
-    if (watched == m_plot && event->type() == QEvent::Leave && std::isfinite(m_cursorS)) {
-        setCursorTime(kNaN);
-        Q_EMIT cursorMoved(kNaN);
-    }
-    return QWidget::eventFilter(watched, event);
 }
 
 } // namespace sare::ui
