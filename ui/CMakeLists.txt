@@ -56,7 +56,7 @@ target_sources(sare_ui PRIVATE
   screens/ReportsScreen.h screens/ReportsScreen.cpp)
 # Trials screen (issue 11): the live trial driver and its screen.
 target_sources(sare_ui PRIVATE
-  trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp
+  trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp trial/LiveTrialCommands.cpp
   trial/TrialSetupPanel.h trial/TrialSetupPanel.cpp
   trial/TrialCuePanel.h trial/TrialCuePanel.cpp
   trial/TrialRunTable.h trial/TrialRunTable.cpp
