@@ -168,8 +168,13 @@ OperatorResult AssistController::disarm(TimeUs now)
     switch (m_state) {
     case ControllerState::Fault: return OperatorResult{false, OperatorRefusal::FaultLatched, 0};
     case ControllerState::EStop: return OperatorResult{false, OperatorRefusal::EStopActive, 0};
-    case ControllerState::Disarmed:
     case ControllerState::ReturningHome: break;
+    case ControllerState::Disarmed:
+        // Disarmed holds wherever the actuator is; off home (powered up mid-stroke, moved by
+        // hand) it could never be armed again. Disarm then takes it home, as from Armed.
+        if (m_safety.hasStatus() && !atHome() && !actuatorLatched())
+            enter(ControllerState::ReturningHome, now, TransitionReason::OperatorDisarm);
+        break;
     case ControllerState::Armed:
     case ControllerState::Following:
     case ControllerState::Assisting:

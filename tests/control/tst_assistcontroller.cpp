@@ -59,6 +59,7 @@ private slots:
     void testReFlexionWhileAssistingReturnsToFollowing();
     void testArmRefusedWithoutSamplesStatusOrUpright();
     void testArmRefusedWhenNotAtHome();
+    void testDisarmTakesADisarmedActuatorOffHomeBackHome();
     void testDisarmWhileFollowingReturnsHomeSlowly();
     void testTransitionsRecordTimeAndReason();
     void testCustomStrainFunctionDrivesStroke();
@@ -365,6 +366,26 @@ void TestAssistController::testArmRefusedWhenNotAtHome()
     loop.setPositionMm(0.4);
     loop.runFor(20'000);
     QVERIFY(controller.arm(loop.now()).accepted);
+}
+
+void TestAssistController::testDisarmTakesADisarmedActuatorOffHomeBackHome()
+{
+    // Without it an actuator found off home while disarmed could never be armed again.
+    AssistController controller{ControllerSettings{}}; // the release strategy
+    SuitLoop loop(controller);
+    loop.setPositionMm(5.0);
+    loop.runFor(100'000);
+    QCOMPARE(controller.state(), ControllerState::Disarmed);
+    QCOMPARE(controller.arm(loop.now()).refusal, OperatorRefusal::NotAtHome);
+    QVERIFY(controller.disarm(loop.now()).accepted);
+    QCOMPARE(controller.state(), ControllerState::ReturningHome);
+    QVERIFY(
+        loop.runUntil([](const LoopStep &s) { return s.state == ControllerState::Disarmed; }, 10'000'000));
+    QVERIFY(loop.positionMm() <= 0.5);
+    QVERIFY(controller.arm(loop.now()).accepted);
+    // At home, disarming a disarmed controller changes nothing.
+    QVERIFY(controller.disarm(loop.now()).accepted);
+    QVERIFY(controller.state() != ControllerState::ReturningHome);
 }
 
 void TestAssistController::testDisarmWhileFollowingReturnsHomeSlowly()

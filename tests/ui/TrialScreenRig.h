@@ -128,9 +128,13 @@ struct Rig {
             if (t.elapsed() > timeoutMs) {
                 const runtime::SessionStatus st =
                     connection.session() ? connection.session()->status() : runtime::SessionStatus{};
-                qWarning("timed out in phase %s, controller %s, last refusal: %s",
-                         qPrintable(trial::trialPhaseName(phase())), control::toString(st.controllerState),
-                         control::toString(st.lastRefusal));
+                const auto stroke = history.latest(ui::LiveChannel::StrokeMm);
+                qWarning(
+                    "timed out in phase %s of scenario %d, controller %s, last refusal: %s, stroke %.2f mm "
+                    "at %.2f s",
+                    qPrintable(trial::trialPhaseName(phase())), runner() ? runner()->scenarioPosition() : -1,
+                    control::toString(st.controllerState), control::toString(st.lastRefusal),
+                    stroke ? stroke->value : -1.0, stroke ? stroke->timeS : -1.0);
                 return false;
             }
             if (phase() == TrialPhase::Instructions && button("trialStartButton")->isEnabled())

@@ -204,7 +204,11 @@ void LiveTrialDriver::keepArmed(const runtime::SessionStatus &status)
     const double now = sessionNowS();
     if (now - m_lastArmRequestS >= kArmRetryS) {
         m_lastArmRequestS = now;
-        m_session->arm();
+        // Off home the controller refuses to arm, and a disarm takes it home first.
+        if (status.lastRefusal == control::OperatorRefusal::NotAtHome)
+            m_session->disarm();
+        else
+            m_session->arm();
     }
 }
 
