@@ -176,7 +176,7 @@ std::size_t firstIndexOf(std::span<const double> envelope, double value)
     return i;
 }
 
-// Trapezoid of a rectified signal from its plain sum (eq. of DESIGN §8's iEMG).
+// iEMG: the trapezoidal rule over a rectified signal, from its plain sum.
 double trapezoid(double sum, std::span<const double> rectified, double sampleRateHz)
 {
     return (sum - 0.5 * (rectified.front() + rectified.back())) / sampleRateHz;

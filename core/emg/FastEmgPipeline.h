@@ -40,7 +40,8 @@ public:
     // then computes one channel's envelope at a time into a buffer reused for
     // the next and calls visit(k, summary, rectified, envelope). `summary` has
     // the iEMG and peak and no vectors; the spans are valid during the call.
-    // Peak memory beyond the samples: one envelope. Throws
+    // Peak memory beyond the samples: one envelope. The channels must not
+    // share memory (each is overwritten once). Throws
     // std::invalid_argument, before anything is overwritten, for a channel
     // shorter than minimumSamples().
     using Visitor = std::function<void(std::size_t channel, const EmgChannelResult &summary,
