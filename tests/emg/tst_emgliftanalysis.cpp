@@ -43,6 +43,15 @@ std::vector<double> burstyEmg(double seconds, const std::vector<Burst> &bursts, 
 
 const std::vector<Burst> kBursts{{1.0, 2.0}, {3.5, 4.5}, {6.0, 7.0}};
 
+// Finite samples of +-1e308: they overflow in the filters.
+std::vector<double> overflowingSamples()
+{
+    std::vector<double> huge(16000);
+    for (std::size_t i = 0; i < huge.size(); ++i)
+        huge[i] = (i % 2 ? 1e308 : -1e308);
+    return huge;
+}
+
 } // namespace
 
 class TestEmgLiftAnalysis : public QObject {
@@ -158,9 +167,7 @@ private Q_SLOTS:
                 QCOMPARE(got[k].cycleMean, expected[k].cycleMean);
             }
         }
-        std::vector<double> huge(16000);
-        for (std::size_t i = 0; i < huge.size(); ++i)
-            huge[i] = (i % 2 ? 1e308 : -1e308);
+        std::vector<double> huge = overflowingSamples();
         std::vector<double> fine = a;
         try {
             analysis.analyseInPlace({{fine, kFs, 0.0}, {huge, kFs, 0.0}}, std::nullopt);
@@ -175,9 +182,7 @@ private Q_SLOTS:
     {
         // Finite samples of +-1e308 overflow in the filters: the iEMG would be
         // NaN or inf. That must be an error for that channel, never a number.
-        std::vector<double> huge(16000);
-        for (std::size_t i = 0; i < huge.size(); ++i)
-            huge[i] = (i % 2 ? 1e308 : -1e308);
+        std::vector<double> huge = overflowingSamples();
         const std::vector<double> fine = burstyEmg(8.0, kBursts);
         const EmgLiftAnalysis analysis(EmgPipelineSettings{}, LiftSegmenter{});
         try {

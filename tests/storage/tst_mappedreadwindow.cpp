@@ -40,6 +40,12 @@ qint64 residentKb(const void *begin)
     return -1;
 }
 
+// The test file mapped read-only from its start; nullptr when it cannot be.
+const uchar *mapWhole(QFile &f)
+{
+    return f.open(QIODevice::ReadOnly) ? f.map(0, kFileBytes) : nullptr;
+}
+
 std::uint64_t checksum(std::string_view bytes)
 {
     std::uint64_t h = 1469598103934665603ULL;
@@ -71,8 +77,7 @@ private Q_SLOTS:
     void testWalkingAFileKeepsOnlyAWindowResident()
     {
         QFile f(m_path);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        const uchar *mapped = f.map(0, kFileBytes);
+        const uchar *mapped = mapWhole(f);
         QVERIFY(mapped);
         const std::string_view bytes(reinterpret_cast<const char *>(mapped), std::size_t(kFileBytes));
         MappedReadWindow window(bytes, true, 0); // no file is small enough to keep whole
@@ -94,8 +99,7 @@ private Q_SLOTS:
     void testASmallFileIsKeptWhole()
     {
         QFile f(m_path);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        const uchar *mapped = f.map(0, kFileBytes);
+        const uchar *mapped = mapWhole(f);
         QVERIFY(mapped);
         const std::string_view bytes(reinterpret_cast<const char *>(mapped), std::size_t(kFileBytes));
         MappedReadWindow window(bytes, true); // 40 MiB is under the 64 MiB default
