@@ -8,6 +8,15 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_AUTOMOC ON)
 
+# ccache, when installed, makes a rebuild of the same sources (another preset of the same tree,
+# a second clone, CI after a session on the same machine) a cache hit; SARE_CCACHE=OFF turns it off.
+option(SARE_CCACHE "Compile through ccache when it is installed" ON)
+find_program(SARE_CCACHE_PROGRAM ccache)
+if(SARE_CCACHE AND SARE_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # Paths below the source tree hashed relative to it, so another clone's build hits the cache.
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND};-E;env;CCACHE_BASEDIR=${CMAKE_SOURCE_DIR};CCACHE_NOHASHDIR=1;${SARE_CCACHE_PROGRAM}")
+endif()
+
 # CI sets CI=true: there every warning fails the build.
 if(DEFINED ENV{CI} AND "$ENV{CI}")
   set(_sare_werror_default ON)

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git clang-format
+  build-essential cmake ninja-build pkg-config git clang-format ccache
   qt6-base-dev qt6-base-dev-tools qt6-serialbus-dev
   libqt6sql6-sqlite libsocketcan2
   libqcustomplot-dev libqcustomplot2.1-qt6
