@@ -13,11 +13,13 @@ add_library(sare_devices STATIC
   LinkSettings.h LinkSettings.cpp
   LinkStatistics.h LinkStatistics.cpp
   SampleSink.h
+  LinkLog.h
+  SocketCanInterface.h SocketCanInterface.cpp
   SuitLink.h SuitLink.cpp
   SuitLinkThread.h SuitLinkThread.cpp)
 target_include_directories(sare_devices PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sare_devices PUBLIC sare_core sare_resources Qt6::SerialBus Qt6::Network
-                                   PRIVATE sare_build_flags)
+                                   PRIVATE sare_build_flags ${CMAKE_DL_LIBS})
 
 add_subdirectory(runtime)
 add_subdirectory(sim)

@@ -1,6 +1,7 @@
 #include "devices/InProcessCanBus.h"
 
 #include <QCanBus>
+#include <QVariant>
 #include <QHash>
 #include <QMetaObject>
 #include <atomic>
@@ -28,7 +29,12 @@ QCanBusDevice *createCanDevice(const QString &plugin, const QString &interfaceNa
 {
     if (plugin == QLatin1String(InProcessCanBus::kPluginName))
         return new InProcessCanDevice(interfaceName);
-    return QCanBus::instance()->createDevice(plugin, interfaceName, error);
+    QCanBusDevice *device = QCanBus::instance()->createDevice(plugin, interfaceName, error);
+    // A SocketCAN interface's bitrate is the system's to set (SocketCanInterface.h): Qt's plugin
+    // would otherwise try its own 500 kbit/s default at every connect and warn when it cannot.
+    if (device && plugin == QLatin1String("socketcan"))
+        device->setConfigurationParameter(QCanBusDevice::BitRateKey, QVariant());
+    return device;
 }
 
 QString InProcessCanBus::uniqueName()

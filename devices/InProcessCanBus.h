@@ -41,8 +41,8 @@ private:
     bool m_flushPosted = false;
 };
 
-// Creates a device for a plugin name: "inprocess" here, anything else through QCanBus.
-// nullptr with *error set when the plugin cannot make one.
+// Creates a device for a plugin name: "inprocess" here, anything else through QCanBus (socketcan
+// without a bitrate of its own). nullptr with *error set when the plugin cannot make one.
 QCanBusDevice *createCanDevice(const QString &plugin, const QString &interfaceName, QString *error);
 
 namespace InProcessCanBus {

@@ -1,7 +1,9 @@
 #include "devices/SuitLink.h"
 
 #include "devices/InProcessCanBus.h"
+#include "devices/LinkLog.h"
 #include "devices/MonotonicClock.h"
+#include "devices/SocketCanInterface.h"
 #include "devices/SuitProtocol.h"
 
 #include <QCanBus>
@@ -9,6 +11,8 @@
 #include <algorithm>
 
 namespace sare::devices {
+
+Q_LOGGING_CATEGORY(lcLink, "sare.link", QtWarningMsg)
 
 using control::ActuatorStatus;
 using control::SksSample;
@@ -78,12 +82,17 @@ void SuitLink::open()
     }
     device->setParent(this);
     m_device = device;
+    if (m_settings.plugin == QLatin1String("socketcan"))
+        noteSocketCanInterface();
     connect(device, &QCanBusDevice::framesReceived, this, &SuitLink::readFrames);
     connect(device, &QCanBusDevice::stateChanged, this, &SuitLink::deviceStateChanged);
     connect(device, &QCanBusDevice::errorOccurred, this, &SuitLink::deviceError);
     if (!device->connectDevice()) {
         if (m_device == device) // not already handled through stateChanged/errorOccurred
-            handleLoss(QStringLiteral("cannot connect: %1").arg(device->errorString()));
+            handleLoss(QStringLiteral("cannot connect: %1%2")
+                           .arg(device->errorString(), m_interfaceNote.isEmpty()
+                                                           ? QString()
+                                                           : QStringLiteral(" (%1)").arg(m_interfaceNote)));
         return;
     }
     // Backends that connect synchronously (socketcan) are connected already.
@@ -120,7 +129,10 @@ void SuitLink::deviceStateChanged(QCanBusDevice::CanBusDeviceState deviceState)
         m_backoffMs = m_settings.reconnectInitialMs;
         m_attempt = 0;
         m_codec.resetCounters(); // whatever was on the bus before is a fresh start now
-        setState(State::Connected, QStringLiteral("connected to %1").arg(m_settings.connectionString));
+        setState(State::Connected,
+                 QStringLiteral("connected to %1%2")
+                     .arg(m_settings.connectionString,
+                          m_interfaceNote.isEmpty() ? QString() : QStringLiteral("; ") + m_interfaceNote));
         if (m_settings.heartbeatIntervalMs > 0 && m_settings.localNode == NodeId::Host) {
             m_heartbeatTimer.start(m_settings.heartbeatIntervalMs);
             sendHeartbeat();
@@ -141,6 +153,21 @@ void SuitLink::deviceError(QCanBusDevice::CanBusError error)
     emit busError(text);
     if (error == QCanBusDevice::ConnectionError)
         handleLoss(QStringLiteral("connection error: %1").arg(text));
+}
+
+void SuitLink::noteSocketCanInterface()
+{
+    // createCanDevice leaves the bitrate to the system; what the kernel says of it is told here.
+    const SocketCanInterfaceInfo info = SocketCanInterfaceInfo::inspect(m_settings.interfaceName);
+    const QString note = info.note(m_settings.bitrateBitsPerSecond);
+    if (note != m_interfaceNote && !note.isEmpty()) {
+        // A wrong bitrate or a down interface is the operator's to fix; a vcan is only worth a note.
+        if (info.isVirtual)
+            qCInfo(lcLink, "%s", qUtf8Printable(note));
+        else
+            qCWarning(lcLink, "%s", qUtf8Printable(note));
+    }
+    m_interfaceNote = note;
 }
 
 void SuitLink::connectTimedOut()

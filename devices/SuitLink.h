@@ -79,6 +79,7 @@ Q_SIGNALS:
     void statisticsUpdated(const sare::devices::LinkStatistics &statistics);
 
 private:
+    void noteSocketCanInterface();
     void writeMessage(const OutgoingMessage &message);
     bool writeFrame(const QCanBusFrame &frame);
     void readFrames();
@@ -108,6 +109,7 @@ private:
     bool m_everConnected = false;
     int m_backoffMs = 0;
     int m_attempt = 0;
+    QString m_interfaceNote; // socketcan: what the kernel says of the interface (SocketCanInterface.h)
     control::TimeUs m_frameWallUs = 0;
     control::TimeUs m_frameUs = 0;
     std::array<control::TimeUs, kNodeCount> m_lastSeenUs{};
