@@ -19,6 +19,10 @@ constexpr const char *kFastLabels[] = {"SKS pressure", "Strain", "Curvature", "L
                                        "Controller state"};
 constexpr const char *kSlowLabels[] = {"Actuator stroke", "Thrust", "Line pressure"};
 
+// The controller's strain(pressure) on every session: the paper's linear SKS calibration (a
+// fitted cubic does not reach the controller yet, docs/architecture.md).
+const QString kStrainCalibration = QStringLiteral("strain: linear, 300 kPa, 4.50 kPa/%");
+
 bool assisting(ControllerState s)
 {
     return s == ControllerState::Armed || s == ControllerState::Following ||
@@ -57,6 +61,16 @@ std::vector<storage::EdfChannelSpec> truthChannels()
 std::vector<storage::EdfChannelSpec> SessionRecorder::channelSpecs() const
 {
     std::vector<storage::EdfChannelSpec> specs = storage::suitRecordingChannels(m_emgCount);
+    // Which geometry the derived channels were computed with, in each channel's own header.
+    for (storage::EdfChannelSpec &s : specs) {
+        if (s.label == QLatin1String("Curvature"))
+            s.transducer =
+                QStringLiteral("strain / sensor height, h = %1 mm").arg(m_spine.sensorHeightMm, 0, 'f', 1);
+        else if (s.label == QLatin1String("Lumbar flexion"))
+            s.transducer = QStringLiteral("strain / h x L, h = %1 mm, L = %2 mm")
+                               .arg(m_spine.sensorHeightMm, 0, 'f', 1)
+                               .arg(m_spine.sensorLengthMm, 0, 'f', 1);
+    }
     if (m_truth)
         for (const storage::EdfChannelSpec &s : truthChannels())
             specs.push_back(s);
@@ -78,6 +92,8 @@ bool SessionRecorder::start(const RecordingRequest &request, QString *error)
     auto edf = std::make_unique<storage::EdfRecorder>();
     m_emgCount = request.emgChannels;
     m_truth = request.groundTruth;
+    m_spine = request.spine;
+    m_spineSource = request.spineSource;
     storage::EdfRecorderOptions options;
     options.syncToDisk = request.syncToDisk;
     options.silentChannelLagS = request.silentChannelLagS;
@@ -117,6 +133,15 @@ bool SessionRecorder::start(const RecordingRequest &request, QString *error)
     m_hostDroppedSeen = m_host.dropped();
     m_auxDroppedSeen = m_aux ? m_aux->dropped() : 0;
     annotate(m_originUs, 0, QStringLiteral("recording start"));
+    // EDFlib keeps 40 bytes of an annotation: three short ones (the channels' headers say it too).
+    annotate(m_originUs, 0,
+             QStringLiteral("sensor h %1 mm, L %2 mm")
+                 .arg(m_spine.sensorHeightMm, 0, 'f', 1)
+                 .arg(m_spine.sensorLengthMm, 0, 'f', 1));
+    annotate(m_originUs, 0,
+             QStringLiteral("h from: %1")
+                 .arg(m_spineSource.isEmpty() ? QStringLiteral("not given") : m_spineSource));
+    annotate(m_originUs, 0, kStrainCalibration);
     return true;
 }
 

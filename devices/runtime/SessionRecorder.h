@@ -8,6 +8,7 @@
 // (sample and hold); channels are looked up by label, not index. Ring losses
 // become "gap" annotations with their count: nothing is lost silently.
 
+#include "core/model/SpineCurvature.h"
 #include "core/storage/EdfRecorder.h"
 #include "devices/runtime/SessionRecords.h"
 #include "devices/runtime/SpscQueue.h"
@@ -30,6 +31,10 @@ struct RecordingRequest {
     // run, whose streams arrive in bursts, sets it high.
     double silentChannelLagS = 1.0;
     control::TimeUs startUs = 0; // session time of the file's zero
+    // What curvature and lumbar flexion were computed with, written into the file (channel
+    // transducer fields and the first annotation) so a reader knows which height was used.
+    model::SpineCurvatureParameters spine;
+    QString spineSource;
 };
 
 struct RecordingStats {
@@ -96,6 +101,8 @@ private:
     int m_emgCount = 0;
     std::vector<double> m_block, m_emgMv;
     bool m_truth = false;
+    model::SpineCurvatureParameters m_spine;
+    QString m_spineSource;
     std::array<int, 5> m_truthChannels{-1, -1, -1, -1, -1};
     std::array<std::vector<double>, 5> m_truthPending;
     std::vector<control::TimeUs> m_liftStartUs;

@@ -98,6 +98,7 @@ bool SuitSession::connectSuit(QString *error)
     ControlLoopConfig config;
     config.settings = m_options.settings;
     config.frameTimestamps = m_linkSettings.frameTimestamps;
+    config.spine = m_options.spine;
     ControlOutputs outputs{m_options.live, &m_recordRing, &m_frameRing, &m_eventRing};
     m_loop = std::make_unique<ControlLoop>(*link, *m_time, config, outputs);
     link->setSampleSink(m_loop.get());
@@ -242,6 +243,8 @@ bool SuitSession::startRecording(const RecordingRequest &request, QString *error
     r.startUs = m_time->nowUs();
     r.emgChannels = m_options.peer ? 1 : 0;
     r.groundTruth = m_options.peer != nullptr; // only a simulated suit knows its forces
+    r.spine = m_options.spine;
+    r.spineSource = m_options.spineSource;
     bool ok = false;
     QString why;
     QMetaObject::invokeMethod(

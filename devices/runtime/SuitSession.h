@@ -49,6 +49,11 @@ struct SessionOptions {
     bool linkOnCallerThread = false;
     devices::LiveSignals *live = nullptr;
     int statisticsIntervalMs = 500;
+    // The wearer's sensor geometry, for curvature and lumbar flexion (docs/architecture.md,
+    // "Channels"): the fitting's, the simulated subject's, or the default, and which it is; both
+    // are written into every recording.
+    model::SpineCurvatureParameters spine;
+    QString spineSource = QStringLiteral("default, not measured"); // at most 31 characters
 };
 
 // A latched fault as the operator sees it (FaultCode's sentence, value and limit).
