@@ -3,6 +3,11 @@ add_library(sare_cli_support STATIC cli/CommandLine.h cli/CommandLine.cpp cli/Ou
 target_include_directories(sare_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sare_cli_support PUBLIC Qt6::Core PRIVATE sare_build_flags)
 
+# How a connection string becomes a suit session, for the GUI and the CLI alike.
+add_library(sare_session_composition STATIC session/ComposedSuitSession.h session/ComposedSuitSession.cpp)
+target_include_directories(sare_session_composition PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sare_session_composition PUBLIC sare_runtime sare_sim PRIVATE sare_build_flags)
+
 add_executable(sare
   cli/main.cpp
   cli/Commands.h
@@ -22,8 +27,11 @@ add_executable(sare
   cli/LargeAllocations.cpp
   cli/TrialOutput.h cli/TrialOutput.cpp
   cli/TrialDbCommands.h cli/TrialDbCommands.cpp
-  cli/TrialAttachCommand.cpp)
-target_link_libraries(sare PRIVATE sare_cli_support sare_core sare_sim sare_build_flags)
+  cli/TrialAttachCommand.cpp
+  cli/SessionReport.h cli/SessionReport.cpp
+  cli/RecordCommand.cpp
+  cli/EmulateCommand.cpp)
+target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_core sare_sim sare_build_flags)
 
 if(SARE_BUILD_GUI)
   # The GUI's composition, as a library so the UI tests connect the way the program does.
@@ -32,7 +40,7 @@ if(SARE_BUILD_GUI)
     studio/StudioSessionFactory.h studio/StudioSessionFactory.cpp
     studio/StudioWorkstation.h studio/StudioWorkstation.cpp)
   target_include_directories(sare_studio_composition PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(sare_studio_composition PUBLIC sare_ui sare_sim PRIVATE sare_build_flags)
+  target_link_libraries(sare_studio_composition PUBLIC sare_ui sare_session_composition PRIVATE sare_build_flags)
   add_executable(sare-studio studio/main.cpp)
   target_link_libraries(sare-studio PRIVATE sare_studio_composition sare_build_flags)
   install(TARGETS sare-studio RUNTIME DESTINATION bin)

@@ -17,6 +17,8 @@ int runCan(const QStringList &args);         // CanCommands.cpp: sare can dbc | 
 int runCanDecode(const QStringList &args, const QString &usage); // CanDecodeCommand.cpp
 int runSimulate(const QStringList &args);                        // SimulateCommand.cpp: sare simulate
 int runBenchControl(const QStringList &args);                    // SimulateCommand.cpp: sare bench control
+int runRecord(const QStringList &args);                          // RecordCommand.cpp: sare record
+int runEmulate(const QStringList &args);                         // EmulateCommand.cpp: sare emulate
 int runRecover(const QStringList &args);                         // RecoverCommand.cpp: sare recover FILE.edf
 int runTrial(const QStringList &args);                           // TrialCommand.cpp: sare trial run
 int runReport(const QStringList &args); // ReportCommand.cpp: sare report (needs a QGuiApplication)

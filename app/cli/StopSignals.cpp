@@ -21,8 +21,13 @@ void StopSignals::install()
     struct sigaction action {};
     action.sa_handler = onStopSignal;
     sigemptyset(&action.sa_mask);
-    for (int s : {SIGINT, SIGTERM, SIGHUP})
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+        // An ignored signal stays ignored: `nohup sare record ...` and background jobs rely on it.
+        struct sigaction inherited {};
+        if (sigaction(s, nullptr, &inherited) == 0 && inherited.sa_handler == SIG_IGN)
+            continue;
         sigaction(s, &action, nullptr);
+    }
 }
 
 int StopSignals::received()

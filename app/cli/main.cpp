@@ -20,6 +20,8 @@ Commands:
   emg filter|summary|channels
                           EMG analysis of LabChart text, EDF/EDF+ or CSV files
   simulate                run the closed loop on the simulated suit, record EDF+
+  record --connect URL    record a suit session (a suit on can0, a bench emulator, sim) to EDF+
+  emulate --connect URL   the simulated suit's SKS and actuator nodes alone on a bus, as its firmware
   recover FILE.edf        repair an EDF+ recording cut short by a crash
   trial run|list|resume   run a trial protocol for virtual subjects, write EDF+, results and report.pdf
   report                  print a trial's efficiency report (PDF, CSV) from its results.json
@@ -99,6 +101,10 @@ int main(int argc, char **argv)
             return runCan(rest);
         if (command == QLatin1String("simulate"))
             return runSimulate(rest);
+        if (command == QLatin1String("record"))
+            return runRecord(rest);
+        if (command == QLatin1String("emulate"))
+            return runEmulate(rest);
         if (command == QLatin1String("recover"))
             return runRecover(rest);
         if (command == QLatin1String("trial"))

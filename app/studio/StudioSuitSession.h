@@ -1,21 +1,9 @@
 #pragma once
-// The GUI's composition of the suit session (docs/architecture.md,
-// "Composition"): a runtime::SuitSession, plus the simulated suit as its peer
-// for "sim" and "sim:PORT", behind the SuitSessionHandle the GUI's
-// SuitConnection owns. The session publishes into the workstation's LiveSignals;
-// the simulated worker's EMG goes to its recordings.
+// The GUI's suit session: a ComposedSuitSession (app/session) behind the SuitSessionHandle that
+// the GUI's SuitConnection owns. The session publishes into the workstation's LiveSignals.
 
-#include "devices/LiveSignals.h"
-#include "devices/runtime/SuitSession.h"
-#include "devices/sim/SimClock.h"
+#include "app/session/ComposedSuitSession.h"
 #include "ui/SuitConnection.h"
-
-#include <memory>
-
-namespace sare::sim {
-class SimulatedRunMonitor;
-class SimulatedSuit;
-} // namespace sare::sim
 
 namespace sare::studio {
 
@@ -26,16 +14,16 @@ public:
     StudioSuitSession(const QString &connection, const control::ControllerSettings &settings,
                       devices::LiveSignals &live, double simulatedFirstLiftS = -1.0,
                       double simulatedLiftPeriodS = -1.0);
-    ~StudioSuitSession() override;
 
-    runtime::SuitSession &session() override { return *m_session; }
-    bool setSimulatedScenario(double handLoadKg, bool wearsMsam) override;
+    runtime::SuitSession &session() override { return m_composed.session(); }
+    bool setSimulatedScenario(double handLoadKg, bool wearsMsam) override
+    {
+        return m_composed.setSimulatedScenario(handLoadKg, wearsMsam);
+    }
 
 private:
-    sim::SimClock m_clock{sim::SimClock::Mode::RealTime};
-    std::unique_ptr<sim::SimulatedRunMonitor> m_emg; // the suit's observer: outlives it
-    std::unique_ptr<sim::SimulatedSuit> m_suit;
-    std::unique_ptr<runtime::SuitSession> m_session;
+    static composition::SimulatedWorker worker(double firstLiftS, double liftPeriodS);
+    composition::ComposedSuitSession m_composed;
 };
 
 } // namespace sare::studio

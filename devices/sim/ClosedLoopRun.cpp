@@ -78,7 +78,22 @@ std::uint64_t streamSeed(const ClosedLoopOptions &o, std::uint64_t purpose, Keye
     return z == 0 ? 1 : z;
 }
 
-SimulatedSuitConfig suitConfigFor(const ClosedLoopOptions &o)
+std::uint64_t total(const devices::LinkStatistics &s, bool rx)
+{
+    std::uint64_t n = 0;
+    for (const auto &[id, traffic] : s.perFrameId)
+        n += rx ? traffic.rxFrames : traffic.txFrames;
+    return n;
+}
+
+[[noreturn]] void fail(const QString &message)
+{
+    throw std::runtime_error(message.toStdString());
+}
+
+} // namespace
+
+SimulatedSuitConfig simulatedSuitConfig(const ClosedLoopOptions &o)
 {
     SimulatedSuitConfig c;
     c.subject.profile = SubjectProfile::fromSeed(o.subjectSeed);
@@ -102,21 +117,6 @@ SimulatedSuitConfig suitConfigFor(const ClosedLoopOptions &o)
     return c;
 }
 
-std::uint64_t total(const devices::LinkStatistics &s, bool rx)
-{
-    std::uint64_t n = 0;
-    for (const auto &[id, traffic] : s.perFrameId)
-        n += rx ? traffic.rxFrames : traffic.txFrames;
-    return n;
-}
-
-[[noreturn]] void fail(const QString &message)
-{
-    throw std::runtime_error(message.toStdString());
-}
-
-} // namespace
-
 ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
 {
     if (!(options.durationS > 0))
@@ -126,7 +126,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
                             "simulated timeline; add --realtime to watch the suit on a port"));
 
     SimClock clock(options.realTime ? SimClock::Mode::RealTime : SimClock::Mode::Stepped);
-    SimulatedSuit suit(suitConfigFor(options), clock);
+    SimulatedSuit suit(simulatedSuitConfig(options), clock);
     runtime::SessionOptions so;
     so.connection = options.connection;
     so.peer = &suit;
@@ -136,6 +136,8 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
     so.linkOnCallerThread = !options.realTime;
     so.statisticsIntervalMs = 100;
     so.settings = options.controller;
+    so.spine = suit.config().subject.spine; // the subject's own sensor height (SubjectModel)
+    so.spineSource = QStringLiteral("simulated subject model");
     runtime::SuitSession session(so);
     SimulatedRunMonitor monitor(&session.auxiliaryInput(), suit.config().emg.sampleRateHz);
     Operator op(monitor, session, options);

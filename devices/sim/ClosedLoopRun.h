@@ -96,6 +96,11 @@ struct ClosedLoopResult {
 };
 
 // Throws std::runtime_error with a clear message (bus, file, arguments).
+// The simulated suit a run uses: subject, scenario load and MSAM, noise streams, faults (`sare
+// emulate` runs the same suit alone on a bus).
+struct SimulatedSuitConfig;
+SimulatedSuitConfig simulatedSuitConfig(const ClosedLoopOptions &options);
+
 ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options);
 
 } // namespace sare::sim

@@ -1,0 +1,253 @@
+// sare emulate and sare record as two processes on one virtualcan bus (docs/cli.md): the host side
+// runs with no simulator inside it, on the host's clock, against the suit's nodes alone, as it
+// would against a suit on can0. The real Linux CAN stack is tested in the VM (tests/socketcan).
+
+#include "SareCli.h"
+
+#include "core/storage/EdfRewriter.h"
+#include "core/storage/RecordingReader.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTcpServer>
+#include <QTemporaryDir>
+#include <QTest>
+#include <csignal>
+
+using sare::test::runSare;
+
+namespace {
+
+QString freeBus()
+{
+    QTcpServer probe; // a port nobody serves now; the first device to open it serves the bus
+    if (!probe.listen(QHostAddress::LocalHost, 0))
+        return {};
+    return QStringLiteral("virtualcan:tcp://127.0.0.1:%1/can0").arg(probe.serverPort());
+}
+
+// `sare emulate` in the background, started once its bus device is connected.
+class Emulator {
+public:
+    bool start(const QString &bus, const QStringList &extra = {})
+    {
+        m_process.start(QStringLiteral(SARE_CLI_PATH),
+                        QStringList{QStringLiteral("emulate"), QStringLiteral("--connect"), bus,
+                                    QStringLiteral("--first-lift"), QStringLiteral("1"),
+                                    QStringLiteral("--json")} +
+                            extra);
+        if (!m_process.waitForStarted(5000))
+            return false;
+        QElapsedTimer t;
+        t.start();
+        while (!m_err.contains("emulate:") && t.elapsed() < 10000) {
+            m_process.waitForReadyRead(100);
+            m_err += m_process.readAllStandardError();
+            if (m_process.state() == QProcess::NotRunning)
+                return false;
+        }
+        return m_err.contains("emulate:");
+    }
+    QJsonObject stop() // SIGTERM, as a bench operator's Ctrl+C would
+    {
+        ::kill(pid_t(m_process.processId()), SIGTERM);
+        if (!m_process.waitForFinished(10000))
+            m_process.kill();
+        m_exitCode = m_process.exitStatus() == QProcess::NormalExit ? m_process.exitCode() : -1;
+        return QJsonDocument::fromJson(m_process.readAllStandardOutput()).object();
+    }
+    int exitCode() const { return m_exitCode; }
+    ~Emulator()
+    {
+        if (m_process.state() != QProcess::NotRunning) {
+            m_process.kill();
+            m_process.waitForFinished();
+        }
+    }
+
+private:
+    QProcess m_process;
+    QByteArray m_err;
+    int m_exitCode = -1;
+};
+
+QStringList annotationTexts(const QString &path)
+{
+    QStringList texts;
+    for (const auto &a : sare::storage::readEdfAnnotations(path))
+        texts << a.text;
+    return texts;
+}
+
+bool anyContains(const QStringList &texts, const QString &part)
+{
+    for (const QString &t : texts)
+        if (t.contains(part))
+            return true;
+    return false;
+}
+
+} // namespace
+
+class TestRecordCli : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void testRecordsTheEmulatedSuitOverABusAndAssistsWhenArmed()
+    {
+        const QString bus = freeBus();
+        QVERIFY(!bus.isEmpty());
+        Emulator emulator;
+        QVERIFY(emulator.start(bus));
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("bench.edf"));
+        const QString log = dir.filePath(QStringLiteral("bench.log"));
+        const auto r =
+            runSare({QStringLiteral("record"), QStringLiteral("--connect"), bus, QStringLiteral("--out"), out,
+                     QStringLiteral("--duration"), QStringLiteral("5"), QStringLiteral("--arm"),
+                     QStringLiteral("--frame-log"), log, QStringLiteral("--json")},
+                    60000);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(o[QStringLiteral("nodes")][QStringLiteral("sks")][QStringLiteral("online")].toBool());
+        QVERIFY(o[QStringLiteral("nodes")][QStringLiteral("actuator")][QStringLiteral("online")].toBool());
+        QCOMPARE(o[QStringLiteral("frames_rejected")].toInteger(), 0);
+        QCOMPARE(o[QStringLiteral("latched_fault")].toString(), QStringLiteral("none"));
+        // The SKS node at 500 Hz, over 5 s (the first frames arrive as the link connects).
+        const double sksFrames =
+            o[QStringLiteral("nodes")][QStringLiteral("sks")][QStringLiteral("rx_frames")].toDouble();
+        QVERIFY2(sksFrames > 2000, qPrintable(QString::number(sksFrames)));
+        bool assisted = false;
+        for (const QJsonValue t : o[QStringLiteral("transitions")].toArray())
+            assisted = assisted || t[QStringLiteral("to")].toString() == QLatin1String("assisting");
+        QVERIFY2(assisted, r.out.constData()); // the worker stooped with the suit armed
+        QVERIFY(o[QStringLiteral("recording")][QStringLiteral("ok")].toBool());
+
+        const QJsonObject emulated = emulator.stop();
+        QCOMPARE(emulator.exitCode(), 0);
+        QVERIFY(emulated[QStringLiteral("host_frames_received")].toInteger() > 1000); // commands, heartbeats
+        QCOMPARE(emulated[QStringLiteral("write_failures")].toInteger(), 0);
+
+        // The recording is the host's alone: no simulated EMG or forces in a file from a bus.
+        const sare::storage::Recording rec = sare::storage::RecordingReader().read(out);
+        for (const char *name : {"SKS pressure", "Strain", "Lumbar flexion", "Actuator stroke", "Thrust"})
+            QVERIFY2(rec.findChannel(QLatin1String(name)), name);
+        QVERIFY(!rec.findChannel(QStringLiteral("EMG 1")));
+        QVERIFY(!rec.findChannel(QStringLiteral("MSAM force")));
+        const sare::storage::Channel *pressure = rec.findChannel(QStringLiteral("SKS pressure"));
+        QVERIFY(pressure->samples.size() >= 4 * 500);
+        const QStringList notes = annotationTexts(out);
+        // EDFlib keeps 40 bytes of an annotation: the connection's start is enough to tell it.
+        QVERIFY2(anyContains(notes, QStringLiteral("recording start (virtualcan:tcp://")),
+                 qPrintable(notes.join('|')));
+        QVERIFY(anyContains(notes, QStringLiteral("SKS node online")));
+        QVERIFY(anyContains(notes, QStringLiteral("recording end")));
+        QFile frameLog(log);
+        QVERIFY(frameLog.open(QIODevice::ReadOnly));
+        QVERIFY(frameLog.readAll().count('\n') > 2000);
+    }
+
+    void testAnEmulatorThatStopsIsAnnotatedAndFaultsTheController()
+    {
+        const QString bus = freeBus();
+        Emulator emulator;
+        QVERIFY(emulator.start(bus));
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("loss.edf"));
+        QProcess record;
+        record.start(QStringLiteral(SARE_CLI_PATH),
+                     {QStringLiteral("record"), QStringLiteral("--connect"), bus, QStringLiteral("--out"),
+                      out, QStringLiteral("--duration"), QStringLiteral("4"), QStringLiteral("--json")});
+        QVERIFY(record.waitForStarted());
+        QTest::qWait(2000);
+        emulator.stop(); // the suit goes quiet mid-recording
+        QVERIFY(record.waitForFinished(30000));
+        const QJsonObject o = QJsonDocument::fromJson(record.readAllStandardOutput()).object();
+        QCOMPARE(record.exitCode(), 0); // the SKS node was heard; the recording itself is fine
+        QVERIFY(!o[QStringLiteral("nodes")][QStringLiteral("sks")][QStringLiteral("online")].toBool());
+        QCOMPARE(o[QStringLiteral("latched_fault")].toString(), QStringLiteral("sensor-silence"));
+        const QStringList notes = annotationTexts(out);
+        QVERIFY2(anyContains(notes, QStringLiteral("SKS node offline")), qPrintable(notes.join('|')));
+    }
+
+    void testSigtermClosesTheRecordingCleanly()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("sim.edf"));
+        QProcess record;
+        record.start(QStringLiteral(SARE_CLI_PATH),
+                     {QStringLiteral("record"), QStringLiteral("--connect"), QStringLiteral("sim"),
+                      QStringLiteral("--out"), out, QStringLiteral("--json")});
+        QVERIFY(record.waitForStarted());
+        QTest::qWait(2500);
+        ::kill(pid_t(record.processId()), SIGTERM);
+        QVERIFY(record.waitForFinished(20000));
+        QCOMPARE(record.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(record.exitCode(), 0);
+        const QJsonObject o = QJsonDocument::fromJson(record.readAllStandardOutput()).object();
+        QCOMPARE(o[QStringLiteral("interrupted_by_signal")].toInt(), SIGTERM);
+        QVERIFY(anyContains(annotationTexts(out), QStringLiteral("interrupted by signal 15")));
+        QVERIFY(
+            sare::storage::RecordingReader().read(out).findChannel(QStringLiteral("EMG 1"))); // sim has EMG
+    }
+
+    void testNoSuitOnTheBusFailsInWords()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("none.edf"));
+        const auto r =
+            runSare({QStringLiteral("record"), QStringLiteral("--connect"), freeBus(),
+                     QStringLiteral("--out"), out, QStringLiteral("--duration"), QStringLiteral("1")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("SKS node was never heard"), r.err.constData());
+    }
+
+    void testAnExistingOutputIsRefusedAndKept()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("kept.edf"));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("precious");
+        f.close();
+        const auto r =
+            runSare({QStringLiteral("record"), QStringLiteral("--connect"), QStringLiteral("sim"),
+                     QStringLiteral("--out"), out, QStringLiteral("--duration"), QStringLiteral("1")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), QByteArray("precious"));
+    }
+
+    void testBadArgumentsAreUsageErrors_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("record without --connect") << QStringList{"record", "--out", "x.edf"};
+        QTest::newRow("record without --out") << QStringList{"record", "--connect", "sim"};
+        QTest::newRow("record negative duration")
+            << QStringList{"record", "--connect", "sim", "--out", "x.edf", "--duration", "-1"};
+        QTest::newRow("emulate on the host's private bus") << QStringList{"emulate", "--connect", "sim"};
+        QTest::newRow("emulate unknown plugin") << QStringList{"emulate", "--connect", "nosuch:can0"};
+        QTest::newRow("emulate bad fault")
+            << QStringList{"emulate", "--connect", "socketcan:vcan0", "--inject", "melt@1"};
+        QTest::newRow("emulate bad scenario")
+            << QStringList{"emulate", "--connect", "socketcan:vcan0", "--scenario", "dancing"};
+    }
+    void testBadArgumentsAreUsageErrors()
+    {
+        QFETCH(QStringList, args);
+        QTemporaryDir dir;
+        QProcess p;
+        p.setWorkingDirectory(dir.path());
+        p.start(QStringLiteral(SARE_CLI_PATH), args);
+        QVERIFY(p.waitForFinished(20000));
+        QCOMPARE(p.exitCode(), 2);
+        QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("x.edf"))));
+    }
+};
+
+QTEST_MAIN(TestRecordCli)
+#include "tst_recordcli.moc"
