@@ -56,15 +56,14 @@ target_sources(sare_ui PRIVATE
   screens/ReportsScreen.h screens/ReportsScreen.cpp)
 # Trials screen (issue 11): the live trial driver and its screen.
 target_sources(sare_ui PRIVATE
-  trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp trial/LiveTrialCommands.cpp
+  trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp
   trial/TrialSetupPanel.h trial/TrialSetupPanel.cpp
   trial/TrialCuePanel.h trial/TrialCuePanel.cpp
   trial/TrialRunTable.h trial/TrialRunTable.cpp
-  trial/TrialDatabaseLink.h trial/TrialDatabaseLink.cpp
   trial/InterruptedTrialsPanel.h trial/InterruptedTrialsPanel.cpp
   trial/TrialLivePlot.h trial/TrialLivePlot.cpp
   screens/TrialScreen.h screens/TrialScreen.cpp)
-target_link_libraries(sare_ui PUBLIC sare_trial sare_trialdb)
+target_link_libraries(sare_ui PUBLIC sare_trial sare_trialdb sare_trial_service)
 # External EMG per scenario run: attach the lab amplifier's file and check its alignment.
 target_sources(sare_ui PRIVATE
   trial/RecordingLoader.h trial/RecordingLoader.cpp

@@ -6,4 +6,5 @@ sare_core_library(sare_trialdb
     ExternalEmg.h ExternalEmg.cpp
     SessionReanalysis.h SessionReanalysis.cpp
     TrialResume.h TrialResume.cpp
+    TrialDatabaseLink.h TrialDatabaseLink.cpp
   LIBS sare_report sare_storage sare_trial)

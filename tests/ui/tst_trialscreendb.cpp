@@ -16,7 +16,7 @@
 #include "ui/report/StoredSessionPicker.h"
 #include "ui/screens/ReportsScreen.h"
 #include "ui/trial/EmgAttachDialog.h"
-#include "ui/trial/TrialDatabaseLink.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 #include "ui/trial/TrialLivePlot.h"
 
 #include <QCryptographicHash>

@@ -7,7 +7,7 @@
 #include "ui/trial/InterruptedTrialsPanel.h"
 #include "ui/trial/LiveTrialDriver.h"
 #include "ui/trial/TrialCuePanel.h"
-#include "ui/trial/TrialDatabaseLink.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 #include "ui/trial/TrialLivePlot.h"
 #include "ui/trial/TrialRunTable.h"
 #include "ui/trial/TrialSetupPanel.h"
@@ -48,7 +48,7 @@ TrialScreen::TrialScreen(SuitConnection &connection, LiveHistory &history, stora
     setObjectName(QStringLiteral("trialScreen"));
     m_driver = new LiveTrialDriver(connection, history, this);
     if (database)
-        m_driver->setDatabaseLink(std::make_unique<TrialDatabaseLink>(*database));
+        m_driver->setDatabaseLink(std::make_unique<trialdb::TrialDatabaseLink>(*database));
 
     auto *layout = new QHBoxLayout(this);
     auto *left = new QVBoxLayout;
@@ -141,7 +141,7 @@ TrialScreen::TrialScreen(SuitConnection &connection, LiveHistory &history, stora
 
 void TrialScreen::setOperatorName(const QString &name)
 {
-    if (TrialDatabaseLink *link = m_driver->databaseLink())
+    if (trialdb::TrialDatabaseLink *link = m_driver->databaseLink())
         link->setOperatorName(name);
 }
 
@@ -188,7 +188,7 @@ void TrialScreen::startTrial()
     trial::TrialRunnerOptions options;
     options.subject = m_setup->subject();
     options.subjectNumber = m_setup->subjectNumber();
-    TrialDatabaseLink *link = m_driver->databaseLink();
+    trialdb::TrialDatabaseLink *link = m_driver->databaseLink();
     if (link) {
         // The protocol file as run, so the session can be run again the same way.
         QFile file(m_setup->protocolSource());
@@ -213,7 +213,7 @@ void TrialScreen::startTrial()
 
 void TrialScreen::resumeTrial(qint64 trialId)
 {
-    TrialDatabaseLink *link = m_driver->databaseLink();
+    trialdb::TrialDatabaseLink *link = m_driver->databaseLink();
     if (!link || !m_database || m_driver->isRunning())
         return;
     QString error;

@@ -1,11 +1,12 @@
 #pragma once
-// Registers a Trials-screen trial in the studio database as it happens, as
-// `sare trial run --db` does (trialdb::TrialRegistration, docs/trials.md): the
+// Registers a trial run by the trial service (the Trials screen's, `sare trial run --connect`'s)
+// in the studio database as it happens, as `sare trial run --simulate --db` does
+// (TrialRegistration, docs/trials.md): the
 // session and the subject's trial at the start, each scenario run and its file
 // before the recording starts, the file's size and SHA-256 and the run's state
 // and lifts when it closes, the trial's end (complete, aborted, or interrupted
 // by a safe stop) and the session's result. Every call that writes throws
-// std::runtime_error on a database failure: LiveTrialDriver then stops the
+// std::runtime_error on a database failure: the trial service then stops the
 // trial safely rather than run it unrecorded.
 //
 // Trials of one sitting with the same protocol, output directory, suit kind
@@ -24,7 +25,7 @@ namespace sare::storage {
 class StudioDatabase;
 }
 
-namespace sare::ui {
+namespace sare::trialdb {
 
 class TrialDatabaseLink {
 public:
@@ -74,4 +75,4 @@ private:
     std::optional<storage::StoredTrial> m_resume;
 };
 
-} // namespace sare::ui
+} // namespace sare::trialdb

@@ -1,12 +1,12 @@
-// LiveTrialDriver's operator commands (proceed, skip, pause, resume, repeat,
+// TrialService's operator commands (proceed, skip, pause, resume, repeat,
 // mark a lift invalid, abort): each goes to the TrialRunner and what it asks
-// for is carried out at once. The driver's loop is in LiveTrialDriver.cpp.
+// for is carried out at once. The service's loop is in TrialService.cpp.
 
-#include "ui/trial/LiveTrialDriver.h"
+#include "devices/runtime/TrialService.h"
 
-namespace sare::ui {
+namespace sare::runtime {
 
-template <typename Command> bool LiveTrialDriver::command(QString *error, Command &&c)
+template <typename Command> bool TrialService::command(QString *error, Command &&c)
 {
     if (!m_runner) {
         if (error)
@@ -24,37 +24,36 @@ template <typename Command> bool LiveTrialDriver::command(QString *error, Comman
         stopRecording(); // the runner has stopped it already; this only makes sure
         m_timer.stop();
     }
-    blockManualArming();
     Q_EMIT changed();
     return true;
 }
 
-bool LiveTrialDriver::proceed(QString *error)
+bool TrialService::proceed(QString *error)
 {
     return command(error, [](trial::TrialRunner &r) { return r.proceed(); });
 }
 
-bool LiveTrialDriver::skip(QString *error)
+bool TrialService::skip(QString *error)
 {
     return command(error, [](trial::TrialRunner &r) { return r.skip(); });
 }
 
-bool LiveTrialDriver::pause(QString *error)
+bool TrialService::pause(QString *error)
 {
     return command(error, [](trial::TrialRunner &r) { return r.pause(); });
 }
 
-bool LiveTrialDriver::resume(QString *error)
+bool TrialService::resume(QString *error)
 {
     return command(error, [](trial::TrialRunner &r) { return r.resume(); });
 }
 
-bool LiveTrialDriver::repeatScenario(const QString &reason, QString *error)
+bool TrialService::repeatScenario(const QString &reason, QString *error)
 {
     return command(error, [&reason](trial::TrialRunner &r) { return r.repeatScenario(reason); });
 }
 
-int LiveTrialDriver::lastValidLift() const
+int TrialService::lastValidLift() const
 {
     if (!m_runner || m_runner->record().runs.empty())
         return 0;
@@ -65,7 +64,7 @@ int LiveTrialDriver::lastValidLift() const
     return 0;
 }
 
-bool LiveTrialDriver::markLastLiftInvalid(const QString &reason, QString *error)
+bool TrialService::markLastLiftInvalid(const QString &reason, QString *error)
 {
     const int lift = lastValidLift();
     if (lift == 0) {
@@ -76,7 +75,7 @@ bool LiveTrialDriver::markLastLiftInvalid(const QString &reason, QString *error)
     return command(error, [&](trial::TrialRunner &r) { return r.markLiftInvalid(lift, reason); });
 }
 
-bool LiveTrialDriver::abort(const QString &reason, QString *error)
+bool TrialService::abort(const QString &reason, QString *error)
 {
     if (!isRunning()) {
         if (error)
@@ -86,4 +85,4 @@ bool LiveTrialDriver::abort(const QString &reason, QString *error)
     return command(error, [&reason](trial::TrialRunner &r) { return r.abort(reason); });
 }
 
-} // namespace sare::ui
+} // namespace sare::runtime

@@ -1,4 +1,4 @@
-#include "ui/trial/TrialDatabaseLink.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 
 #include "core/report/TrialResultBuilder.h"
 #include "core/report/TrialResultJson.h"
@@ -11,12 +11,12 @@
 #include <stdexcept>
 #include <utility>
 
-namespace sare::ui {
+namespace sare::trialdb {
 
 namespace {
 QString trLink(const char *text)
 {
-    return QCoreApplication::translate("sare::ui::TrialDatabaseLink", text);
+    return QCoreApplication::translate("sare::trialdb::TrialDatabaseLink", text);
 }
 } // namespace
 
@@ -149,4 +149,4 @@ QString TrialDatabaseLink::abandon(const QString &why)
     return marked ? QString() : error;
 }
 
-} // namespace sare::ui
+} // namespace sare::trialdb

@@ -1,0 +1,144 @@
+#pragma once
+// The one trial service (docs/trials.md) that the Trials screen and `sare trial run --connect`
+// both drive: steps a core/trial TrialRunner on a timer with the session's clock and the strain
+// the controller computed, and carries out what it asks through the suit session: arming and
+// disarming assistance per scenario (never by editing thresholds), one EDF+ recording per
+// scenario run (<dir>/<subject>-<scenario>-<run>.edf), annotations as session marks, whether the
+// suit assisted during each lift (a lift in the wrong state is invalid and cued again). It stops
+// safely (disarm, stop the recording, keep what was recorded, mark the trial interrupted) when a
+// fault latches, the session closes, the database fails or the operator aborts. With a
+// TrialDatabaseLink it registers the trial, its runs and files and its result as it goes.
+// The front ends only show (LiveTrialDriver) or print (the CLI) what it says.
+
+#include "core/trial/TrialRunner.h"
+#include "core/trialdb/TrialDatabaseLink.h"
+#include "devices/LiveSignalBuffer.h"
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace sare::runtime {
+
+class SuitSession;
+struct SessionFault;
+struct SessionStatus;
+
+// Where the service reads the controller's strain, oldest first: the GUI's live history, or a
+// LiveSignalBuffer of the session's own (LiveStrainFeed) for a front end without one.
+class StrainFeed {
+public:
+    virtual ~StrainFeed() = default;
+    virtual std::vector<devices::LiveSample> samplesAfter(double afterS) = 0;
+};
+
+// The session's strain buffer, drained by its one consumer (the service's front end).
+class LiveStrainFeed final : public StrainFeed {
+public:
+    explicit LiveStrainFeed(devices::LiveSignalBuffer &strain) : m_strain(strain) {}
+    std::vector<devices::LiveSample> samplesAfter(double afterS) override;
+
+private:
+    devices::LiveSignalBuffer &m_strain;
+    std::vector<devices::LiveSample> m_fresh;
+    std::deque<devices::LiveSample> m_kept; // the last few seconds, for a late reader
+};
+
+// One recording the service asked the session for.
+struct TrialRecordingFile {
+    QString path;
+    bool open = false; // still being written
+    QString error;     // why it could not be started or closed cleanly; empty when fine
+};
+
+class TrialService : public QObject {
+    Q_OBJECT
+public:
+    explicit TrialService(QObject *parent = nullptr);
+    ~TrialService() override;
+
+    // Registers every later trial in the studio database (null: none is kept).
+    void setDatabaseLink(std::unique_ptr<trialdb::TrialDatabaseLink> link);
+    trialdb::TrialDatabaseLink *databaseLink() const { return m_link.get(); }
+    // Called with each scenario's load and whether the MSAM is worn, as the operator sets up the
+    // worker (a simulated suit's worker follows it; on a real suit nothing is called).
+    void setWorkerSetup(std::function<void(double handLoadKg, bool wearsMsam)> setup)
+    {
+        m_workerSetup = std::move(setup);
+    }
+
+    // Starts a trial on the open session; false with *error when a trial is running, the output
+    // directory cannot be made, would mix with an earlier trial's recordings, or the options do
+    // not fit the protocol. The session and the feed must outlive the trial (or sessionClosing()).
+    bool start(SuitSession &session, StrainFeed &strain, const trial::TrialProtocol &protocol,
+               const trial::TrialRunnerOptions &options, const QString &outputDir, QString *error);
+    bool isRunning() const { return m_runner && !m_runner->done(); }
+    const trial::TrialRunner *runner() const { return m_runner.get(); } // null before the first start
+    QString outputDir() const { return m_outputDir; }
+    const std::map<QString, TrialRecordingFile> &files() const { return m_files; }
+    static QString fileNameFor(const QString &recordingName); // "<name>.edf"
+    // The session is about to close: the trial stops safely while it can still disarm.
+    void sessionClosing(SuitSession *session);
+
+    // Operator commands; false with *error when the phase does not allow it (nothing changes).
+    bool proceed(QString *error = nullptr);
+    bool skip(QString *error = nullptr);
+    bool pause(QString *error = nullptr);
+    bool resume(QString *error = nullptr);
+    bool repeatScenario(const QString &reason, QString *error = nullptr);
+    int lastValidLift() const; // the newest valid lift of the latest run; 0 when there is none
+    bool markLastLiftInvalid(const QString &reason, QString *error = nullptr);
+    bool abort(const QString &reason, QString *error = nullptr);
+
+    void setStepIntervalMs(int ms) { m_timer.setInterval(ms); }
+    // The runner wants assistance now; the controller arms only with the subject upright, so the
+    // service asks again until it is armed.
+    bool assistanceWanted() const { return m_wantArmed; }
+    void tick(); // the timer's step; tests and a lockstep caller may call it directly
+
+Q_SIGNALS:
+    void trialEvent(const sare::trial::TrialEvent &event); // every event and action, in order
+    void changed();                                        // after anything changed the runner
+    void actionFailed(const QString &text);                // a recording could not start or close
+    void stoppedSafely(const QString &reason); // session closed, a fault latched, the database failed
+    void databaseNote(const QString &text, bool error); // what became of the session's result
+
+private:
+    void safeStop(const QString &reason);
+    void carryOut(const std::vector<trial::TrialEvent> &events);
+    void startRecording(const QString &name);
+    void stopRecording();
+    template <typename Call> void keep(Call &&call);
+    void noteChanges();
+    void keepArmed(const SessionStatus &status);
+    void noteAbandonFailure(const QString &error);
+    void setUpWorker(const trial::TrialEvent &phaseChange);
+    double sessionNowS() const;
+    bool assisting() const;
+    template <typename Command> bool command(QString *error, Command &&c);
+
+    QTimer m_timer;
+    std::unique_ptr<trial::TrialRunner> m_runner;
+    SuitSession *m_session = nullptr; // the session the trial runs on
+    StrainFeed *m_strain = nullptr;
+    QString m_outputDir;
+    std::map<QString, TrialRecordingFile> m_files;
+    QString m_openRecording;   // name of the recording being written, empty when none
+    double m_fedUntilS = -1.0; // newest strain sample given to the runner
+    QMetaObject::Connection m_faultConnection;
+    bool m_wantArmed = false;
+    double m_lastArmRequestS = -1e9;
+    std::function<void(double, bool)> m_workerSetup;
+    std::unique_ptr<trialdb::TrialDatabaseLink> m_link;
+    bool m_linkBroken = false; // this trial is no longer followed (the failure was recorded)
+    bool m_endKept = false;    // the trial's end is registered
+    bool m_stoppingSafely = false;
+    QString m_haltReason; // a database failure: stop after the current action
+};
+
+} // namespace sare::runtime
