@@ -30,8 +30,11 @@ add_executable(sare
   cli/TrialAttachCommand.cpp
   cli/SessionReport.h cli/SessionReport.cpp
   cli/RecordCommand.cpp
-  cli/EmulateCommand.cpp)
-target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_core sare_sim sare_build_flags)
+  cli/EmulateCommand.cpp
+  cli/TerminalKeys.h cli/TerminalKeys.cpp
+  cli/ConnectedTrialCommand.cpp)
+target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_trial_service sare_core sare_sim
+                           sare_build_flags)
 
 if(SARE_BUILD_GUI)
   # The GUI's composition, as a library so the UI tests connect the way the program does.

@@ -39,6 +39,7 @@ namespace {
 
 const char *const kTrialUsage =
     R"(usage: sare trial run --simulate --subjects N|A-B --out DIR [OPTIONS] [--json]
+       sare trial run --connect URL --subject CODE --out DIR [OPTIONS]   (a suit: --connect --help)
        sare trial list --db FILE [--json]
        sare trial resume --db FILE --trial ID --out DIR [--json]
        sare trial attach-emg --db FILE --run ID --file PATH --channel NAME
@@ -55,8 +56,8 @@ exclusions), DIR/report.pdf (the efficiency report `sare report` prints) and
 DIR/trial-events.csv (every action and event of the runner).
 
 Options:
-  --simulate            the virtual subjects of the simulated suit (required:
-                        hardware trials run from the GUI)
+  --simulate            the virtual subjects of the simulated suit, in fast lockstep
+                        (a suit, or the simulated suit at its own pace: --connect URL)
   --subjects N|A-B      subjects 1..N, or A..B (subject n takes Latin-square row n mod 4)
   --out DIR             output directory (created; must be empty unless --force)
   --protocol FILE       protocol JSON (default: the paper's, :/protocols/paper.json;
@@ -147,6 +148,8 @@ namespace {
 
 int runTrialRun(const QStringList &args)
 {
+    if (args.contains(QStringLiteral("--connect")))
+        return runConnectedTrial(args); // a suit, through the trial service (ConnectedTrialCommand.cpp)
     QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
     const QString usage = QString::fromUtf8(kTrialUsage);
     trial::TrialProtocol protocol;
@@ -169,7 +172,8 @@ int runTrialRun(const QStringList &args)
         if (!cl.positional().isEmpty())
             throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
         if (!cl.flag(QStringLiteral("simulate")))
-            throw UsageError(QStringLiteral("trial run needs --simulate (hardware trials run from the GUI)"));
+            throw UsageError(QStringLiteral("trial run needs --simulate (virtual subjects) or --connect URL "
+                                            "(a suit: sare trial run --connect --help)"));
         subjectsText = cl.requiredText(QStringLiteral("subjects"));
         subjects = parseSubjects(subjectsText);
         dbPath = cl.text(QStringLiteral("db"), {});

@@ -17,6 +17,7 @@ using trialdb::TrialRegistration;
 int runTrialList(const QStringList &args);
 int runTrialResume(const QStringList &args);
 int runTrialAttachEmg(const QStringList &args); // TrialAttachCommand.cpp
+int runConnectedTrial(const QStringList &args); // ConnectedTrialCommand.cpp: trial run --connect
 void registerRecordings(SimulatedTrialOptions &options, TrialRegistration &registration);
 // After a failure: marks the trial interrupted, or says on stderr why it could not.
 void abandonTrial(TrialRegistration &registration, const QString &why);

@@ -1,0 +1,159 @@
+// sare trial run --connect: one subject's trial on a connected suit through the trial service
+// the Trials screen drives (devices/runtime/TrialService.h), here on the simulated suit at its own
+// pace: the cues on stderr, keys on stdin (abort, Esc as the E-stop), the studio database
+// following it. The same command on a suit over SocketCAN runs in the VM (tests/socketcan).
+
+#include "../trial/ShortProtocol.h"
+
+#include "core/storage/RecordingReader.h"
+#include "core/storage/StudioDatabase.h"
+#include "core/storage/TrialStore.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTcpServer>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct TrialProcess {
+    QProcess process;
+    QByteArray err;
+    bool startTrial(const QStringList &args)
+    {
+        process.start(QStringLiteral(SARE_CLI_PATH),
+                      QStringList{QStringLiteral("trial"), QStringLiteral("run")} + args);
+        return process.waitForStarted(5000);
+    }
+    // Waits until stderr shows `text` (the cue the operator would see).
+    bool waitFor(const QByteArray &text, int timeoutMs)
+    {
+        QElapsedTimer t;
+        t.start();
+        while (!err.contains(text) && t.elapsed() < timeoutMs && process.state() != QProcess::NotRunning) {
+            process.waitForReadyRead(100);
+            err += process.readAllStandardError();
+        }
+        return err.contains(text);
+    }
+    QJsonObject finish(int timeoutMs)
+    {
+        if (!process.waitForFinished(timeoutMs))
+            process.kill();
+        err += process.readAllStandardError();
+        return QJsonDocument::fromJson(process.readAllStandardOutput()).object();
+    }
+};
+
+QStringList common(const QString &protocol, const QString &out)
+{
+    return {QStringLiteral("--connect"),  QStringLiteral("sim"),
+            QStringLiteral("--subject"),  QStringLiteral("W01"),
+            QStringLiteral("--protocol"), protocol,
+            QStringLiteral("--out"),      out,
+            QStringLiteral("--json")};
+}
+
+} // namespace
+
+class TestConnectedTrialCli : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void testAFullTrialOnTheConnectedSuitIsRecordedAndRegistered()
+    {
+        QTemporaryDir dir;
+        sare::test::ShortProtocol shortened;
+        shortened.liftsPerScenario = 2;
+        shortened.restS = 1.0;
+        shortened.baselineS = 1.0;
+        const QString protocol = sare::test::writeShortProtocol(dir, shortened);
+        const QString out = dir.filePath(QStringLiteral("out"));
+        const QString db = dir.filePath(QStringLiteral("studio.sqlite"));
+        TrialProcess trial;
+        QVERIFY(trial.startTrial(common(protocol, out) +
+                                 QStringList{QStringLiteral("--auto"), QStringLiteral("--db"), db}));
+        trial.process.closeWriteChannel();
+        const QJsonObject o = trial.finish(240000);
+        QVERIFY2(trial.process.exitCode() == 0, trial.err.constData());
+        QVERIFY(trial.err.contains(">>> LIFT"));
+        QVERIFY(trial.err.contains("NEXT: loaded-assisted - hand the worker the 5 kg box, MSAM worn."));
+        const QJsonObject record = o[QStringLiteral("trial")].toObject();
+        QVERIFY(record[QStringLiteral("finished")].toBool());
+        const QJsonArray runs = record[QStringLiteral("runs")].toArray();
+        QCOMPARE(runs.size(), 4);
+        for (const QJsonValue run : runs) {
+            QCOMPARE(run[QStringLiteral("outcome")].toString(), QStringLiteral("completed"));
+            QCOMPARE(run[QStringLiteral("valid_lifts")].toInt(), 2);
+            const QString file = run[QStringLiteral("file")].toString();
+            QVERIFY2(QFileInfo::exists(file), qPrintable(file));
+            // The simulated worker's sensor height is the one the channels were computed with.
+            const auto rec = sare::storage::RecordingReader().read(file);
+            QVERIFY(rec.findChannel(QStringLiteral("Lumbar flexion")));
+        }
+        QCOMPARE(o[QStringLiteral("suit")][QStringLiteral("latched_fault")].toString(),
+                 QStringLiteral("none"));
+        QVERIFY(!o[QStringLiteral("session_id")].isNull());
+        QVERIFY(trial.err.contains("result of session"));
+    }
+
+    void testAbortKeyStopsTheTrialAndKeepsItsRecordings()
+    {
+        QTemporaryDir dir;
+        const QString protocol = sare::test::writeShortProtocol(dir);
+        const QString out = dir.filePath(QStringLiteral("out"));
+        TrialProcess trial;
+        QVERIFY(trial.startTrial(common(protocol, out) + QStringList{QStringLiteral("--auto")}));
+        QVERIFY2(trial.waitFor(">>> LIFT", 60000), trial.err.constData());
+        trial.process.write("a");
+        const QJsonObject o = trial.finish(60000);
+        QCOMPARE(trial.process.exitCode(), 1);
+        const QJsonObject record = o[QStringLiteral("trial")].toObject();
+        QVERIFY(record[QStringLiteral("aborted")].toBool());
+        QCOMPARE(record[QStringLiteral("abort_reason")].toString(),
+                 QStringLiteral("aborted by the operator"));
+        QVERIFY(QFileInfo::exists(QDir(out).filePath(QStringLiteral("W01-unloaded-unassisted-1.edf"))));
+    }
+
+    void testEscIsTheEmergencyStopAndEndsTheTrialSafely()
+    {
+        QTemporaryDir dir;
+        const QString protocol = sare::test::writeShortProtocol(dir);
+        TrialProcess trial;
+        QVERIFY(trial.startTrial(common(protocol, dir.filePath(QStringLiteral("out"))) +
+                                 QStringList{QStringLiteral("--auto")}));
+        QVERIFY2(trial.waitFor("COUNTDOWN", 60000), trial.err.constData());
+        trial.process.write("\x1b");
+        const QJsonObject o = trial.finish(60000);
+        QCOMPARE(trial.process.exitCode(), 1);
+        QVERIFY(trial.err.contains("EMERGENCY STOP"));
+        QCOMPARE(o[QStringLiteral("suit")][QStringLiteral("controller_state")].toString(),
+                 QStringLiteral("e-stop"));
+        QVERIFY2(o[QStringLiteral("stopped")].toString().contains(QStringLiteral("e-stop")),
+                 qPrintable(o[QStringLiteral("stopped")].toString()));
+    }
+
+    void testNoSuitMeansNoTrial()
+    {
+        QTemporaryDir dir;
+        const QString protocol = sare::test::writeShortProtocol(dir);
+        const QString out = dir.filePath(QStringLiteral("out"));
+        TrialProcess trial;
+        QVERIFY(trial.startTrial(
+            {QStringLiteral("--connect"), QStringLiteral("virtualcan:tcp://127.0.0.1:1/can0"),
+             QStringLiteral("--subject"), QStringLiteral("W01"), QStringLiteral("--protocol"), protocol,
+             QStringLiteral("--out"), out, QStringLiteral("--connect-timeout"), QStringLiteral("1")}));
+        trial.finish(30000);
+        QCOMPARE(trial.process.exitCode(), 1);
+        QVERIFY2(trial.err.contains("were not online"), trial.err.constData());
+        QVERIFY(!QFileInfo::exists(out)); // nothing started, nothing made
+    }
+};
+
+QTEST_MAIN(TestConnectedTrialCli)
+#include "tst_connectedtrialcli.moc"
