@@ -1,5 +1,7 @@
 #include "app/cli/SimulatedTrial.h"
 
+#include "core/control/ControllerState.h"
+#include "core/control/FaultCode.h"
 #include "core/storage/EdfRewriter.h"
 #include "core/storage/RecordingReader.h"
 #include "devices/sim/ClosedLoopRun.h"
@@ -10,7 +12,10 @@
 #include <QThread>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace sare::cli {
@@ -22,6 +27,12 @@ using trial::TrialEventKind;
 using trial::TrialScenario;
 
 constexpr double kIdleStepS = 0.1; // runner clock step while nothing is recorded
+
+// The recording's "Controller state" channel holds int(ControllerState).
+bool assistingState(double value)
+{
+    return control::isAssistActive(control::ControllerState(int(std::lround(value))));
+}
 
 sim::Scenario simScenario(TrialScenario scenario, bool armed)
 {
@@ -142,12 +153,24 @@ private:
 
         const storage::Recording recording = storage::RecordingReader().read(o.outPath);
         const storage::Channel *strain = recording.findChannel(QStringLiteral("Strain"));
+        const storage::Channel *state = recording.findChannel(QStringLiteral("Controller state"));
         if (!strain || strain->sampleRateHz <= 0.0)
             throw std::runtime_error(o.outPath.toStdString() + ": no Strain channel");
         const double start = m_now;
         for (std::size_t i = 0; i < strain->samples.size() && !m_recordingStopped && !m_runner.done(); ++i) {
             m_now = start + strain->startOffsetS + double(i) / strain->sampleRateHz;
+            // What the suit did at this sample, as the trial service reports it live: a lift made
+            // in the wrong state is invalid and cued again, by the same rule as on the screen.
+            if (state && i < state->samples.size())
+                m_runner.noteAssistance(m_now, assistingState(state->samples[i]));
             take(m_runner.step(m_now, strain->samples[i]));
+        }
+        // A fault the controller latched ends the trial safely, as the trial service does live.
+        if (!result.latchedFaults.empty() && !m_runner.done()) {
+            const control::FaultRecord &f = result.latchedFaults.front().record;
+            take(m_runner.abort(QStringLiteral("fault %1: %2")
+                                    .arg(QLatin1String(control::toString(f.code)),
+                                         QLatin1String(control::describe(f.code)))));
         }
         // Past the recording's end the subject stands still until the runner ends the run.
         while (!m_recordingStopped && !m_runner.done())
@@ -188,8 +211,11 @@ private:
         const QString annotated = path + QStringLiteral(".annotated");
         QFile::remove(annotated);
         storage::rewriteEdfWithAnnotations(path, annotated, all);
-        if (!QFile::remove(path) || !QFile::rename(annotated, path))
-            throw std::runtime_error(path.toStdString() + ": cannot replace it with its annotated copy");
+        // rename(2) replaces the file in one step: a kill leaves the old file or the new one under
+        // its registered name, never neither (remove-then-rename had a window with no file).
+        if (::rename(QFile::encodeName(annotated).constData(), QFile::encodeName(path).constData()) != 0)
+            throw std::runtime_error(path.toStdString() +
+                                     ": cannot replace it with its annotated copy: " + std::strerror(errno));
     }
 
     void collectInputs()
