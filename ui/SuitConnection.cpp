@@ -58,15 +58,7 @@ runtime::SuitSession *SuitConnection::session() const
 
 bool SuitConnection::isAssistActive() const
 {
-    if (!m_handle)
-        return false;
-    switch (m_handle->session().status().controllerState) {
-    case control::ControllerState::Armed:
-    case control::ControllerState::Following:
-    case control::ControllerState::Assisting:
-    case control::ControllerState::Repressurising: return true;
-    default: return false;
-    }
+    return m_handle && control::isAssistActive(m_handle->session().status().controllerState);
 }
 
 void SuitConnection::emergencyStop()

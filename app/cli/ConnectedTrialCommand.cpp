@@ -25,7 +25,6 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonObject>
-#include <QLoggingCategory>
 #include <QTimer>
 #include <cstdio>
 #include <memory>
@@ -253,24 +252,17 @@ void pump(int ms)
 
 int runConnectedTrial(const QStringList &args)
 {
-    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
-    const QString usage = QString::fromUtf8(kConnectedUsage);
+    quietVirtualCan();
     ConnectedOptions o;
+    if (const auto exit = parseCommand(parse, args, QString::fromUtf8(kConnectedUsage), o))
+        return *exit;
     trial::TrialProtocol protocol;
     QByteArray protocolJson;
     try {
-        bool help = false;
-        o = parse(args, &help);
-        if (help) {
-            printText(usage);
-            return ExitOk;
-        }
         protocol = trial::loadProtocol(o.protocolPath);
         QFile f(o.protocolPath);
         if (f.open(QIODevice::ReadOnly))
             protocolJson = f.readAll();
-    } catch (const UsageError &e) {
-        return usageFailure(e.message(), usage);
     } catch (const trial::ProtocolError &e) {
         return runtimeFailure(e.message());
     }
@@ -360,6 +352,7 @@ int runConnectedTrial(const QStringList &args)
     }
     const trial::TrialRecord record = service.runner()->record();
     session.pollEvents();
+    service.sessionClosing(&session); // the service never outlives the session it ran on
     QJsonObject report = sessionReportJson(session, originUs);
     session.disconnectSuit();
 

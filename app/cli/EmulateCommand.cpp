@@ -17,7 +17,6 @@
 #include <QEventLoop>
 #include <QJsonArray>
 #include <QJsonObject>
-#include <QLoggingCategory>
 #include <QTimer>
 #include <cstdio>
 #include <stdexcept>
@@ -48,6 +47,7 @@ position by itself when the host's heartbeats stop, as the firmware does.)";
 
 struct EmulateOptions {
     QString connection;
+    devices::LinkSettings bus;
     sim::ClosedLoopOptions suit; // the same suit as `sare simulate` for this subject and scenario
     double durationS = 30.0 * 24 * 3600;
     bool json = false;
@@ -66,6 +66,16 @@ EmulateOptions parse(const QStringList &args, bool *help)
     if (!cl.positional().isEmpty())
         throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
     o.connection = cl.requiredText(QStringLiteral("connect"));
+    try {
+        o.bus = devices::LinkSettings::fromConnectionString(o.connection);
+    } catch (const std::invalid_argument &e) {
+        throw UsageError(QStringLiteral("--connect: %1").arg(QString::fromUtf8(e.what())));
+    }
+    if (o.bus.simulated)
+        throw UsageError(
+            QStringLiteral("--connect: '%1' is the host's own simulated suit; give the bus the "
+                           "host will use (socketcan:vcan0, virtualcan:tcp://127.0.0.1:PORT/can0)")
+                .arg(o.connection));
     o.suit.subjectSeed = std::uint64_t(cl.integer(QStringLiteral("subject"), 1, 1, 1'000'000));
     const QString scenario = cl.text(QStringLiteral("scenario"), QStringLiteral("loaded-assisted"));
     if (!sim::scenarioFromString(scenario, o.suit.scenario))
@@ -89,28 +99,11 @@ EmulateOptions parse(const QStringList &args, bool *help)
 
 int runEmulate(const QStringList &args)
 {
-    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
-    const QString usage = QString::fromUtf8(kEmulateUsage);
+    quietVirtualCan();
     EmulateOptions o;
-    devices::LinkSettings bus;
-    try {
-        bool help = false;
-        o = parse(args, &help);
-        if (help) {
-            printText(usage);
-            return ExitOk;
-        }
-        bus = devices::LinkSettings::fromConnectionString(o.connection);
-        if (bus.simulated)
-            throw UsageError(
-                QStringLiteral("--connect: '%1' is the host's own simulated suit; give the bus the "
-                               "host will use (socketcan:vcan0, virtualcan:tcp://127.0.0.1:PORT/can0)")
-                    .arg(o.connection));
-    } catch (const UsageError &e) {
-        return usageFailure(e.message(), usage);
-    } catch (const std::invalid_argument &e) {
-        return usageFailure(QStringLiteral("--connect: %1").arg(QString::fromUtf8(e.what())), usage);
-    }
+    if (const auto exit = parseCommand(parse, args, QString::fromUtf8(kEmulateUsage), o))
+        return *exit;
+    const devices::LinkSettings &bus = o.bus;
 
     StopSignals::install();
     sim::SimClock clock(sim::SimClock::Mode::RealTime);

@@ -3,6 +3,7 @@
 #include "app/cli/CommandLine.h"
 
 #include <QJsonDocument>
+#include <QLoggingCategory>
 #include <cstdio>
 
 namespace sare::cli {
@@ -33,6 +34,11 @@ int runtimeFailure(const QString &message)
 {
     std::fprintf(stderr, "sare: %s\n", qPrintable(message));
     return ExitFailure;
+}
+
+void quietVirtualCan()
+{
+    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
 }
 
 } // namespace sare::cli

@@ -16,7 +16,6 @@
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QJsonObject>
-#include <QLoggingCategory>
 #include <QTimer>
 #include <cstdio>
 #include <unistd.h>
@@ -222,20 +221,10 @@ RecordOptions parse(const QStringList &args, bool *help)
 
 int runRecord(const QStringList &args)
 {
-    // Qt's virtualcan plugin reports every client connect at info level: keep stderr for the run.
-    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
-    const QString usage = QString::fromUtf8(kRecordUsage);
+    quietVirtualCan();
     RecordOptions o;
-    try {
-        bool help = false;
-        o = parse(args, &help);
-        if (help) {
-            printText(usage);
-            return ExitOk;
-        }
-    } catch (const UsageError &e) {
-        return usageFailure(e.message(), usage);
-    }
+    if (const auto exit = parseCommand(parse, args, QString::fromUtf8(kRecordUsage), o))
+        return *exit;
     try {
         for (const QString &output : outputsOf(o))
             SafeOutputFile::checkNew(output, {});

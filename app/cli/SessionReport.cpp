@@ -92,15 +92,8 @@ QJsonObject sessionReportJson(const runtime::SuitSession &session, control::Time
     o[QStringLiteral("controller_state")] = QLatin1String(control::toString(st.controllerState));
     o[QStringLiteral("latched_fault")] = QLatin1String(control::toString(st.latchedFault));
     QJsonArray transitions;
-    for (const control::StateTransition &t : session.transitions()) {
-        QJsonObject j{{QStringLiteral("at_s"), double(t.timeUs - originUs) * 1e-6},
-                      {QStringLiteral("from"), QLatin1String(control::toString(t.from))},
-                      {QStringLiteral("to"), QLatin1String(control::toString(t.to))},
-                      {QStringLiteral("reason"), QLatin1String(control::toString(t.reason))}};
-        if (t.fault != control::FaultCode::None)
-            j[QStringLiteral("fault")] = QLatin1String(control::toString(t.fault));
-        transitions.append(j);
-    }
+    for (const control::StateTransition &t : session.transitions())
+        transitions.append(transitionJson(t, originUs, QStringLiteral("at_s")));
     o[QStringLiteral("transitions")] = transitions;
     QJsonArray faults;
     for (const runtime::SessionFault &f : session.faults())
@@ -116,6 +109,18 @@ QJsonObject sessionReportJson(const runtime::SuitSession &session, control::Time
                     {QStringLiteral("frame_log"), double(st.frameLogDropped)},
                     {QStringLiteral("events"), double(st.eventsDropped)}};
     return o;
+}
+
+QJsonObject transitionJson(const control::StateTransition &t, control::TimeUs originUs,
+                           const QString &timeKey)
+{
+    QJsonObject j{{timeKey, double(t.timeUs - originUs) * 1e-6},
+                  {QStringLiteral("from"), QLatin1String(control::toString(t.from))},
+                  {QStringLiteral("to"), QLatin1String(control::toString(t.to))},
+                  {QStringLiteral("reason"), QLatin1String(control::toString(t.reason))}};
+    if (t.fault != control::FaultCode::None)
+        j[QStringLiteral("fault")] = QLatin1String(control::toString(t.fault));
+    return j;
 }
 
 QString sessionReportText(const QJsonObject &o)

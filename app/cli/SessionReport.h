@@ -12,5 +12,8 @@ namespace sare::cli {
 // originUs: the session time that counts as 0 s in the report (the recording's start).
 QJsonObject sessionReportJson(const runtime::SuitSession &session, control::TimeUs originUs);
 QString sessionReportText(const QJsonObject &report); // a few lines for the terminal
+// One controller transition: timeKey (e.g. "at_s") = its time from originUs, from, to, reason, fault.
+QJsonObject transitionJson(const control::StateTransition &t, control::TimeUs originUs,
+                           const QString &timeKey);
 
 } // namespace sare::cli

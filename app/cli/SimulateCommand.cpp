@@ -5,6 +5,7 @@
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
 #include "app/cli/SafeOutputFile.h"
+#include "app/cli/SessionReport.h"
 #include "app/cli/StopSignals.h"
 
 #include "core/control/ControllerState.h"
@@ -106,15 +107,8 @@ QJsonObject resultJson(const sim::ClosedLoopOptions &options, const sim::ClosedL
     o[QStringLiteral("lifts")] = r.lifts;
 
     QJsonArray transitions;
-    for (const control::StateTransition &t : r.transitions) {
-        QJsonObject j{{QStringLiteral("t_s"), double(t.timeUs) * 1e-6},
-                      {QStringLiteral("from"), QLatin1String(control::toString(t.from))},
-                      {QStringLiteral("to"), QLatin1String(control::toString(t.to))},
-                      {QStringLiteral("reason"), QLatin1String(control::toString(t.reason))}};
-        if (t.fault != control::FaultCode::None)
-            j[QStringLiteral("fault")] = QLatin1String(control::toString(t.fault));
-        transitions.append(j);
-    }
+    for (const control::StateTransition &t : r.transitions)
+        transitions.append(transitionJson(t, 0, QStringLiteral("t_s"))); // already from the run's start
     o[QStringLiteral("state_transitions")] =
         QJsonObject{{QStringLiteral("count"), transitions.size()}, {QStringLiteral("list"), transitions}};
 
@@ -204,12 +198,6 @@ QString resultText(const QJsonObject &o)
                 .arg(lat[QStringLiteral("count")].toInteger());
     text += QStringLiteral("output: %1").arg(o[QStringLiteral("output")].toString());
     return text;
-}
-
-// Qt's virtualcan plugin reports every client connect at info level: keep stderr for errors.
-void quietVirtualCan()
-{
-    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
 }
 
 // The recording grows in place (its journal lets `sare recover` repair it after

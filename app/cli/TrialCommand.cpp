@@ -25,7 +25,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QLoggingCategory>
 #include <QRegularExpression>
 
 #include <cmath>
@@ -150,7 +149,7 @@ int runTrialRun(const QStringList &args)
 {
     if (args.contains(QStringLiteral("--connect")))
         return runConnectedTrial(args); // a suit, through the trial service (ConnectedTrialCommand.cpp)
-    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
+    quietVirtualCan();
     const QString usage = QString::fromUtf8(kTrialUsage);
     trial::TrialProtocol protocol;
     SubjectRange subjects;

@@ -18,7 +18,6 @@
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QLoggingCategory>
 
 namespace sare::cli {
 
@@ -262,7 +261,7 @@ int resumeTrial(const QStringList &args)
 
 int guarded(int (*command)(const QStringList &), const QStringList &args)
 {
-    QLoggingCategory::setFilterRules(QStringLiteral("qt.canbus.plugins.virtualcan.info=false"));
+    quietVirtualCan();
     const QString usage = QStringLiteral("usage: sare trial list --db FILE [--json]\n"
                                          "       sare trial resume --db FILE --trial ID --out DIR [--json]");
     if (args.contains(QStringLiteral("--help"))) {

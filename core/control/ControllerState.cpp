@@ -17,6 +17,17 @@ const char *toString(ControllerState state)
     return "unknown";
 }
 
+bool isAssistActive(ControllerState state)
+{
+    switch (state) {
+    case ControllerState::Armed:
+    case ControllerState::Following:
+    case ControllerState::Assisting:
+    case ControllerState::Repressurising: return true;
+    default: return false;
+    }
+}
+
 const char *toString(TransitionReason reason)
 {
     switch (reason) {

@@ -49,6 +49,9 @@ struct StateTransition {
 
 const char *toString(ControllerState state);
 const char *toString(TransitionReason reason);
+// The states in which assistance is on (the actuator may move to assist): Armed, Following,
+// Assisting, Re-pressurising. What a trial notes per lift, and what quitting asks about.
+bool isAssistActive(ControllerState state);
 
 // The most recent transitions, oldest first; older ones are overwritten.
 // totalCount() lets a reader on another cycle pick up only what is new.

@@ -23,11 +23,6 @@ constexpr const char *kSlowLabels[] = {"Actuator stroke", "Thrust", "Line pressu
 // fitted cubic does not reach the controller yet, docs/architecture.md).
 const QString kStrainCalibration = QStringLiteral("strain: linear, 300 kPa, 4.50 kPa/%");
 
-bool assisting(ControllerState s)
-{
-    return s == ControllerState::Armed || s == ControllerState::Following ||
-           s == ControllerState::Assisting || s == ControllerState::Repressurising;
-}
 } // namespace
 
 SessionRecorder::SessionRecorder(SpscQueue<HostRecord> &host, SpscQueue<AuxRecord> *aux)
@@ -180,11 +175,11 @@ void SessionRecorder::handleHost(const HostRecord &r)
         const control::StateTransition &t = r.transition;
         if (t.timeUs < m_originUs)
             break;
-        if (assisting(t.to) && t.from == ControllerState::Disarmed)
+        if (control::isAssistActive(t.to) && t.from == ControllerState::Disarmed)
             annotate(t.timeUs, 0, QStringLiteral("assist on"));
         if (t.to == ControllerState::Fault || t.to == ControllerState::EStop)
             annotate(t.timeUs, 0, QStringLiteral("fault %1").arg(QLatin1String(control::toString(t.fault))));
-        if (assisting(t.from) && !assisting(t.to))
+        if (control::isAssistActive(t.from) && !control::isAssistActive(t.to))
             annotate(t.timeUs, 0, QStringLiteral("assist off"));
         break;
     }

@@ -267,15 +267,7 @@ void TrialService::setUpWorker(const trial::TrialEvent &e)
 
 bool TrialService::assisting() const
 {
-    if (!m_session)
-        return false;
-    switch (m_session->status().controllerState) {
-    case control::ControllerState::Armed:
-    case control::ControllerState::Following:
-    case control::ControllerState::Assisting:
-    case control::ControllerState::Repressurising: return true;
-    default: return false;
-    }
+    return m_session && control::isAssistActive(m_session->status().controllerState);
 }
 
 void TrialService::noteChanges()
