@@ -16,6 +16,7 @@
 #include <QTcpServer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 #include <csignal>
 
 using sare::test::runSare;
@@ -193,6 +194,58 @@ private Q_SLOTS:
         QVERIFY(anyContains(annotationTexts(out), QStringLiteral("interrupted by signal 15")));
         QVERIFY(
             sare::storage::RecordingReader().read(out).findChannel(QStringLiteral("EMG 1"))); // sim has EMG
+    }
+
+    void testTheDerivedChannelsUseTheWearersSensorHeight_data()
+    {
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<double>("heightMm");
+        QTest::addColumn<QString>("source");
+        QTest::newRow("given") << QStringList{QStringLiteral("--sensor-height-mm"), QStringLiteral("85")}
+                               << 85.0 << QStringLiteral("h from: given on the command line");
+        // The simulated worker's own height (the subject model's MSAM moment arm), not the default 60 mm.
+        QTest::newRow("simulated subject")
+            << QStringList{} << 90.0 << QStringLiteral("h from: simulated subject model");
+    }
+    void testTheDerivedChannelsUseTheWearersSensorHeight()
+    {
+        QFETCH(QStringList, extra);
+        QFETCH(double, heightMm);
+        QFETCH(QString, source);
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("h.edf"));
+        const auto r = runSare(QStringList{QStringLiteral("record"), QStringLiteral("--connect"),
+                                           QStringLiteral("sim"), QStringLiteral("--out"), out,
+                                           QStringLiteral("--duration"), QStringLiteral("6")} +
+                                   extra,
+                               60000);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const sare::storage::Recording rec = sare::storage::RecordingReader().read(out);
+        const auto *strain = rec.findChannel(QStringLiteral("Strain"));
+        const auto *flexion = rec.findChannel(QStringLiteral("Lumbar flexion"));
+        const auto *curvature = rec.findChannel(QStringLiteral("Curvature"));
+        QVERIFY(strain && flexion && curvature);
+        int bent = 0;
+        for (std::size_t i = 0; i < strain->samples.size(); ++i) {
+            const double eps = strain->samples[i] / 100.0;
+            if (eps < 0.05)
+                continue; // a stoop: the relation is checked where the quantisation is small beside it
+            ++bent;
+            const double kappa = eps / (heightMm / 1000.0); // κ = ε/h
+            QVERIFY2(std::abs(curvature->samples[i] - kappa) < 0.01 * kappa, qPrintable(QString::number(i)));
+            const double deg = kappa * 0.300 * 180.0 / M_PI; // κ L over the 300 mm sensor
+            QVERIFY2(std::abs(flexion->samples[i] - deg) < 0.01 * deg,
+                     qPrintable(QStringLiteral("sample %1: %2 deg, expected %3")
+                                    .arg(i)
+                                    .arg(flexion->samples[i])
+                                    .arg(deg)));
+        }
+        QVERIFY2(bent > 100, qPrintable(QString::number(bent))); // the worker stooped
+        const QStringList notes = annotationTexts(out);
+        QVERIFY2(notes.contains(QStringLiteral("sensor h %1 mm, L 300.0 mm").arg(heightMm, 0, 'f', 1)),
+                 qPrintable(notes.join('|')));
+        QVERIFY2(notes.contains(source), qPrintable(notes.join('|')));
+        QVERIFY(notes.contains(QStringLiteral("strain: linear, 300 kPa, 4.50 kPa/%")));
     }
 
     void testNoSuitOnTheBusFailsInWords()
