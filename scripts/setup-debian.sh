@@ -13,6 +13,11 @@ PACKAGES=(
   xvfb xauth poppler-utils fonts-dejavu-core
   help2man librsvg2-bin lintian desktop-file-utils appstream
   clang-14 libclang-rt-14-dev
+  # The SocketCAN tests' VM (scripts/socketcan-vm): QEMU, a Debian kernel with AF_CAN and vcan
+  # as modules, a static busybox for its initramfs, can-utils and iproute2 (ip, tc) inside it,
+  # kmod (modinfo) to collect the modules. linux-image-amd64 only puts a kernel under /boot
+  # (its initramfs generation costs about 2 min at install); nothing boots it but the tests.
+  qemu-system-x86 linux-image-amd64 busybox-static can-utils iproute2 kmod
 )
 
 SUDO=""
