@@ -80,10 +80,14 @@ printf '%s' "$job" >"$job/hostpath"
 # multidevs=remap: the host's root spans several filesystems, whose inode numbers would clash.
 # quiet loglevel=3: kernel chatter would interleave with the job's output. mitigations=off:
 # under TCG, speculation workarounds only cost time.
+# The CPU model has SSE4.2 but no AVX: QEMU 7.2's TCG (the first with AVX2) faults on the
+# masked-off lanes of vpmaskmovd, which real CPUs never touch, and Qt's AVX2 raster code relies
+# on that (sare-studio died in QRasterPaintEngine::drawImage in about one run in ten).
 cpus=${SARE_VM_CPUS:-2}
+cpu_model=${SARE_VM_CPU:-Nehalem}
 start=$SECONDS
 timeout --kill-after=10 "$timeout_s" "$qemu" \
-  -accel tcg,thread=multi -cpu max -smp "$cpus" -m "${SARE_VM_MEMORY_MB:-1024}" \
+  -accel tcg,thread=multi -cpu "$cpu_model" -smp "$cpus" -m "${SARE_VM_MEMORY_MB:-1024}" \
   -nodefaults -no-user-config -display none -monitor none -serial stdio -no-reboot \
   -kernel "/boot/vmlinuz-$kver" -initrd "$job/initramfs.cpio.gz" \
   -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off" \
