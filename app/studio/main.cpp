@@ -229,6 +229,16 @@ int main(int argc, char **argv)
                 QLatin1String(sare::control::toString(st.controllerState));
             o[QStringLiteral("faults")] = int(session->faults().size());
             o[QStringLiteral("host_stalls")] = double(st.hostStalls);
+            // As `sare record --json` says them: whether the link is up and each node is heard.
+            o[QStringLiteral("link_state")] = st.linkState == sare::devices::SuitLink::State::Connected
+                                                  ? QStringLiteral("connected")
+                                                  : QStringLiteral("not connected");
+            const auto node = [&st](sare::devices::NodeId id) {
+                return QJsonObject{{QStringLiteral("online"), st.statistics.online(id)}};
+            };
+            o[QStringLiteral("nodes")] =
+                QJsonObject{{QStringLiteral("sks"), node(sare::devices::NodeId::Sks)},
+                            {QStringLiteral("actuator"), node(sare::devices::NodeId::Actuator)}};
         }
         std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
     }
