@@ -16,6 +16,7 @@ struct CandumpLog {
     QMap<quint32, std::vector<double>> times; // frame id -> receive times (s, CLOCK_REALTIME)
     qint64 lines = 0;
     qint64 unparsed = 0;
+    qint64 dropped = 0; // frames the kernel dropped from candump's socket (candump -d)
 
     static CandumpLog read(const QString &path)
     {
@@ -29,6 +30,11 @@ struct CandumpLog {
             if (line.isEmpty())
                 continue;
             ++log.lines;
+            // "DROPCOUNT: dropped 3 CAN frames on 'any' socket (total drops 3)"
+            if (line.startsWith("DROPCOUNT: dropped ")) {
+                log.dropped += line.mid(19, line.indexOf(' ', 19) - 19).toLongLong();
+                continue;
+            }
             const QList<QByteArray> parts = line.split(' ');
             bool okT = false, okId = false;
             double t = 0;
@@ -65,6 +71,38 @@ struct CandumpLog {
                     last = t;
                 }
         return std::max(gap, to - last);
+    }
+
+    // How many periods fit into the gaps of `id` longer than one period, within [from, to).
+    qint64 tickBudget(quint32 id, double from, double to, double periodS) const
+    {
+        qint64 budget = 0;
+        double last = -1;
+        for (double t : times.value(id)) {
+            if (t < from || t >= to)
+                continue;
+            if (last >= 0 && t - last > periodS)
+                budget += qint64((t - last) / periodS);
+            last = t;
+        }
+        return budget;
+    }
+
+    // The last frame of `id` before t, and the first at or after it (0 when there is none).
+    double lastBefore(quint32 id, double t) const
+    {
+        double found = 0;
+        for (double x : times.value(id))
+            if (x < t)
+                found = x;
+        return found;
+    }
+    double firstAfter(quint32 id, double t) const
+    {
+        for (double x : times.value(id))
+            if (x >= t)
+                return x;
+        return 0;
     }
 
     double first(quint32 id) const

@@ -31,6 +31,13 @@ QStringList transitionsText(const QJsonObject &record)
     return list;
 }
 
+// The record report without its per-frame table (printed on its own where needed).
+QString summary(QJsonObject record)
+{
+    record.remove(QStringLiteral("frames"));
+    return jsonText(record);
+}
+
 bool reached(const QJsonObject &record, const QStringList &states)
 {
     for (const QJsonValue v : record[QStringLiteral("transitions")].toArray())
@@ -54,19 +61,23 @@ void TestSocketCanVm::recordArmed()
     QVERIFY(rec);
     const int rc = rec->finish(120000);
     const int suitRc = suit->terminate();
-    dump->terminate();
+    const CandumpLog log = stopCandump(*dump, QStringLiteral("armed-candump"));
     QVERIFY2(rc == 0, qPrintable(rec->describe()));
     QVERIFY2(suitRc == 0, qPrintable(suit->describe()));
 
     QString error;
     const QJsonObject r = rec->json(&error);
     QVERIFY2(error.isEmpty(), qPrintable(error));
-    qInfo("record: %s", qPrintable(jsonText(r)));
+    qInfo("record: %s", qPrintable(summary(r)));
     verifyNodesOnline(r, "sare record --json");
     if (QTest::currentTestFailed())
         return;
     QVERIFY2(reached(r, {"armed", "following", "assisting"}),
              qPrintable(QStringLiteral("never armed: %1").arg(transitionsText(r).join(' '))));
+    // Nothing went wrong on the bus: every frame accepted, every write taken.
+    for (const char *key : {"frames_rejected", "tx_failed", "tx_dropped", "bus_errors"})
+        QVERIFY2(r[QLatin1String(key)].toDouble() == 0,
+                 qPrintable(QStringLiteral("%1: %2").arg(key, summary(r))));
     const QJsonObject e = suit->json(&error);
     QVERIFY2(error.isEmpty(), qPrintable(error));
     qInfo("emulate: %s", qPrintable(jsonText(e)));
@@ -76,32 +87,44 @@ void TestSocketCanVm::recordArmed()
     // Every periodic frame of the DBC at its rate, as the kernel timestamped it. The window is
     // the host's own command stream minus a second at the start (the session arming, the
     // first identity round) and a little at the end (its shutdown): both programs run in it.
-    const CandumpLog log = CandumpLog::read(outPath(QStringLiteral("armed-candump.log")));
+    QVERIFY2(log.dropped == 0,
+             qPrintable(QStringLiteral("candump lost %1 frames: no rates from it").arg(log.dropped)));
     const double from = log.first(0x100) + 1.0, to = log.last(0x100) - 0.2;
     QVERIFY2(to - from > 4.0,
              qPrintable(QStringLiteral("host commands on vcan0 for only %1 s").arg(to - from)));
     QStringList report, wrong;
+    const qint64 sksFrames = log.count(0x110, from, to);
     for (const PeriodicFrame &f : std::as_const(m_frames)) {
         const double expected = f.rateHz * (to - from);
         const qint64 n = log.count(f.id, from, to);
         // 10 % for the guest's scheduling (TCG on a shared machine: a sender that falls behind
         // and does not catch up shows here), one frame for where the window cuts the period.
-        const double allowed = 0.10 * expected + 1.0;
-        const QString line = QStringLiteral("%1 0x%2 %3/%4 frames = %5 Hz (DBC %6 Hz), longest gap %7 ms")
+        double low = expected * 0.9 - 1.0, high = expected * 1.1 + 1.0;
+        QString bound;
+        if (f.name == QLatin1String("ActuatorCommand")) {
+            // The host answers every SKS frame with a command, and ticks once more whenever
+            // 3 ms pass without one (ControlLoop): with a steady sensor that is 500 Hz; with the
+            // VM's bursty one (gaps of 3 ms and more, then a burst) up to one more per 3 ms of
+            // each gap. Not fewer than the sensor frames, not more than that budget.
+            low = std::max(low, 0.98 * double(sksFrames));
+            high = double(sksFrames) + double(log.tickBudget(0x110, from, to, 0.003)) + 1.0;
+            bound = QStringLiteral(" [%1, %2]").arg(low, 0, 'f', 0).arg(high, 0, 'f', 0);
+        }
+        const QString line = QStringLiteral("%1 0x%2 %3/%4 frames%5 = %6 Hz (DBC %7 Hz), longest gap %8 ms")
                                  .arg(f.name)
                                  .arg(f.id, 3, 16, QLatin1Char('0'))
                                  .arg(n)
                                  .arg(expected, 0, 'f', 1)
+                                 .arg(bound)
                                  .arg(n / (to - from), 0, 'f', 1)
                                  .arg(f.rateHz)
                                  .arg(log.longestGap(f.id, from, to) * 1000.0, 0, 'f', 1);
         report << line;
-        if (std::abs(double(n) - expected) > allowed)
+        if (double(n) < low || double(n) > high)
             wrong << line;
     }
     qInfo("over %.2f s of candump -L any:\n  %s", to - from, qPrintable(report.join(QStringLiteral("\n  "))));
-    QVERIFY2(wrong.isEmpty(),
-             qPrintable(QStringLiteral("rates off by more than 10 %:\n") + wrong.join('\n')));
+    QVERIFY2(wrong.isEmpty(), qPrintable(QStringLiteral("rates off:\n") + wrong.join('\n')));
 
     // The EDF+ reads back, through the command line as an analyst would.
     Program channels(QStringLiteral("armed-channels"), kSare, {"emg", "channels", edf, "--json"});
@@ -133,56 +156,110 @@ void TestSocketCanVm::linkLossDuringRecord()
     QVERIFY(rec);
     QVERIFY2(waitForFrame(QStringLiteral("loss-candump"), 0x100, 60000), qPrintable(rec->describe()));
     QTest::qWait(4000); // armed, lifting
-    const double downAt = nowS();
+    // `ip` itself takes up to a second to start in the VM: the kernel's timestamps of the last
+    // frame before and the first after say when the bus really stopped and started again.
     QCOMPARE(runTool(QStringLiteral("ip"), {"link", "set", "vcan0", "down"}), QString());
+    const double downDone = nowS();
     QTest::qWait(2000);
+    const double upFrom = nowS();
     QCOMPARE(runTool(QStringLiteral("ip"), {"link", "set", "vcan0", "up"}), QString());
-    const double upAt = nowS();
     const int rc = rec->finish(120000);
     const int suitRc = suit->terminate();
-    dump->terminate();
+    const CandumpLog log = stopCandump(*dump, QStringLiteral("loss-candump"));
     QVERIFY2(rc >= 0, qPrintable(rec->describe())); // a latched fault may end in 1; a crash not
     QVERIFY2(suitRc == 0, qPrintable(suit->describe()));
 
     QString error;
     const QJsonObject r = rec->json(&error);
     QVERIFY2(error.isEmpty(), qPrintable(error));
-    qInfo("record: %s", qPrintable(jsonText(r)));
-    qInfo("emulate: %s", qPrintable(jsonText(suit->json(&error))));
-    qInfo("record stderr:\n%s", rec->err().right(3000).constData());
+    const QJsonObject e = suit->json(&error);
+    qInfo("record: %s", qPrintable(summary(r)));
+    qInfo("emulate: %s", qPrintable(jsonText(e)));
+    const double gapFrom = log.lastBefore(0x110, downDone), gapTo = log.firstAfter(0x110, upFrom);
+    QVERIFY2(gapFrom > 0 && gapTo > gapFrom, "no gap in the SKS frames around the link loss");
+    qInfo("vcan0 down: SKS frames stopped at %.3f, came back at %.3f (%.3f s); host commands back %.3f s "
+          "after the SKS frames",
+          gapFrom, gapTo, gapTo - gapFrom, log.firstAfter(0x100, upFrom) - gapTo);
 
-    // Detected: a fault latched for the silent sensor, and the controller in a safe state from
-    // then on (no assisting without an acknowledge; record does not acknowledge).
-    const QJsonArray faults = r[QStringLiteral("faults")].toArray();
-    QVERIFY2(!faults.isEmpty(),
-             qPrintable(QStringLiteral("no fault for the lost link: %1").arg(jsonText(r))));
+    // The controller safe from then on: record never acknowledges, so no assisting after a fault.
     const QString finalState = r[QStringLiteral("controller_state")].toString();
     QVERIFY2(QStringList({"fault", "disarmed", "returning-home", "e-stop"}).contains(finalState),
              qPrintable(QStringLiteral("controller %1 after the link loss; %2")
                             .arg(finalState, transitionsText(r).join(' '))));
-
-    // Back: both nodes online at the end, and frames of both sides on vcan0 after it came up.
+    // Back: both nodes online at the end, the host's frames on vcan0 again.
     verifyNodesOnline(r, "sare record --json after the link came back");
     if (QTest::currentTestFailed())
         return;
-    const CandumpLog log = CandumpLog::read(outPath(QStringLiteral("loss-candump.log")));
-    QVERIFY2(log.last(0x110) > upAt, "no SKS frame from sare emulate after vcan0 came up");
-    QVERIFY2(log.last(0x100) > upAt, "no command frame from sare record after vcan0 came up");
-    qInfo("vcan0 down %.3f..%.3f; last SKS frame before %.3f, first after %.3f", downAt, upAt,
-          log.last(0x110) < downAt ? log.last(0x110) : downAt, upAt);
+    QVERIFY2(log.firstAfter(0x100, upFrom) > 0, "no command frame from sare record after vcan0 came up");
 
-    // The gap in the recording: what the file says about it.
+    // The gap in the recording: what the file says about it, and how soon. The recording's
+    // clock: its start (the header's, with the sub-second start of the first record) plus the
+    // onset; the session's at_s count from the "recording start (URL)" annotation.
     const sare::storage::Recording recording = sare::storage::RecordingReader().read(edf);
     const double startS = recording.start.toMSecsSinceEpoch() / 1000.0 + recording.startSubMillisecondS;
-    QStringList events, inGap;
+    QStringList events;
+    double originS = 0, sksOfflineS = 0, sksOnlineS = 0;
     for (const sare::storage::Event &ev : recording.events) {
         events << QStringLiteral("%1 s %2").arg(ev.timeS, 0, 'f', 3).arg(ev.text);
-        if (startS + ev.timeS > downAt - 0.5 && startS + ev.timeS < upAt + 2.0)
-            inGap << ev.text;
+        const double at = startS + ev.timeS;
+        if (ev.text.startsWith(QLatin1String("recording start (")))
+            originS = at;
+        if (ev.text == QLatin1String("SKS node offline") && at > gapFrom && sksOfflineS == 0)
+            sksOfflineS = at;
+        if (ev.text == QLatin1String("SKS node online") && at > gapTo && sksOnlineS == 0)
+            sksOnlineS = at;
     }
-    qInfo("EDF+ annotations (vcan0 down at %.3f s, up at %.3f s of the recording):\n  %s", downAt - startS,
-          upAt - startS, qPrintable(events.join(QStringLiteral("\n  "))));
-    QVERIFY2(!inGap.isEmpty(), "no annotation in the recording while vcan0 was down");
+    qInfo("EDF+ annotations (SKS frames stopped at %.3f s, back at %.3f s of the recording):\n  %s",
+          gapFrom - startS, gapTo - startS, qPrintable(events.join(QStringLiteral("\n  "))));
+    QVERIFY2(sksOfflineS > 0, "the recording does not say that the SKS node went offline");
+    QVERIFY2(sksOnlineS > 0, "the recording does not say that the SKS node came back");
+    // How late the annotations may be, from how they are made: the link marks a node offline
+    // 250 ms (node timeout) after its last frame, checked every 50 ms; record sees it in the
+    // link statistics, published every 500 ms, and polls them every 20 ms. A node back online
+    // is seen at the next publication. Plus 150 ms for the VM (its stalls, see the record's
+    // "host stall" annotations, and the emulated CPUs shared with emulate and candump).
+    const double offlineBound = 0.250 + 0.050 + 0.500 + 0.020 + 0.150, onlineBound = 0.500 + 0.020 + 0.150;
+    qInfo("SKS node offline %.0f ms after its last frame (bound %.0f ms), online %.0f ms after its first "
+          "(bound %.0f ms)",
+          (sksOfflineS - gapFrom) * 1000, offlineBound * 1000, (sksOnlineS - gapTo) * 1000,
+          onlineBound * 1000);
+    QVERIFY2(sksOfflineS - gapFrom < offlineBound, "the SKS node's silence was annotated late");
+    QVERIFY2(sksOnlineS - gapTo < onlineBound, "the SKS node's return was annotated late");
+
+    // Detected by the controller: sensor silence within its sensor timeout (20 ms) unless a fault
+    // was latched already. The controller restarts its timeouts after each host stall (a gap of
+    // over 10 ms between two runs of the control loop: no news about the nodes), and the VM
+    // stalls every few tens of milliseconds, so silence is noticed only after the first 20 ms
+    // without a stall: hundreds of milliseconds here; 300 ms is what the VM allows. And the
+    // VM's stalls alone latch sensor silence within seconds now and then: then the safe state
+    // was reached before the link loss, which is said, not hidden.
+    bool latchedBefore = false, detected = false;
+    for (const QJsonValue v : r[QStringLiteral("faults")].toArray()) {
+        const QJsonObject f = v.toObject();
+        const double at = originS + f[QStringLiteral("at_s")].toDouble();
+        if (at < gapFrom) {
+            latchedBefore = true;
+            qInfo("fault %s latched %.3f s before the link loss (value %g, limit %g)",
+                  qPrintable(f[QStringLiteral("code")].toString()), gapFrom - at,
+                  f[QStringLiteral("value")].toDouble(), f[QStringLiteral("limit")].toDouble());
+        } else if (f[QStringLiteral("code")].toString() == QLatin1String("sensor-silence")) {
+            detected = true;
+            qInfo("sensor silence %.0f ms after the last SKS frame", (at - gapFrom) * 1000);
+            QVERIFY2(at - gapFrom < 0.3, "sensor silence latched late");
+        }
+    }
+    QVERIFY2(detected || latchedBefore,
+             qPrintable(QStringLiteral("no fault for the silent sensor: %1").arg(summary(r))));
+    // What the link made of the interface going down: a SocketCAN socket stays open on a down
+    // interface, so the link may stay "connected" and only count the writes the kernel refused
+    // ("Network is down"): said here, for the report.
+    qInfo("link: %s at the end (%s); %g writes refused, %g dropped, %g bus errors, %g reconnects; "
+          "annotations naming the link: %s",
+          qPrintable(r[QStringLiteral("link_state")].toString()),
+          qPrintable(r[QStringLiteral("link_text")].toString()), r[QStringLiteral("tx_failed")].toDouble(),
+          r[QStringLiteral("tx_dropped")].toDouble(), r[QStringLiteral("bus_errors")].toDouble(),
+          r[QStringLiteral("reconnects")].toDouble(),
+          qPrintable(events.filter(QStringLiteral("link")).join(QStringLiteral("; "))));
 }
 
 void TestSocketCanVm::fullTransmitQueue()
@@ -204,7 +281,9 @@ void TestSocketCanVm::fullTransmitQueue()
     const QString edf = workPath(QStringLiteral("flood.edf"));
     auto rec = startRecord(QStringLiteral("flood-record"), edf, 8);
     QVERIFY(rec);
-    QTest::qWait(3000);
+    // The flood while the recording runs, not while record is still starting (seconds in the VM).
+    QVERIFY2(rec->waitForStderr("record: connected", 60000), qPrintable(rec->describe()));
+    QTest::qWait(1500);
     // Two flooders with an identifier no node uses, ignoring their own ENOBUFS (-i).
     Program flood1(QStringLiteral("flood-1"), QStringLiteral("cangen"),
                    {"vcan0", "-g", "0", "-i", "-I", "7FF", "-L", "8"});
@@ -226,7 +305,7 @@ void TestSocketCanVm::fullTransmitQueue()
     const QJsonObject r = rec->json(&error);
     QVERIFY2(error.isEmpty(), qPrintable(error));
     const QJsonObject e = suit->json(&error);
-    qInfo("record: %s", qPrintable(jsonText(r)));
+    qInfo("record: %s", qPrintable(summary(r)));
     qInfo("emulate: %s", qPrintable(jsonText(e)));
     const double failed =
         r[QStringLiteral("tx_failed")].toDouble() + r[QStringLiteral("tx_dropped")].toDouble();

@@ -4,6 +4,7 @@
 // programs as an operator would: `sare emulate` as the suit's firmware, `sare record` and
 // `sare-studio` as the host, candump as the independent witness of what went over the bus.
 // Outside the VM (no vcan0) every check is skipped. docs/architecture.md, "SocketCAN VM test".
+#include "CandumpRates.h"
 #include "VmPrograms.h"
 
 #include <QJsonObject>
@@ -32,6 +33,7 @@ private slots:
 
 private:
     std::unique_ptr<sare::test::Program> startCandump(const QString &name);
+    sare::test::CandumpLog stopCandump(sare::test::Program &candump, const QString &name);
     std::unique_ptr<sare::test::Program> startEmulate(const QString &name, const QString &scenario);
     std::unique_ptr<sare::test::Program> startRecord(const QString &name, const QString &edf, int seconds);
     bool waitForFrame(const QString &logName, quint32 id, int timeoutMs);

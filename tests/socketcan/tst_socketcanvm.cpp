@@ -45,14 +45,27 @@ bool sareHas(const QString &command)
 } // namespace
 
 // candump on "any": a socket bound to vcan0 itself gets ENETDOWN and candump exits when the
-// interface goes down (check d); one bound to all interfaces keeps listening.
+// interface goes down (check d); one bound to all interfaces keeps listening. Its log goes to
+// the guest's tmpfs: written over 9p, candump fell behind and the kernel dropped half the
+// frames from its socket. -d reports such drops in the log, -r gives it a deep socket buffer.
 std::unique_ptr<Program> TestSocketCanVm::startCandump(const QString &name)
 {
-    auto p = std::make_unique<Program>(name, QStringLiteral("candump"), QStringList{"-L", "any"});
-    p->setOutputFile(outPath(name + QLatin1String(".log")));
+    auto p = std::make_unique<Program>(name, QStringLiteral("candump"),
+                                       QStringList{"-L", "-d", "-r", "4194304", "any"});
+    p->setOutputFile(workPath(name + QLatin1String(".log")));
     if (!p->start())
         return nullptr;
     return p;
+}
+
+// Stops candump and reads its log (kept with the other output for the post-mortem).
+CandumpLog TestSocketCanVm::stopCandump(Program &candump, const QString &name)
+{
+    candump.terminate();
+    const QString log = workPath(name + QLatin1String(".log"));
+    QFile::remove(outPath(name + QLatin1String(".log")));
+    QFile::copy(log, outPath(name + QLatin1String(".log")));
+    return CandumpLog::read(log);
 }
 
 // The simulated suit alone on vcan0; waits for its "emulate: " line (bus device connected).
@@ -85,7 +98,7 @@ bool TestSocketCanVm::waitForFrame(const QString &logName, quint32 id, int timeo
         QByteArray(" ") + QByteArray::number(id, 16).toUpper().rightJustified(3, '0') + '#';
     QDeadlineTimer deadline(timeoutMs);
     for (;;) {
-        QFile f(outPath(logName + QLatin1String(".log")));
+        QFile f(workPath(logName + QLatin1String(".log")));
         if (f.open(QIODevice::ReadOnly) && f.readAll().contains(needle))
             return true;
         if (deadline.hasExpired())
@@ -141,9 +154,9 @@ void TestSocketCanVm::vcanRoundTrip()
     QVERIFY2(seen, "candump never saw a frame cansend wrote");
     QCOMPARE(runTool(QStringLiteral("cansend"), {"vcan0", "7A1#DEADBEEF01020304"}), QString());
     QVERIFY(waitForFrame(QStringLiteral("roundtrip-candump"), 0x7A1, 5000));
-    dump->terminate();
+    stopCandump(*dump, QStringLiteral("roundtrip-candump"));
     QVERIFY(
-        readText(outPath(QStringLiteral("roundtrip-candump.log"))).contains("vcan0 7A1#DEADBEEF01020304"));
+        readText(workPath(QStringLiteral("roundtrip-candump.log"))).contains("vcan0 7A1#DEADBEEF01020304"));
 }
 
 void TestSocketCanVm::studioOnVcan()
@@ -166,7 +179,7 @@ void TestSocketCanVm::studioOnVcan()
     const int rc = studio.finish(120000);
     if (suit)
         suit->terminate();
-    dump->terminate();
+    const CandumpLog log = stopCandump(*dump, QStringLiteral("studio-candump"));
     QVERIFY2(rc == 0, qPrintable(studio.describe()));
 
     QString error;
@@ -178,7 +191,6 @@ void TestSocketCanVm::studioOnVcan()
     QVERIFY2(shot.open(QIODevice::ReadOnly) && shot.read(8) == QByteArray("\x89PNG\r\n\x1a\n", 8),
              "no PNG screenshot written");
     // The link is up when the host's own heartbeat went over vcan0 (the kernel saw it).
-    const CandumpLog log = CandumpLog::read(outPath(QStringLiteral("studio-candump.log")));
     QVERIFY2(log.times.value(0x200).size() >= 3, "no host heartbeat (0x200) from sare-studio on vcan0");
     if (suit) {
         QVERIFY2(status[QStringLiteral("frames_received")].toDouble() > 0, "sare-studio received no frames");
