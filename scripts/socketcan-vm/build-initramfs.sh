@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the initramfs of the SocketCAN test VM (docs/architecture.md, "SocketCAN VM test"):
+# Builds the initramfs of the SocketCAN test VM (docs/hardware.md, "The hardware path on a
+# real kernel"):
 #   build-initramfs.sh OUT.cpio.gz [KERNEL_VERSION]
 # Busybox (static: the initramfs has no libc) plus the kernel modules that give the guest its
 # 9p root and a vcan interface, and the guest's /init (init.sh beside this script). The kernel
@@ -46,13 +47,12 @@ add_module() {
   name=${name//-/_}
   [ -n "${seen[$name]:-}" ] && return 0
   seen[$name]=1
-  if ! deps=$(modinfo -k "$kver" -F depends "$name" 2>/dev/null); then
-    # Built into this kernel (modinfo also answers for builtins with filename "(builtin)").
-    return 0
-  fi
   local file
-  file=$(modinfo -k "$kver" -F filename "$name")
-  [ "$file" = "(builtin)" ] && return 0
+  # A dependency modinfo does not know cannot be loaded anyway; the module that needs it then
+  # fails in the guest's insmod, which names it.
+  file=$(modinfo -k "$kver" -F filename "$name" 2>/dev/null) || return 0
+  [ "$file" = "(builtin)" ] && return 0 # built into this kernel
+  deps=$(modinfo -k "$kver" -F depends "$name")
   IFS=, read -ra deps_arr <<<"$deps"
   for dep in "${deps_arr[@]}"; do
     [ -n "$dep" ] && add_module "$dep"

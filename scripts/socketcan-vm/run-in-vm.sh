@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs a program on a real Linux CAN stack: boots Debian's kernel under QEMU (TCG, no KVM
 # needed) with vcan0 up, runs PROGRAM as root inside a chroot of this machine's root (read-only)
-# and exits with its status, the guest's console on stdout. docs/architecture.md, "SocketCAN VM test".
+# and exits with its status, the guest's console on stdout (docs/hardware.md, "The hardware
+# path on a real kernel").
 #
 #   run-in-vm.sh [--timeout S] [--env NAME=VALUE]... [--keep DIR] PROGRAM [ARG]...
 #
@@ -29,8 +30,9 @@ while [ $# -gt 0 ]; do
 done
 [ $# -ge 1 ] || { echo "usage: run-in-vm.sh [--timeout S] [--env NAME=VALUE]... [--keep DIR] PROGRAM [ARG]..." >&2; exit 2; }
 
-qemu=$(command -v qemu-system-x86_64 || true)
-if [ -z "$qemu" ]; then
+# SARE_VM_QEMU: another QEMU binary (or a missing one, to see the skip).
+qemu=${SARE_VM_QEMU:-$(command -v qemu-system-x86_64 || true)}
+if [ -z "$qemu" ] || [ ! -x "$qemu" ]; then
   echo "run-in-vm: SKIP: no qemu-system-x86_64 (apt-get install qemu-system-x86)" >&2
   exit 77
 fi

@@ -1,6 +1,7 @@
 # The hardware path on the real Linux CAN stack (issue 17 item 4): tst_socketcanvm runs inside
-# a QEMU VM with a kernel vcan0 (scripts/socketcan-vm/run-in-vm.sh, docs/architecture.md,
-# "SocketCAN VM test"). CTest skips it (exit 77) where QEMU, the kernel or busybox is missing.
+# a QEMU VM with a kernel vcan0 (scripts/socketcan-vm/run-in-vm.sh, docs/hardware.md, "The
+# hardware path on a real kernel"). CTest skips it (exit 77) where QEMU, the kernel or busybox
+# is missing.
 add_executable(tst_socketcanvm tst_socketcanvm.cpp RecordChecks.cpp SocketCanVmTest.h VmPrograms.h CandumpRates.h)
 target_link_libraries(tst_socketcanvm PRIVATE Qt6::Test sare_build_flags sare_storage)
 target_include_directories(tst_socketcanvm PRIVATE ${PROJECT_SOURCE_DIR})

@@ -3,7 +3,8 @@
 // scripts/socketcan-vm/run-in-vm.sh, where vcan0 is a kernel vcan interface, and drives the
 // programs as an operator would: `sare emulate` as the suit's firmware, `sare record` and
 // `sare-studio` as the host, candump as the independent witness of what went over the bus.
-// Outside the VM (no vcan0) every check is skipped. docs/architecture.md, "SocketCAN VM test".
+// Outside the VM (no vcan0) every check is skipped. docs/hardware.md, "The hardware path on a
+// real kernel".
 #include "CandumpRates.h"
 #include "VmPrograms.h"
 
