@@ -67,7 +67,7 @@ mkdir "$job/out"
   for e in "${envs[@]}"; do printf 'export %q\n' "$e"; done
   echo 'mkdir -p "$HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"'
   # A crash in the guest leaves its core beside the output (gdb PROGRAM CORE on the host).
-  echo 'ulimit -c unlimited; echo "$SARE_VM_OUT/core.%e.%p" >/proc/sys/kernel/core_pattern'
+  echo 'ulimit -c unlimited; echo "$SARE_VM_OUT/core.%e.%p" >/proc/sys/kernel/core_pattern || true'
   printf 'cd %q 2>/dev/null || cd /\n' "$PWD"
   echo "set +e"
   printf '%q' "$program"
