@@ -66,6 +66,7 @@ void SafetyMonitor::onSample(const SksSample &sample, TimeUs now)
     m_sampleSeen = true;
     m_lastSample = sample;
     m_lastSampleUs = now;
+    m_sampleExcused = false;
 
     if (sampleOutOfRange(sample)) {
         const bool low = sample.pressureKpa < m_settings.sensorValidMinKpa;
@@ -84,6 +85,7 @@ void SafetyMonitor::onActuatorStatus(const ActuatorStatus &status)
     const TimeUs now = status.receivedUs;
     m_statusSeen = true;
     m_lastStatus = status;
+    m_statusExcused = false;
 
     if (statusReportsFault(status))
         raise(FaultCode::ActuatorFault, now, status.faultBits, 0.0);
@@ -160,10 +162,14 @@ void SafetyMonitor::clearEStop(EStopSource source, TimeUs)
 
 void SafetyMonitor::excuseHostStall(TimeUs now)
 {
-    if (m_sampleSeen && m_lastSampleUs < now)
+    if (m_sampleSeen && !m_sampleExcused && m_lastSampleUs < now) {
         m_lastSampleUs = now;
-    if (m_statusSeen && m_lastStatus.receivedUs < now)
+        m_sampleExcused = true;
+    }
+    if (m_statusSeen && !m_statusExcused && m_lastStatus.receivedUs < now) {
         m_lastStatus.receivedUs = now;
+        m_statusExcused = true;
+    }
 }
 
 bool SafetyMonitor::sensorSilent(TimeUs now) const

@@ -42,7 +42,10 @@ public:
     void check(TimeUs now); // timeouts, when no input arrives
     // The host itself was not scheduled until now: a gap in what it received says nothing about
     // the nodes, so silence and status timeouts restart from now (a node that really went
-    // silent is then caught one timeout later). See docs/architecture.md, "Time".
+    // silent is then caught one timeout later). Once per frame received: a second stall with no
+    // frame in between excuses nothing, since the host ran a whole timeout between the two and
+    // read every frame its device held (a host that keeps stalling would otherwise never see a
+    // silent sensor). See docs/architecture.md, "Time".
     void excuseHostStall(TimeUs now);
 
     bool faulted() const { return m_latched != 0; }
@@ -91,11 +94,13 @@ private:
     bool m_sampleSeen = false;
     SksSample m_lastSample;
     TimeUs m_lastSampleUs = 0;
+    bool m_sampleExcused = false; // a stall has restarted the silence timeout since the last sample
     std::uint64_t m_frozenBits = 0;
     TimeUs m_frozenSinceUs = 0;
 
     bool m_statusSeen = false;
     ActuatorStatus m_lastStatus;
+    bool m_statusExcused = false;
 
     bool m_commandSeen = false;
     ActuatorCommand m_lastCommand;
