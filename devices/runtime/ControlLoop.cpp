@@ -239,8 +239,12 @@ void ControlLoop::onEStop(const devices::EStop &stop)
 
 void ControlLoop::onFrameRejected(devices::RejectReason reason, const QString &)
 {
-    const TimeUs now = enter(m_link.frameReceivedUs());
     m_framesRejected.fetch_add(1, std::memory_order_relaxed);
+    // An identifier the suit does not use is another device's frame on a shared bus: counted by
+    // the codec and the link's statistics, but no sign that the suit's own frames are damaged.
+    if (reason == devices::RejectReason::UnknownId)
+        return;
+    const TimeUs now = enter(m_link.frameReceivedUs());
     m_controller.onFrameRejected(rejectReasonOf(reason), now);
     publish(true);
 }

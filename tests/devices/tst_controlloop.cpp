@@ -1,5 +1,6 @@
 // The host control loop on the host clock: a stall of the host itself is reported as such and
-// raises no sensor fault; a sensor that really falls silent still latches sensor-silence.
+// raises no sensor fault; a sensor that really falls silent still latches sensor-silence; other
+// devices' frames on the bus are no link error.
 #include "devices/LinkSettings.h"
 #include "devices/MonotonicClock.h"
 #include "devices/SuitLink.h"
@@ -88,6 +89,22 @@ private Q_SLOTS:
                                e.fault.code == control::FaultCode::SensorSilence && e.fault.limit == 20.0);
         });
         QVERIFY(transition);
+    }
+
+    void testAnotherDevicesFramesAreNoLinkError()
+    {
+        // A shared bus: frames of IDs the suit does not use (the VM's flood of 0x7FF latched
+        // link-errors before); damaged frames of the suit's own IDs still do.
+        Harness h;
+        h.runHealthy(20);
+        for (int i = 0; i < 50; ++i)
+            h.loop.onFrameRejected(devices::RejectReason::UnknownId, QString());
+        h.runHealthy(10);
+        QCOMPARE(h.loop.latchedFault(), control::FaultCode::None);
+        for (int i = 0; i < 50; ++i)
+            h.loop.onFrameRejected(devices::RejectReason::BadCrc, QString());
+        h.runHealthy(4);
+        QCOMPARE(h.loop.latchedFault(), control::FaultCode::LinkErrors);
     }
 
     void testRecordsOnlyWhileRecording()
