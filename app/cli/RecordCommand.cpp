@@ -36,7 +36,8 @@ const char *const kRecordUsage =
   --duration S        stop after S seconds (default: until SIGINT/SIGTERM, e.g. Ctrl+C)
   --frame-log LOG     also write every CAN frame the host saw, in can-utils candump -L format
   --arm               arm the assist controller once both nodes are online (the suit assists);
-                      it is disarmed again before the command exits
+                      it is disarmed again at the end, and the recording goes on until the
+                      actuator is home (about 7 s from the full stroke)
   --subject CODE      pseudonymous subject code for the EDF+ header
   --sensor-height-mm H  the wearer's SKS height above the spine's bending axis, for curvature and
                       lumbar flexion (default: 60 mm on a suit, the subject model's with sim)
@@ -284,7 +285,8 @@ int runRecord(const QStringList &args)
     watch.finishLine();
     const int signal = StopSignals::received();
 
-    // Never leave the suit assisting behind us: disarm and let it reach home (or give up after 5 s).
+    // Never leave the suit assisting behind us: disarm and let it reach home, recorded (from the
+    // full stroke at the return speed that takes about 7 s; give up after 15 s).
     if (session.status().controllerState != control::ControllerState::Disarmed) {
         session.disarm();
         const auto settled = [&] {
@@ -295,7 +297,9 @@ int runRecord(const QStringList &args)
         };
         QElapsedTimer t;
         t.start();
-        while (!settled() && t.elapsed() < 5000) {
+        if (!settled())
+            std::fprintf(stderr, "record: disarmed; recording until the actuator is home\n");
+        while (!settled() && t.elapsed() < 15000) {
             QEventLoop loop;
             QTimer::singleShot(20, &loop, &QEventLoop::quit);
             loop.exec();
