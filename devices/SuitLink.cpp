@@ -187,34 +187,37 @@ void SuitLink::drainReceived()
 
 void SuitLink::readFrames()
 {
-    while (m_device && m_device->framesAvailable()) {
-        const QCanBusFrame frame = m_device->readFrame();
-        const control::TimeUs wallUs = monotonicNowUs();
-        m_frameWallUs = wallUs;
-        // The receive time the controller judges by: the frame's own stamp when its sender
-        // keeps a timeline (a simulated node), else the host clock now.
-        const control::TimeUs nowUs = m_settings.frameTimestamps ? frame.timeStamp().seconds() * 1'000'000 +
-                                                                       frame.timeStamp().microSeconds()
-                                                                 : wallUs;
-        m_frameUs = nowUs;
-        if (SampleSink *sink = m_sink.load())
-            sink->onRawFrame(frame, false, wallUs);
-        if (frame.frameType() == QCanBusFrame::ErrorFrame) {
-            ++m_statistics.busErrors;
-            emit busError(m_device->interpretErrorFrame(frame));
-            continue;
-        }
-        m_traffic.countRx(frame);
-        const DecodeResult result = m_codec.decode(frame, nowUs);
-        if (!result.accepted) {
-            if (SampleSink *sink = m_sink.load())
-                sink->onFrameRejected(result.reason, result.detail);
-            emit frameRejected(result.reason, result.detail);
-            continue;
-        }
-        markSeen(senderOf(result.message), wallUs);
-        dispatch(result.message);
+    while (m_device && m_device->framesAvailable())
+        handleFrame(m_device->readFrame());
+}
+
+void SuitLink::handleFrame(const QCanBusFrame &frame)
+{
+    const control::TimeUs wallUs = monotonicNowUs();
+    m_frameWallUs = wallUs;
+    // The receive time the controller judges by: the frame's own stamp when its sender
+    // keeps a timeline (a simulated node), else the host clock now.
+    const control::TimeUs nowUs = m_settings.frameTimestamps ? frame.timeStamp().seconds() * 1'000'000 +
+                                                                   frame.timeStamp().microSeconds()
+                                                             : wallUs;
+    m_frameUs = nowUs;
+    if (SampleSink *sink = m_sink.load())
+        sink->onRawFrame(frame, false, wallUs);
+    if (frame.frameType() == QCanBusFrame::ErrorFrame) {
+        ++m_statistics.busErrors;
+        emit busError(m_device ? m_device->interpretErrorFrame(frame) : QString());
+        return;
     }
+    m_traffic.countRx(frame);
+    const DecodeResult result = m_codec.decode(frame, nowUs);
+    if (!result.accepted) {
+        if (SampleSink *sink = m_sink.load())
+            sink->onFrameRejected(result.reason, result.detail);
+        emit frameRejected(result.reason, result.detail);
+        return;
+    }
+    markSeen(senderOf(result.message), wallUs);
+    dispatch(result.message);
 }
 
 void SuitLink::dispatch(const SuitMessage &message)

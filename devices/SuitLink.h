@@ -58,6 +58,9 @@ public:
     // Link thread only: reads every frame the device already holds (so timeouts are judged
     // after them), and the host clock at which the frame being handled was read.
     void drainReceived();
+    // Link thread only: the receive path of one frame as read from the device (decode, sink,
+    // signals). readFrames() calls it per frame; tests drive it directly.
+    void handleFrame(const QCanBusFrame &frame);
     control::TimeUs frameReadWallUs() const { return m_frameWallUs; }
     control::TimeUs frameReceivedUs() const { return m_frameUs; } // the time it is judged at
 
