@@ -56,18 +56,22 @@ std::uint64_t CodecCounters::rejectedTotal() const
     return std::accumulate(rejected.begin(), rejected.end(), std::uint64_t{0});
 }
 
-FrameCodec::FrameCodec(int maxLostFrames) : m_maxLostFrames(std::clamp(maxLostFrames, 0, 14)) {}
+FrameCodec::FrameCodec(int maxLostFrames)
+    : m_maxLostFrames(std::clamp(maxLostFrames, 0, 14)), m_txPayloads(suitFrames().size())
+{
+}
 
-QCanBusFrame FrameCodec::encodeValues(const CanFrameSpec &frame, const std::vector<double> &physical,
+QCanBusFrame FrameCodec::encodeValues(const CanFrameSpec &frame, std::span<const double> physical,
                                       std::uint32_t key)
 {
-    std::vector<std::int64_t> raw(frame.signalSpecs.size(), 0);
+    std::uint64_t word = 0;
     std::size_t next = 0;
-    for (std::size_t i = 0; i < frame.signalSpecs.size(); ++i) {
-        const CanSignalSpec &s = frame.signalSpecs[i];
+    for (const CanSignalSpec &s : frame.signalSpecs) {
         if (s.role != SignalRole::Value)
             continue;
-        const double value = physical.at(next++);
+        if (next == physical.size())
+            throw std::logic_error(std::string("encoder gives too few values for ") + frame.name);
+        const double value = physical[next++];
         const auto r = frame_layout::toRaw(s, value);
         if (!frame_layout::inRange(s, value) || !r)
             throw std::invalid_argument(QStringLiteral("%1.%2 = %3 %4 is outside [%5, %6]")
@@ -78,62 +82,62 @@ QCanBusFrame FrameCodec::encodeValues(const CanFrameSpec &frame, const std::vect
                                             .arg(s.maximum)
                                             .trimmed()
                                             .toStdString());
-        raw[i] = *r;
+        frame_layout::insertRaw(word, s, *r);
     }
     std::uint8_t &counter = m_txCounters[key];
-    QCanBusFrame out = frame_layout::buildFrame(frame, raw, counter);
+    if (const CanSignalSpec *c = frame.signalWithRole(SignalRole::Counter))
+        frame_layout::insertRaw(word, *c, counter & 0x0F);
     counter = static_cast<std::uint8_t>((counter + 1) & 0x0F);
-    return out;
+    QByteArray &payload = m_txPayloads[std::size_t(&frame - suitFrames().data())];
+    frame_layout::writePayload(frame, word, payload);
+    return QCanBusFrame(frame.id, payload); // shares the buffer: no copy
 }
 
 QCanBusFrame FrameCodec::encode(const SksSample &sample)
 {
-    return encodeValues(spec(frame_id::SksPressure), {sample.pressureKpa, double(sample.sensorStatus)},
-                        counterKey(frame_id::SksPressure));
+    const std::array values{sample.pressureKpa, double(sample.sensorStatus)};
+    return encodeValues(spec(frame_id::SksPressure), values, counterKey(frame_id::SksPressure));
 }
 
 QCanBusFrame FrameCodec::encode(const ActuatorCommand &command)
 {
-    return encodeValues(spec(frame_id::ActuatorCommand),
-                        {command.targetStrokeMm, command.speedLimitMmPerS, double(command.mode)},
-                        counterKey(frame_id::ActuatorCommand));
+    const std::array values{command.targetStrokeMm, command.speedLimitMmPerS, double(command.mode)};
+    return encodeValues(spec(frame_id::ActuatorCommand), values, counterKey(frame_id::ActuatorCommand));
 }
 
 QCanBusFrame FrameCodec::encode(const ActuatorStatus &status)
 {
-    return encodeValues(spec(frame_id::ActuatorStatus),
-                        {status.positionMm, status.thrustN, double(status.state), status.linePressureMpa,
-                         double(status.faultBits)},
-                        counterKey(frame_id::ActuatorStatus));
+    const std::array values{status.positionMm, status.thrustN, double(status.state), status.linePressureMpa,
+                            double(status.faultBits)};
+    return encodeValues(spec(frame_id::ActuatorStatus), values, counterKey(frame_id::ActuatorStatus));
 }
 
 QCanBusFrame FrameCodec::encode(const HostHeartbeat &heartbeat)
 {
-    return encodeValues(spec(frame_id::HostHeartbeat), {double(heartbeat.state)},
-                        counterKey(frame_id::HostHeartbeat));
+    const std::array values{double(heartbeat.state)};
+    return encodeValues(spec(frame_id::HostHeartbeat), values, counterKey(frame_id::HostHeartbeat));
 }
 
 QCanBusFrame FrameCodec::encode(const EStop &stop)
 {
     const auto source = static_cast<std::uint8_t>(stop.source);
-    return encodeValues(spec(frame_id::EStop), {double(source), double(stop.reason)},
-                        counterKey(frame_id::EStop, source));
+    const std::array values{double(source), double(stop.reason)};
+    return encodeValues(spec(frame_id::EStop), values, counterKey(frame_id::EStop, source));
 }
 
 QCanBusFrame FrameCodec::encode(const NodeIdentity &identity)
 {
     const std::uint32_t id = frame_id::nodeIdentity(identity.node);
-    return encodeValues(spec(id),
-                        {double(identity.node), double(identity.firmwareMajor),
-                         double(identity.firmwareMinor), double(identity.firmwarePatch),
-                         double(identity.serialNumber), double(identity.hardwareRevision)},
-                        counterKey(id));
+    const std::array values{double(identity.node),          double(identity.firmwareMajor),
+                            double(identity.firmwareMinor), double(identity.firmwarePatch),
+                            double(identity.serialNumber),  double(identity.hardwareRevision)};
+    return encodeValues(spec(id), values, counterKey(id));
 }
 
 QCanBusFrame FrameCodec::encode(const IdentityRequest &request)
 {
-    return encodeValues(spec(frame_id::IdentityRequest), {double(request.targetNode)},
-                        counterKey(frame_id::IdentityRequest));
+    const std::array values{double(request.targetNode)};
+    return encodeValues(spec(frame_id::IdentityRequest), values, counterKey(frame_id::IdentityRequest));
 }
 
 void FrameCodec::resetCounters(std::uint32_t frameId)
@@ -217,9 +221,11 @@ DecodeResult FrameCodec::decode(const QCanBusFrame &frame, control::TimeUs recei
             return result;
     }
 
-    std::vector<double> v;
+    // A classic frame's 64 bits hold at most 64 signals: no table can overflow this.
+    std::array<double, 64> v{};
+    std::size_t n = 0;
     for (const CanSignalSpec &s : f->signalSpecs) {
-        if (s.role != SignalRole::Value)
+        if (s.role != SignalRole::Value || n == v.size())
             continue;
         const double physical = frame_layout::toPhysical(s, frame_layout::extractRaw(word, s));
         if (!frame_layout::inRange(s, physical))
@@ -230,7 +236,7 @@ DecodeResult FrameCodec::decode(const QCanBusFrame &frame, control::TimeUs recei
                               .arg(QLatin1String(s.unit))
                               .arg(s.minimum)
                               .arg(s.maximum));
-        v.push_back(physical);
+        v[n++] = physical;
     }
 
     switch (f->id) {

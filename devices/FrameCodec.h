@@ -14,6 +14,11 @@
 // (OutOfRange) after its counter has been taken: it is authentic, only its content is bad.
 //
 // Not thread-safe: one codec per thread (the link owns one on its thread).
+//
+// Allocation-free once warm (DESIGN §11: nothing allocates per frame on the control path):
+// decoding reads the payload in place and builds a detail string only to reject; encoding
+// writes into one payload buffer per frame ID, which the returned frame shares. The first frame
+// of each ID fills the counter tables.
 
 #include "devices/SuitMessages.h"
 #include "devices/SuitProtocol.h"
@@ -23,6 +28,8 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <span>
+#include <vector>
 
 namespace sare::devices {
 
@@ -79,7 +86,7 @@ public:
     int maxLostFrames() const { return m_maxLostFrames; }
 
 private:
-    QCanBusFrame encodeValues(const CanFrameSpec &spec, const std::vector<double> &physical,
+    QCanBusFrame encodeValues(const CanFrameSpec &spec, std::span<const double> physical,
                               std::uint32_t counterKey);
     DecodeResult reject(RejectReason reason, QString detail);
     bool checkCounter(std::uint32_t key, std::uint8_t counter, const CanFrameSpec &spec,
@@ -89,6 +96,7 @@ private:
     CodecCounters m_counters;
     std::map<std::uint32_t, std::uint8_t> m_txCounters; // key -> next counter to send
     std::map<std::uint32_t, std::uint8_t> m_rxCounters; // key -> last accepted counter
+    std::vector<QByteArray> m_txPayloads;               // per entry of suitFrames(), reused
 };
 
 } // namespace sare::devices

@@ -89,6 +89,17 @@ std::uint8_t frameCrc(std::uint32_t frameId, const QByteArray &payload)
     return static_cast<std::uint8_t>(reg ^ kCrc8J1850FinalXor);
 }
 
+void writePayload(const CanFrameSpec &spec, std::uint64_t word, QByteArray &payload)
+{
+    if (payload.size() != spec.dlc)
+        payload.resize(spec.dlc);
+    char *bytes = payload.data(); // detaches only while another copy is alive
+    for (int i = 0; i < spec.dlc; ++i)
+        bytes[i] = static_cast<char>((word >> (8 * i)) & 0xFFu);
+    if (spec.hasCrc() && spec.dlc > 0)
+        bytes[spec.dlc - 1] = static_cast<char>(frameCrc(spec.id, payload));
+}
+
 QCanBusFrame buildFrame(const CanFrameSpec &spec, const std::vector<std::int64_t> &rawValues,
                         std::uint8_t counter)
 {
@@ -100,10 +111,9 @@ QCanBusFrame buildFrame(const CanFrameSpec &spec, const std::vector<std::int64_t
     }
     if (const CanSignalSpec *c = spec.signalWithRole(SignalRole::Counter))
         insertRaw(word, *c, counter & 0x0F);
-    QCanBusFrame frame(spec.id, fromWord(word, spec.dlc));
-    if (spec.hasCrc())
-        resealCrc(frame);
-    return frame;
+    QByteArray payload;
+    writePayload(spec, word, payload);
+    return QCanBusFrame(spec.id, payload);
 }
 
 void resealCrc(QCanBusFrame &frame)

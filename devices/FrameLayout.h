@@ -28,6 +28,12 @@ bool inRange(const CanSignalSpec &signal, double physical);
 // The frame's CRC over its two ID bytes and the data bytes before the CRC byte (see SuitProtocol.h).
 std::uint8_t frameCrc(std::uint32_t frameId, const QByteArray &payload);
 
+// Writes the frame's DLC bytes of `word` into `payload` and seals the CRC byte (if the frame
+// has one). The payload keeps its buffer when no one else holds it, so an encoder that reuses
+// one QByteArray per frame ID does not allocate (a copy still held elsewhere, e.g. by a bus
+// that has not delivered it yet, makes the write detach: correct, only not free).
+void writePayload(const CanFrameSpec &spec, std::uint64_t word, QByteArray &payload);
+
 // Builds a complete frame from raw values (one per signal, in table order); counter and CRC
 // slots are overwritten with `counter` and the computed CRC.
 QCanBusFrame buildFrame(const CanFrameSpec &spec, const std::vector<std::int64_t> &rawValues,

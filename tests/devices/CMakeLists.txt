@@ -19,3 +19,6 @@ sare_add_qtest(tst_suitsession SOURCES tst_suitsession.cpp LIBS sare_sim LABEL d
 # same closed loop under ASan and TSan.
 sare_add_qtest(tst_emergentefficiency SOURCES tst_emergentefficiency.cpp EfficiencyRuns.h LIBS sare_sim sare_emg LABEL physics)
 sare_add_qtest(tst_subjectmodel SOURCES tst_subjectmodel.cpp LIBS sare_sim LABEL devices)
+# Counts every heap allocation on the control path (replaces operator new and malloc in its
+# own executable only).
+sare_add_qtest(tst_controlpathallocations SOURCES tst_controlpathallocations.cpp LIBS sare_runtime LABEL devices)

@@ -1,0 +1,380 @@
+// The control path allocates nothing per frame (DESIGN §11): SKS and actuator status frames
+// through SuitLink's receive path -> FrameCodec -> ControlLoop -> AssistController -> command
+// (and heartbeat) encoded and written to the bus device, with every output a session has on
+// (live view, recorder, frame log, events), over a lift cycle that arms, assists and
+// re-pressurises.
+//
+// Every heap allocation of the measured thread is counted. operator new/delete are replaced
+// here, and so are malloc and its family: Qt's containers (QByteArray, QList, QString)
+// allocate with malloc, not operator new, so counting new alone would miss the allocations
+// that matter. Under ASan or TSan, which own malloc, the sanitizer's allocator hooks count.
+#include "devices/FrameCodec.h"
+#include "devices/LinkSettings.h"
+#include "devices/LiveSignals.h"
+#include "devices/SuitLink.h"
+#include "devices/runtime/ControlLoop.h"
+
+#include <QtTest>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SARE_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define SARE_SANITIZED 1
+#endif
+#endif
+
+namespace {
+
+thread_local bool t_measuring = false; // static TLS of the executable: reading it never allocates
+std::atomic<std::uint64_t> g_allocations{0};
+
+void countAllocation()
+{
+    if (t_measuring)
+        g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+
+// Counts the allocations of this thread while it lives.
+class Measure {
+public:
+    Measure() : m_start(g_allocations.load()) { t_measuring = true; }
+    ~Measure() { t_measuring = false; }
+    Measure(const Measure &) = delete;
+    Measure &operator=(const Measure &) = delete;
+    std::uint64_t count() const { return g_allocations.load() - m_start; }
+    void pause() { t_measuring = false; }
+    void resume() { t_measuring = true; }
+
+private:
+    std::uint64_t m_start;
+};
+
+} // namespace
+
+#ifdef SARE_SANITIZED
+#include <sanitizer/allocator_interface.h>
+namespace {
+void onMalloc(const volatile void *, std::size_t)
+{
+    countAllocation();
+}
+void onFree(const volatile void *) {}
+const int g_hooks = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree);
+} // namespace
+#else
+extern "C" {
+void *__libc_malloc(std::size_t size);
+void *__libc_calloc(std::size_t count, std::size_t size);
+void *__libc_realloc(void *p, std::size_t size);
+void *__libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void *p);
+
+// Interposed for the whole process (the executable's definitions come first); glibc's
+// allocator does the work.
+void *malloc(std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_malloc(size);
+}
+void *calloc(std::size_t count, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_calloc(count, size);
+}
+void *realloc(void *p, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_realloc(p, size);
+}
+void *memalign(std::size_t alignment, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_memalign(alignment, size);
+}
+void *aligned_alloc(std::size_t alignment, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_memalign(alignment, size);
+}
+int posix_memalign(void **out, std::size_t alignment, std::size_t size) noexcept
+{
+    countAllocation();
+    void *p = __libc_memalign(alignment, size);
+    if (!p)
+        return ENOMEM;
+    *out = p;
+    return 0;
+}
+void free(void *p) noexcept
+{
+    __libc_free(p);
+}
+}
+
+namespace {
+void *allocate(std::size_t size)
+{
+    countAllocation();
+    if (void *p = __libc_malloc(size ? size : 1))
+        return p;
+    throw std::bad_alloc();
+}
+void *allocateAligned(std::size_t size, std::align_val_t alignment)
+{
+    countAllocation();
+    if (void *p = __libc_memalign(std::size_t(alignment), size ? size : 1))
+        return p;
+    throw std::bad_alloc();
+}
+} // namespace
+
+void *operator new(std::size_t size)
+{
+    return allocate(size);
+}
+void *operator new[](std::size_t size)
+{
+    return allocate(size);
+}
+void *operator new(std::size_t size, const std::nothrow_t &) noexcept
+{
+    countAllocation();
+    return __libc_malloc(size ? size : 1);
+}
+void *operator new[](std::size_t size, const std::nothrow_t &) noexcept
+{
+    countAllocation();
+    return __libc_malloc(size ? size : 1);
+}
+void *operator new(std::size_t size, std::align_val_t alignment)
+{
+    return allocateAligned(size, alignment);
+}
+void *operator new[](std::size_t size, std::align_val_t alignment)
+{
+    return allocateAligned(size, alignment);
+}
+void operator delete(void *p) noexcept
+{
+    __libc_free(p);
+}
+void operator delete[](void *p) noexcept
+{
+    __libc_free(p);
+}
+void operator delete(void *p, std::size_t) noexcept
+{
+    __libc_free(p);
+}
+void operator delete[](void *p, std::size_t) noexcept
+{
+    __libc_free(p);
+}
+void operator delete(void *p, std::align_val_t) noexcept
+{
+    __libc_free(p);
+}
+void operator delete[](void *p, std::align_val_t) noexcept
+{
+    __libc_free(p);
+}
+void operator delete(void *p, std::size_t, std::align_val_t) noexcept
+{
+    __libc_free(p);
+}
+void operator delete[](void *p, std::size_t, std::align_val_t) noexcept
+{
+    __libc_free(p);
+}
+#endif
+
+using namespace sare;
+using namespace sare::runtime;
+
+namespace {
+
+// The session's time source in a frame-timestamped run: the newest frame time.
+class SteppedTime final : public TimeSource {
+public:
+    control::TimeUs nowUs() const override { return m_nowUs; }
+    void set(control::TimeUs t) { m_nowUs = t; }
+
+private:
+    control::TimeUs m_nowUs = 0;
+};
+
+QCanBusFrame stamped(QCanBusFrame frame, control::TimeUs timeUs)
+{
+    frame.setTimeStamp(QCanBusFrame::TimeStamp::fromMicroSeconds(timeUs));
+    return frame;
+}
+
+// A link alone on an in-process bus (its writes go nowhere, so the bus adds nothing), a
+// control loop with a session's outputs, and the suit played by this test: an SKS node whose
+// wearer stoops every 2 s, and an actuator that follows the commands it reads back from the
+// frame log at their speed limit. The suit's work runs with counting paused.
+struct Rig {
+    static devices::LinkSettings linkSettings()
+    {
+        devices::LinkSettings s =
+            devices::LinkSettings::fromConnectionString(QStringLiteral("inprocess:allocation-test"));
+        s.frameTimestamps = true; // the suit's timeline: the test runs faster than real time
+        s.heartbeatIntervalMs = 0;
+        s.identityIntervalMs = 0;
+        return s;
+    }
+    static ControlLoopConfig loopConfig()
+    {
+        ControlLoopConfig c;
+        c.frameTimestamps = true;
+        return c;
+    }
+
+    devices::SuitLink link{linkSettings()};
+    SteppedTime time;
+    devices::LiveSignals live;
+    SpscQueue<HostRecord> records{1u << 12};
+    SpscQueue<FrameLogEntry> frames{1u << 12};
+    SpscQueue<ControlEvent> events{256};
+    ControlLoop loop{link, time, loopConfig(), ControlOutputs{&live, &records, &frames, &events}};
+
+    devices::FrameCodec sksNode, actuatorNode, commandReader;
+    control::ActuatorCommand command;
+    control::ActuatorStatus actuator;
+    control::TimeUs nowUs = 1'000'000;
+    int tick = 0;
+    std::uint64_t commandsSeen = 0;
+    int assists = 0;
+
+    Rig()
+    {
+        link.setSampleSink(&loop);
+        loop.setRecording(true);
+        loop.setFrameLogging(true);
+        link.open(); // the in-process device connects at once, on this thread
+    }
+    ~Rig() { link.setSampleSink(nullptr); }
+
+    // One 2 ms step: an SKS frame, an actuator status every other step, a service tick.
+    void step(Measure &m)
+    {
+        m.pause();
+        nowUs += 2000;
+        time.set(nowUs);
+        const double t = double(nowUs) * 1e-6;
+        const double dither = 0.03 * double(tick % 5); // never frozen
+        control::SksSample sample;
+        sample.pressureKpa = 300.0 - 50.0 * (1.0 - std::cos(2.0 * M_PI * t / 2.0)) + dither;
+        const QCanBusFrame sks = stamped(sksNode.encode(sample), nowUs);
+        m.resume();
+        link.handleFrame(sks);
+        if (tick % 2 == 0) {
+            m.pause();
+            followCommands();
+            const QCanBusFrame status = stamped(actuatorNode.encode(actuator), nowUs);
+            m.resume();
+            link.handleFrame(status);
+        }
+        loop.service();
+        m.pause();
+        records.consume([](const HostRecord &) {});
+        events.consume([this](const ControlEvent &e) {
+            if (e.kind == ControlEvent::Kind::Transition &&
+                e.transition.to == control::ControllerState::Assisting)
+                ++assists;
+        });
+        ++tick;
+        m.resume();
+    }
+
+    void followCommands()
+    {
+        frames.consume([this](const FrameLogEntry &e) {
+            if (!e.transmitted || e.id != devices::frame_id::ActuatorCommand)
+                return;
+            const QCanBusFrame f(e.id, QByteArray(reinterpret_cast<const char *>(e.data.data()), e.length));
+            const devices::DecodeResult r = commandReader.decode(f, nowUs);
+            if (const auto *c = std::get_if<devices::ReceivedCommand>(&r.message); r.accepted && c) {
+                command = c->command;
+                ++commandsSeen;
+            }
+        });
+        const double dtS = 0.004;
+        const double target = command.mode == control::ActuatorMode::Home ? 0.0 : command.targetStrokeMm;
+        if (command.mode != control::ActuatorMode::Hold) {
+            const double reach = command.speedLimitMmPerS * dtS;
+            actuator.positionMm += std::clamp(target - actuator.positionMm, -reach, reach);
+        }
+        actuator.state =
+            std::abs(target - actuator.positionMm) < 0.01 || command.mode == control::ActuatorMode::Hold
+                ? control::ActuatorState::Holding
+                : control::ActuatorState::Moving;
+        actuator.linePressureMpa = 0.1 * actuator.positionMm;
+        actuator.thrustN = 25.0 * actuator.positionMm;
+    }
+};
+
+} // namespace
+
+class TestControlPathAllocations : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void testCounterSeesQtAndStandardAllocations()
+    {
+        // A passing test below means something only if Qt's malloc-based allocations count.
+        Measure m;
+        QByteArray payload(8, '\0');
+        payload[0] = 1;
+        std::vector<double> values{1.0, 2.0};
+        QVERIFY2(m.count() >= 2, qPrintable(QString::number(m.count())));
+    }
+
+    void testSteadyStateAllocatesNothingPerFrame()
+    {
+        Rig rig;
+        QCOMPARE(rig.link.state(), devices::SuitLink::State::Connected);
+        {
+            Measure warmUp;               // first frames of each ID fill the counter and traffic tables
+            for (int i = 0; i < 500; ++i) // upright again at the end
+                rig.step(warmUp);
+            rig.loop.requestArm();
+            for (int i = 0; i < 500; ++i) // a whole lift, assisted
+                rig.step(warmUp);
+        }
+        QVERIFY2(rig.assists == 1, control::toString(rig.loop.lastRefusal()));
+        const std::uint64_t framesBefore = rig.loop.framesHandled();
+        const std::uint64_t writtenBefore = rig.loop.framesWritten();
+        const int assistsBefore = rig.assists;
+        Measure m;
+        for (int i = 0; i < 3000; ++i) // 6 s of the suit's time: three lifts
+            rig.step(m);
+        const std::uint64_t allocations = m.count();
+        m.pause();
+        const std::uint64_t handled = rig.loop.framesHandled() - framesBefore;
+        const std::uint64_t written = rig.loop.framesWritten() - writtenBefore;
+        QCOMPARE(handled, std::uint64_t(4500));
+        QVERIFY(written >= 3000); // a command per SKS frame, heartbeats
+        QVERIFY(rig.commandsSeen > 3000);
+        QVERIFY2(rig.loop.latchedFault() == control::FaultCode::None,
+                 control::toString(rig.loop.latchedFault()));
+        QVERIFY(rig.assists - assistsBefore >= 2);
+        QVERIFY(rig.live.strokeMm.pushedCount() > 0);
+        QVERIFY2(
+            allocations == 0,
+            qPrintable(QStringLiteral("%1 heap allocations over %2 frames handled and %3 written (%4 per "
+                                      "frame handled)")
+                           .arg(allocations)
+                           .arg(handled)
+                           .arg(written)
+                           .arg(double(allocations) / double(handled), 0, 'f', 2)));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestControlPathAllocations)
+#include "tst_controlpathallocations.moc"
