@@ -291,17 +291,7 @@ void SuitLink::publishStatistics()
     m_statistics.codec = m_codec.counters();
     m_statistics.nodeOnline = m_online;
     m_traffic.snapshot(nowUs, m_settings.bitrateBitsPerSecond, m_statistics);
-    {
-        const QMutexLocker lock(&m_statisticsMutex);
-        m_published = m_statistics;
-    }
     emit statisticsUpdated(m_statistics);
-}
-
-LinkStatistics SuitLink::lastStatistics() const
-{
-    const QMutexLocker lock(&m_statisticsMutex);
-    return m_published;
 }
 
 bool SuitLink::writeFrame(const QCanBusFrame &frame)

@@ -17,7 +17,6 @@
 #include "devices/SuitMessages.h"
 
 #include <QCanBusDevice>
-#include <QMutex>
 #include <QObject>
 #include <QPointer>
 #include <QTimer>
@@ -52,8 +51,6 @@ public:
     void setHostState(HostState state) { m_hostState.store(state); }
     void requestIdentity(std::uint8_t targetNode = kAllNodes);
     void send(const OutgoingMessage &message); // any protocol message (simulated nodes)
-
-    LinkStatistics lastStatistics() const; // copy of the last statisticsUpdated
 
     // Link thread only: reads every frame the device already holds (so timeouts are judged
     // after them), and the host clock at which the frame being handled was read.
@@ -121,9 +118,6 @@ private:
     QTimer m_heartbeatTimer;
     QTimer m_identityTimer;
     QTimer m_statisticsTimer;
-
-    mutable QMutex m_statisticsMutex;
-    LinkStatistics m_published;
 };
 
 } // namespace sare::devices
