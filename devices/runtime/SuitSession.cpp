@@ -7,6 +7,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <stdexcept>
+#include <utility>
 
 namespace sare::runtime {
 
@@ -147,11 +148,10 @@ void SuitSession::disconnectSuit()
         m_callerLink.reset();
     }
     if (m_linkThread) {
-        if (m_serviceTimer) {
-            QMetaObject::invokeMethod(m_serviceTimer, &QTimer::stop, Qt::BlockingQueuedConnection);
-            delete m_serviceTimer;
-            m_serviceTimer = nullptr;
-        }
+        if (QTimer *timer = std::exchange(m_serviceTimer, nullptr); timer && m_linkThread->link())
+            // Stopped and deleted on the link thread, where it is registered and fires.
+            QMetaObject::invokeMethod(
+                m_linkThread->link(), [timer] { delete timer; }, Qt::BlockingQueuedConnection);
         if (devices::SuitLink *link = m_linkThread->link())
             link->setSampleSink(nullptr);
         m_linkThread->stop();
