@@ -8,5 +8,6 @@ add_library(sare_runtime STATIC
   SessionRecorder.h SessionRecorder.cpp
   SessionWriter.h SessionWriter.cpp
   VirtualCanPortClaim.h VirtualCanPortClaim.cpp
+  RealTimeScheduling.h RealTimeScheduling.cpp
   SuitSession.h SuitSession.cpp)
 target_link_libraries(sare_runtime PUBLIC sare_devices PRIVATE sare_build_flags)
