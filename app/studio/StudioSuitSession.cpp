@@ -35,6 +35,7 @@ StudioSuitSession::StudioSuitSession(const QString &connection, const control::C
         m_suit = std::make_unique<sim::SimulatedSuit>(config, m_clock);
         options.peer = m_suit.get();
         options.time = &m_clock;
+        options.realTimeScheduling = false; // SCHED_FIFO and locked memory are for the hardware
     }
     m_session = std::make_unique<runtime::SuitSession>(options);
     if (m_suit) {

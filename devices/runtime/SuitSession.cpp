@@ -55,6 +55,9 @@ bool SuitSession::connectSuit(QString *error)
         return false;
     m_linkSettings.heartbeatIntervalMs = 0; // the control loop sends heartbeats by its own clock
     m_linkSettings.statisticsIntervalMs = m_options.statisticsIntervalMs;
+    m_realTimeGrant = RealTimeScheduling::notRequested(
+        m_options.linkOnCallerThread ? tr("not requested: the link runs on the caller's thread")
+                                     : tr("not requested"));
 
     m_writer = new SessionWriter(m_recordRing, &m_auxRing, m_frameRing, *m_time, kWriterIntervalMs);
     m_writer->setClockAdvancesFile(!m_options.clockIsSimulated);
@@ -123,6 +126,12 @@ bool SuitSession::connectSuit(QString *error)
         m_serviceTimer->moveToThread(m_linkThread->thread());
         m_linkThread->start();
         QMetaObject::invokeMethod(m_serviceTimer, qOverload<>(&QTimer::start), Qt::QueuedConnection);
+        RealTimeRequest request;
+        request.enabled = m_options.realTimeScheduling;
+        QMetaObject::invokeMethod( // on the link thread: the policy is the calling thread's
+            m_serviceTimer, [this, request] { m_realTime = std::make_unique<RealTimeScheduling>(request); },
+            Qt::BlockingQueuedConnection);
+        m_realTimeGrant = m_realTime->grant();
     }
 
     if (m_options.peer && !m_options.lockstep)
@@ -156,6 +165,7 @@ void SuitSession::disconnectSuit()
             link->setSampleSink(nullptr);
         m_linkThread->stop();
         m_linkThread.reset();
+        m_realTime.reset(); // the memory lock, if this session held the last one
     }
     if (m_loop) {
         pollEvents(); // the last transitions
@@ -396,6 +406,7 @@ SessionStatus SuitSession::status() const
     s.recordDropped = m_recordRing.dropped() + m_auxRing.dropped();
     s.frameLogDropped = m_frameRing.dropped();
     s.eventsDropped = m_eventRing.dropped();
+    s.realTime = m_realTimeGrant;
     if (m_loop) {
         s.controllerState = m_loop->state();
         s.latchedFault = m_loop->latchedFault();

@@ -19,6 +19,7 @@
 #include "devices/LiveSignals.h"
 #include "devices/SuitLink.h"
 #include "devices/runtime/ControlLoop.h"
+#include "devices/runtime/RealTimeScheduling.h"
 #include "devices/runtime/SessionRecorder.h"
 #include "devices/runtime/SuitPeer.h"
 #include "devices/runtime/VirtualCanPortClaim.h"
@@ -49,6 +50,9 @@ struct SessionOptions {
     bool linkOnCallerThread = false;
     devices::LiveSignals *live = nullptr;
     int statisticsIntervalMs = 500;
+    // The link thread asks for SCHED_FIFO and locked memory (RealTimeScheduling) when it has a
+    // thread of its own: hardware sessions and `sare bench control`; tests may turn it off.
+    bool realTimeScheduling = true;
 };
 
 // A latched fault as the operator sees it (FaultCode's sentence, value and limit).
@@ -70,6 +74,7 @@ struct SessionStatus {
     QString recordingPath;
     std::uint64_t hostStalls = 0;
     std::uint64_t liveDropped = 0, recordDropped = 0, frameLogDropped = 0, eventsDropped = 0;
+    RealTimeGrant realTime; // what the link thread was granted at connect
 };
 
 class SuitSession : public QObject {
@@ -157,6 +162,8 @@ private:
     QString m_recordingPath;
     std::vector<SessionFault> m_faults;
     std::vector<control::StateTransition> m_transitions;
+    std::unique_ptr<RealTimeScheduling> m_realTime; // made on the link thread
+    RealTimeGrant m_realTimeGrant;
 
 public:
     SpscQueue<AuxRecord> &auxiliaryInput() { return m_auxRing; } // the peer's thread writes it

@@ -136,6 +136,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
     so.linkOnCallerThread = !options.realTime;
     so.statisticsIntervalMs = 100;
     so.settings = options.controller;
+    so.realTimeScheduling = options.realTimeScheduling;
     runtime::SuitSession session(so);
     SimulatedRunMonitor monitor(&session.auxiliaryInput(), suit.config().emg.sampleRateHz);
     Operator op(monitor, session, options);
@@ -214,6 +215,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
     result.finalActuatorState = suit.actuator().state();
     result.latency = session.latency();
     result.hostStalls = status.hostStalls;
+    result.realTime = status.realTime;
     result.recordDropped = status.recordDropped;
     result.frameLogDropped = status.frameLogDropped;
     session.pollEvents();

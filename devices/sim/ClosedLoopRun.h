@@ -10,6 +10,7 @@
 #include "core/control/ControllerState.h"
 #include "core/control/FaultCode.h"
 #include "devices/runtime/LatencyHistogram.h"
+#include "devices/runtime/RealTimeScheduling.h"
 #include "devices/sim/FaultInjection.h"
 #include "devices/sim/Scenario.h"
 #include "devices/sim/SimulatedRunMonitor.h"
@@ -51,6 +52,8 @@ struct ClosedLoopOptions {
     // Polled every simulated step: true ends the run early (a signal); the recording is closed
     // as at a normal end, with an "interrupted" annotation.
     std::function<bool()> stopRequested;
+    // With realTime: the link thread asks for SCHED_FIFO and locked memory (`sare bench control`).
+    bool realTimeScheduling = false;
 };
 
 struct FaultOutcome {
@@ -87,6 +90,7 @@ struct ClosedLoopResult {
     std::uint64_t hostStalls = 0;
     std::uint64_t recordDropped = 0, frameLogDropped = 0, frameLogFrames = 0;
     runtime::LatencyHistogram latency;
+    runtime::RealTimeGrant realTime; // what the link thread was granted
     EmgSummary emg;
     QString outPath;
     double finalStrokeMm = 0.0;

@@ -1,6 +1,8 @@
 // The suit session on the simulated suit: the path every composition root uses. Fast lockstep
-// cases step the suit on this thread; the stalled-consumer case runs in real time.
+// cases step the suit on this thread; the stalled-consumer case runs in real time; the real-time
+// grant is checked on a plain bus, as a hardware session has it.
 #include "core/storage/EdfReader.h"
+#include "devices/InProcessCanBus.h"
 #include "devices/runtime/CandumpLog.h"
 #include "devices/runtime/SuitSession.h"
 #include "devices/sim/SimulatedRunMonitor.h"
@@ -247,6 +249,35 @@ private Q_SLOTS:
         QCOMPARE(rig.session->status().frameLogDropped, std::uint64_t(0));
     }
 
+    void testStatusSaysWhatRealTimeTheLinkThreadGot()
+    {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+        QSKIP("the grant locks memory: not under a sanitizer's shadow memory");
+#endif
+        // A session on a plain bus, as on hardware: its link thread asks at connect.
+        runtime::SessionOptions o;
+        o.connection = QStringLiteral("inprocess:") + devices::InProcessCanBus::uniqueName();
+        auto session = std::make_unique<runtime::SuitSession>(o);
+        QString error;
+        QVERIFY2(session->connectSuit(&error), qPrintable(error));
+        const runtime::RealTimeGrant g = session->status().realTime;
+        session->disconnectSuit();
+        QVERIFY(g.requested);
+        if (g.granted) {
+            QCOMPARE(g.policy, QStringLiteral("SCHED_FIFO"));
+            QCOMPARE(g.priority, 50);
+            QVERIFY2(g.memoryLocked, qPrintable(g.reason));
+        } else {
+            QVERIFY(!g.reason.isEmpty()); // the refusal in words
+        }
+
+        o.realTimeScheduling = false;
+        session = std::make_unique<runtime::SuitSession>(o);
+        QVERIFY2(session->connectSuit(&error), qPrintable(error));
+        QVERIFY(!session->status().realTime.requested);
+        QCOMPARE(session->status().realTime.reason, QStringLiteral("not requested"));
+    }
+
     void testStalledLiveConsumerLeavesControlUnchanged()
     {
         // Real time: the GUI side stops draining the live ring for 60 s. Control goes on with the
@@ -259,6 +290,7 @@ private Q_SLOTS:
         o.peer = &suit;
         o.time = &clock;
         o.live = &live;
+        o.realTimeScheduling = false; // tests share the machine; tst_realtimescheduling covers it
         runtime::SuitSession session(o);
         QString error;
         QVERIFY2(session.connectSuit(&error), qPrintable(error));
