@@ -54,15 +54,18 @@ Runs simulated nodes <-> CAN bus <-> suit session (link thread (controller + saf
 recorder. Prints frames, lifts, state transitions, fault detection times, reaction latency
 (wall clock, frame received -> command written) and an EMG summary.)";
 
-const char *const kBenchUsage = R"(usage: sare bench control [--seconds S] [--port P] [--json]
+const char *const kBenchUsage = R"(usage: sare bench control [--seconds S] [--port P] [--no-realtime] [--json]
 
   --seconds S         seconds of real-time closed loop, 1 to 3600 (default 10)
   --port P            virtualcan port on 127.0.0.1 (default: a private in-process bus)
+  --no-realtime       leave the link thread at normal priority (default: SCHED_FIFO 50 and locked
+                      memory where permitted; SARE_NO_REALTIME=1 does the same)
   --json              print one JSON object
 
 Measures, on the host's link thread, the wall-clock time from an SKS frame received over
 the bus (500 Hz) to the actuator command written, with the controller assisting
-(loaded-assisted scenario). Prints p50, p99, max in microseconds and the count; target p99 < 500.)";
+(loaded-assisted scenario). Prints p50, p99, max in microseconds and the count (target p99 < 50), and
+what real-time scheduling the link thread was granted.)";
 
 QJsonObject latencyJson(const runtime::LatencyHistogram &h, double scale)
 {
@@ -71,6 +74,18 @@ QJsonObject latencyJson(const runtime::LatencyHistogram &h, double scale)
     o[QStringLiteral("p99")] = double(h.percentileUs(0.99)) * scale;
     o[QStringLiteral("max")] = double(h.maxUs()) * scale;
     o[QStringLiteral("count")] = double(h.count());
+    return o;
+}
+
+QJsonObject realTimeJson(const runtime::RealTimeGrant &g)
+{
+    QJsonObject o;
+    o[QStringLiteral("requested")] = g.requested;
+    o[QStringLiteral("granted")] = g.granted;
+    o[QStringLiteral("policy")] = g.policy;
+    o[QStringLiteral("priority")] = g.priority;
+    o[QStringLiteral("memory_locked")] = g.memoryLocked;
+    o[QStringLiteral("reason")] = g.reason;
     return o;
 }
 
@@ -368,7 +383,7 @@ int runBenchControl(const QStringList &args)
     bool json = false;
     try {
         const CommandLine cl(args, {QStringLiteral("seconds"), QStringLiteral("port")},
-                             {QStringLiteral("json"), QStringLiteral("help")});
+                             {QStringLiteral("json"), QStringLiteral("no-realtime"), QStringLiteral("help")});
         if (cl.flag(QStringLiteral("help"))) {
             printText(usage);
             return ExitOk;
@@ -380,6 +395,7 @@ int runBenchControl(const QStringList &args)
             options.connection =
                 QStringLiteral("sim:%1").arg(cl.integer(QStringLiteral("port"), 35468, 1024, 65535));
         json = cl.flag(QStringLiteral("json"));
+        options.realTimeScheduling = !cl.flag(QStringLiteral("no-realtime"));
     } catch (const UsageError &e) {
         return usageFailure(e.message(), usage);
     }
@@ -395,17 +411,20 @@ int runBenchControl(const QStringList &args)
         o[QStringLiteral("target_p99_us")] = 50; // DESIGN §11
         o[QStringLiteral("meets_target")] = h.percentileUs(0.99) < 50;
         o[QStringLiteral("host_stalls")] = double(r.hostStalls);
+        o[QStringLiteral("realtime")] = realTimeJson(r.realTime);
         if (json)
             printJson(o);
         else
             printText(
                 QStringLiteral("control reaction (frame received -> command written), %1 frames over %2 s:\n"
-                               "  p50 %3 us, p99 %4 us, max %5 us (target p99 < 50 us)")
+                               "  p50 %3 us, p99 %4 us, max %5 us (target p99 < 50 us)\n"
+                               "  link thread: %6")
                     .arg(h.count())
                     .arg(options.durationS)
                     .arg(h.percentileUs(0.5))
                     .arg(h.percentileUs(0.99))
-                    .arg(h.maxUs()));
+                    .arg(h.maxUs())
+                    .arg(runtime::RealTimeScheduling::describe(r.realTime)));
         return ExitOk;
     } catch (const std::exception &e) {
         return runtimeFailure(QString::fromUtf8(e.what()));

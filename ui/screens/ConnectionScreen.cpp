@@ -343,6 +343,7 @@ void ConnectionScreen::refresh()
                 .arg(st.liveDropped)
                 .arg(st.recordDropped)
                 .arg(st.eventsDropped);
+    diag += tr("<br>Link thread: %1").arg(runtime::RealTimeScheduling::describe(st.realTime).toHtmlEscaped());
     m_diagnosticsText->setText(diag);
 }
 
