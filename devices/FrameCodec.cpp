@@ -59,6 +59,9 @@ std::uint64_t CodecCounters::rejectedTotal() const
 FrameCodec::FrameCodec(int maxLostFrames)
     : m_maxLostFrames(std::clamp(maxLostFrames, 0, 14)), m_txPayloads(suitFrames().size())
 {
+    for (std::size_t i = 0; i < m_txPayloads.size(); ++i)
+        for (QByteArray &b : m_txPayloads[i])
+            b.resize(suitFrames()[i].dlc); // allocated now, not on a first send
 }
 
 QCanBusFrame FrameCodec::encodeValues(const CanFrameSpec &frame, std::span<const double> physical,
@@ -88,9 +91,18 @@ QCanBusFrame FrameCodec::encodeValues(const CanFrameSpec &frame, std::span<const
     if (const CanSignalSpec *c = frame.signalWithRole(SignalRole::Counter))
         frame_layout::insertRaw(word, *c, counter & 0x0F);
     counter = static_cast<std::uint8_t>((counter + 1) & 0x0F);
-    QByteArray &payload = m_txPayloads[std::size_t(&frame - suitFrames().data())];
+    QByteArray &payload = txPayload(frame);
     frame_layout::writePayload(frame, word, payload);
     return QCanBusFrame(frame.id, payload); // shares the buffer: no copy
+}
+
+QByteArray &FrameCodec::txPayload(const CanFrameSpec &frame)
+{
+    auto &buffers = m_txPayloads[std::size_t(&frame - suitFrames().data())];
+    for (QByteArray &b : buffers)
+        if (b.isDetached())
+            return b;
+    return buffers[0]; // all still held: writing detaches it (allocates), correct if not free
 }
 
 QCanBusFrame FrameCodec::encode(const SksSample &sample)

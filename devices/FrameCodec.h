@@ -17,8 +17,8 @@
 //
 // Allocation-free once warm (DESIGN §11: nothing allocates per frame on the control path):
 // decoding reads the payload in place and builds a detail string only to reject; encoding
-// writes into one payload buffer per frame ID, which the returned frame shares. The first frame
-// of each ID fills the counter tables.
+// writes into a payload buffer of the frame ID no one else holds, which the returned frame
+// shares. The first frames of each ID fill the counter tables and the buffers.
 
 #include "devices/SuitMessages.h"
 #include "devices/SuitProtocol.h"
@@ -88,6 +88,7 @@ public:
 private:
     QCanBusFrame encodeValues(const CanFrameSpec &spec, std::span<const double> physical,
                               std::uint32_t counterKey);
+    QByteArray &txPayload(const CanFrameSpec &spec);
     DecodeResult reject(RejectReason reason, QString detail);
     bool checkCounter(std::uint32_t key, std::uint8_t counter, const CanFrameSpec &spec,
                       DecodeResult &result);
@@ -96,7 +97,10 @@ private:
     CodecCounters m_counters;
     std::map<std::uint32_t, std::uint8_t> m_txCounters; // key -> next counter to send
     std::map<std::uint32_t, std::uint8_t> m_rxCounters; // key -> last accepted counter
-    std::vector<QByteArray> m_txPayloads;               // per entry of suitFrames(), reused
+    // Per entry of suitFrames(): a few reused buffers, so that a frame a bus still holds (not
+    // yet delivered) keeps its bytes while the next one of that ID is written into another.
+    static constexpr int kTxBuffers = 16; // 32 ms of commands a reader may lag by
+    std::vector<std::array<QByteArray, kTxBuffers>> m_txPayloads;
 };
 
 } // namespace sare::devices
