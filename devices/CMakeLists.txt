@@ -9,6 +9,7 @@ add_library(sare_devices STATIC
   DbcParser.h DbcParser.cpp
   DbcFrameDecoder.h DbcFrameDecoder.cpp
   MonotonicClock.h MonotonicClock.cpp
+  PiMutex.h
   InProcessCanBus.h InProcessCanBus.cpp
   LinkSettings.h LinkSettings.cpp
   LinkStatistics.h LinkStatistics.cpp

@@ -2,8 +2,12 @@
 
 #include <QCanBus>
 #include <QHash>
-#include <QMetaObject>
+#include <QSocketNotifier>
 #include <atomic>
+#include <cerrno>
+#include <mutex>
+#include <sys/eventfd.h>
+#include <unistd.h>
 
 namespace sare::devices {
 
@@ -12,7 +16,7 @@ namespace {
 // Open devices per bus name. One mutex for the registry: writers hold it while they hand a frame
 // to each peer (a short append), so a device cannot be destroyed under a writer.
 struct Registry {
-    QMutex mutex;
+    PiMutex mutex;
     QHash<QString, QList<InProcessCanDevice *>> buses;
 };
 
@@ -40,18 +44,30 @@ QString InProcessCanBus::uniqueName()
 int InProcessCanBus::deviceCount(const QString &busName)
 {
     Registry &r = registry();
-    const QMutexLocker lock(&r.mutex);
+    const std::lock_guard lock(r.mutex);
     return int(r.buses.value(busName).size());
 }
 
-InProcessCanDevice::InProcessCanDevice(const QString &busName, QObject *parent)
-    : QCanBusDevice(parent), m_busName(busName)
+void InProcessCanBus::drainPending(QCanBusDevice *device)
 {
+    if (auto *d = qobject_cast<InProcessCanDevice *>(device))
+        d->drainIncoming();
+}
+
+InProcessCanDevice::InProcessCanDevice(const QString &busName, QObject *parent)
+    : QCanBusDevice(parent), m_busName(busName), m_wakeFd(eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC))
+{
+    // Room for a reader a third of a second behind at the suit's rates before a list must grow.
+    constexpr qsizetype kBatchFrames = 256;
+    m_incoming.reserve(kBatchFrames);
+    m_draining.reserve(kBatchFrames);
 }
 
 InProcessCanDevice::~InProcessCanDevice()
 {
     close(); // unregister before QObject teardown: no writer can reach us after this
+    if (m_wakeFd >= 0)
+        ::close(m_wakeFd);
 }
 
 bool InProcessCanDevice::open()
@@ -60,9 +76,17 @@ bool InProcessCanDevice::open()
         setError(tr("in-process bus: empty bus name"), ConnectionError);
         return false;
     }
+    if (m_wakeFd < 0) {
+        setError(tr("in-process bus %1: no eventfd").arg(m_busName), ConnectionError);
+        return false;
+    }
+    if (!m_wakeNotifier) { // made here, on the thread the device reads on
+        m_wakeNotifier = new QSocketNotifier(m_wakeFd, QSocketNotifier::Read, this);
+        connect(m_wakeNotifier, &QSocketNotifier::activated, this, &InProcessCanDevice::onWake);
+    }
     Registry &r = registry();
     {
-        const QMutexLocker lock(&r.mutex);
+        const std::lock_guard lock(r.mutex);
         QList<InProcessCanDevice *> &devices = r.buses[m_busName];
         if (!devices.contains(this))
             devices.append(this);
@@ -75,7 +99,7 @@ void InProcessCanDevice::close()
 {
     Registry &r = registry();
     {
-        const QMutexLocker lock(&r.mutex);
+        const std::lock_guard lock(r.mutex);
         auto it = r.buses.find(m_busName);
         if (it != r.buses.end()) {
             it->removeAll(this);
@@ -99,7 +123,7 @@ bool InProcessCanDevice::writeFrame(const QCanBusFrame &frame)
     }
     Registry &r = registry();
     {
-        const QMutexLocker lock(&r.mutex);
+        const std::lock_guard lock(r.mutex);
         const auto it = r.buses.constFind(m_busName);
         if (it != r.buses.cend())
             for (InProcessCanDevice *peer : *it)
@@ -112,24 +136,36 @@ bool InProcessCanDevice::writeFrame(const QCanBusFrame &frame)
 
 void InProcessCanDevice::deliver(const QCanBusFrame &frame)
 {
-    const QMutexLocker lock(&m_incomingMutex);
-    m_incoming.append(frame);
-    if (m_flushPosted)
-        return;
-    m_flushPosted = true; // one wake-up per batch, not per frame
-    QMetaObject::invokeMethod(this, &InProcessCanDevice::flushIncoming, Qt::QueuedConnection);
+    {
+        const std::lock_guard lock(m_incomingMutex);
+        m_incoming.append(frame); // within the capacity a previous batch left: no allocation
+        if (m_wakePending)
+            return;
+        m_wakePending = true; // one wake-up per batch, not per frame
+    }
+    const std::uint64_t one = 1;
+    while (::write(m_wakeFd, &one, sizeof one) < 0 && errno == EINTR) {
+    }
 }
 
-void InProcessCanDevice::flushIncoming()
+void InProcessCanDevice::onWake()
 {
-    QList<QCanBusFrame> frames;
-    {
-        const QMutexLocker lock(&m_incomingMutex);
-        frames.swap(m_incoming);
-        m_flushPosted = false;
+    std::uint64_t count = 0;
+    while (::read(m_wakeFd, &count, sizeof count) < 0 && errno == EINTR) {
     }
-    if (state() == ConnectedState && !frames.isEmpty())
-        enqueueReceivedFrames(frames);
+    drainIncoming();
+}
+
+void InProcessCanDevice::drainIncoming()
+{
+    {
+        const std::lock_guard lock(m_incomingMutex);
+        m_incoming.swap(m_draining); // the writers get the emptied list back, capacity and all
+        m_wakePending = false;
+    }
+    if (state() == ConnectedState && !m_draining.isEmpty())
+        enqueueReceivedFrames(m_draining);
+    m_draining.clear(); // keeps its capacity (Qt 6)
 }
 
 } // namespace sare::devices

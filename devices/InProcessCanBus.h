@@ -6,13 +6,22 @@
 // never meets another program's frames, and a lockstep run is not bound by a
 // TCP round trip per frame. Frames keep the timestamp their writer gave them.
 //
+// A writer may be the real-time link thread (`sare bench control` measures the
+// control path over this bus): its locks inherit priority (PiMutex), the
+// receiver is woken through an eventfd, not a posted event (Qt's post queues
+// have plain mutexes and allocate an event per post), and the frame lists keep
+// their capacity, so a write neither allocates nor waits on a preempted thread.
+//
 // Connection string "inprocess:NAME"; InProcessCanBus::uniqueName() gives a
 // name no other session of this process uses.
 
+#include "devices/PiMutex.h"
+
 #include <QCanBusDevice>
 #include <QList>
-#include <QMutex>
 #include <QString>
+
+class QSocketNotifier;
 
 namespace sare::devices {
 
@@ -27,18 +36,22 @@ public:
     QString busName() const { return m_busName; }
 
     void deliver(const QCanBusFrame &frame); // any thread (the bus calls it)
+    void drainIncoming();                    // own thread: take what was delivered now
 
 protected:
     bool open() override;
     void close() override;
 
 private:
-    void flushIncoming(); // own thread
+    void onWake(); // own thread: the eventfd fired
 
     const QString m_busName;
-    QMutex m_incomingMutex;
-    QList<QCanBusFrame> m_incoming;
-    bool m_flushPosted = false;
+    PiMutex m_incomingMutex;
+    QList<QCanBusFrame> m_incoming; // writers append under the mutex
+    QList<QCanBusFrame> m_draining; // own thread: swapped with m_incoming, emptied, reused
+    bool m_wakePending = false;
+    int m_wakeFd = -1;
+    QSocketNotifier *m_wakeNotifier = nullptr;
 };
 
 // Creates a device for a plugin name: "inprocess" here, anything else through QCanBus.
@@ -48,6 +61,9 @@ QCanBusDevice *createCanDevice(const QString &plugin, const QString &interfaceNa
 namespace InProcessCanBus {
 QString uniqueName();                    // "sim-<n>", unique in this process
 int deviceCount(const QString &busName); // open devices on a bus
+// On the device's thread: frames the bus holds for it become readable now (an in-process device
+// takes its deliveries; any other device has nothing held back).
+void drainPending(QCanBusDevice *device);
 constexpr const char *kPluginName = "inprocess";
 } // namespace InProcessCanBus
 

@@ -314,9 +314,9 @@ void SimulatedSuit::realTimeTick()
 {
     // Host frames that arrived while this thread was not scheduled are read before the
     // catch-up steps: a starved simulator must not make its actuator think the host went
-    // quiet (a real node is never starved). Delivery on the in-process bus is a posted call.
+    // quiet (a real node is never starved).
     if (m_device)
-        QCoreApplication::sendPostedEvents(m_device);
+        devices::InProcessCanBus::drainPending(m_device);
     const TimeUs now = m_clock.nowUs();
     // Catch up step by step if the timer was late, so no frame is skipped. A long delay is the
     // simulator's own stall: its actuator must not blame the host for it.

@@ -9,9 +9,11 @@
 // allocate with malloc, not operator new, so counting new alone would miss the allocations
 // that matter. Under ASan or TSan, which own malloc, the sanitizer's allocator hooks count.
 #include "devices/FrameCodec.h"
+#include "devices/InProcessCanBus.h"
 #include "devices/LinkSettings.h"
 #include "devices/LiveSignals.h"
 #include "devices/SuitLink.h"
+#include "devices/SuitLinkThread.h"
 #include "devices/runtime/ControlLoop.h"
 
 #include <QtTest>
@@ -373,6 +375,86 @@ private Q_SLOTS:
                            .arg(handled)
                            .arg(written)
                            .arg(double(allocations) / double(handled), 0, 'f', 2)));
+    }
+
+    void testLinkThreadOverTheInProcessBusAllocatesNothing()
+    {
+        // The whole link thread, event loop included, as `sare bench control` runs it: the suit
+        // writes from this thread at 500 Hz over the in-process bus; the link wakes on its
+        // eventfd, reads, decodes, steps the controller and writes the command back to the
+        // suit's device. Statistics (a queued signal that copies a map) are pushed out of the
+        // window; everything else on that thread counts.
+        devices::LinkSettings settings = devices::LinkSettings::fromConnectionString(
+            QStringLiteral("inprocess:") + devices::InProcessCanBus::uniqueName());
+        settings.heartbeatIntervalMs = 0;
+        settings.identityIntervalMs = 0;
+        settings.statisticsIntervalMs = 1'000'000;
+        devices::InProcessCanDevice suit(settings.interfaceName);
+        QVERIFY(suit.connectDevice());
+        int commands = 0;
+        connect(&suit, &QCanBusDevice::framesReceived, this, [&] {
+            while (suit.framesAvailable())
+                commands += suit.readFrame().frameId() == devices::frame_id::ActuatorCommand;
+        });
+        devices::SuitLinkThread linkThread(settings);
+        devices::SuitLink *link = linkThread.link();
+        MonotonicTimeSource time;
+        SpscQueue<ControlEvent> events{256};
+        ControlLoop loop(*link, time, ControlLoopConfig{},
+                         ControlOutputs{nullptr, nullptr, nullptr, &events});
+        link->setSampleSink(&loop);
+        linkThread.start();
+        QVERIFY(QTest::qWaitFor([&] { return link->state() == devices::SuitLink::State::Connected; }, 5000));
+
+        devices::FrameCodec sks, actuator;
+        int tick = 0;
+        const auto writeSteps = [&](int steps) { // 2 ms apart, as the SKS node sends
+            for (int i = 0; i < steps; ++i) {
+                control::SksSample sample;
+                sample.pressureKpa = 300.0 + 0.03 * double(tick % 5);
+                QVERIFY(suit.writeFrame(sks.encode(sample)));
+                if (tick++ % 2 == 0) {
+                    control::ActuatorStatus status;
+                    status.state = control::ActuatorState::Holding;
+                    QVERIFY(suit.writeFrame(actuator.encode(status)));
+                }
+                QTest::qWait(2);
+            }
+        };
+        const auto measureOnLink = [&](bool on) {
+            std::uint64_t count = 0;
+            QMetaObject::invokeMethod(
+                link,
+                [on, &count] {
+                    t_measuring = on;
+                    count = g_allocations.load();
+                },
+                Qt::BlockingQueuedConnection);
+            return count;
+        };
+        // Warm-up: counter and traffic tables filled, and a burst, because Qt's own receive queue
+        // (QCanBusDevice's private list) grows to the largest batch it has been handed and then
+        // stays: the window below sees the steady state, not that growth.
+        writeSteps(150);
+        for (int i = 0; i < 256; ++i) {
+            control::SksSample sample;
+            sample.pressureKpa = 300.0 + 0.03 * double(i % 5);
+            QVERIFY(suit.writeFrame(sks.encode(sample)));
+        }
+        writeSteps(50);
+        const std::uint64_t handledBefore = loop.framesHandled();
+        const int commandsBefore = commands;
+        const std::uint64_t start = measureOnLink(true);
+        writeSteps(500);
+        QVERIFY(QTest::qWaitFor([&] { return loop.framesHandled() >= handledBefore + 750; }, 5000));
+        const std::uint64_t allocations = measureOnLink(false) - start;
+        const std::uint64_t handled = loop.framesHandled() - handledBefore;
+        linkThread.stop();
+        QVERIFY(commands - commandsBefore >= 300); // the commands did reach the suit
+        QVERIFY2(allocations == 0,
+                 qPrintable(QStringLiteral("%1 heap allocations on the link thread over %2 frames handled")
+                                .arg(allocations)
+                                .arg(handled)));
     }
 };
 
