@@ -66,6 +66,7 @@ InProcessCanDevice::InProcessCanDevice(const QString &busName, QObject *parent)
 InProcessCanDevice::~InProcessCanDevice()
 {
     close(); // unregister before QObject teardown: no writer can reach us after this
+    delete m_wakeNotifier; // before its descriptor goes
     if (m_wakeFd >= 0)
         ::close(m_wakeFd);
 }
