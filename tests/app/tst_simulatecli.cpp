@@ -113,6 +113,24 @@ private slots:
         QVERIFY(o[QStringLiteral("p50")].toDouble() <= o[QStringLiteral("p99")].toDouble());
         QVERIFY(o[QStringLiteral("p99")].toDouble() <= o[QStringLiteral("max")].toDouble());
         QCOMPARE(o[QStringLiteral("unit")].toString(), QStringLiteral("us"));
+        // What the link thread was granted, or why not, whatever this machine permits.
+        const QJsonObject rt = o[QStringLiteral("realtime")].toObject();
+        QVERIFY(rt[QStringLiteral("requested")].toBool());
+        const bool granted = rt[QStringLiteral("granted")].toBool();
+        QCOMPARE(rt[QStringLiteral("policy")].toString(),
+                 granted ? QStringLiteral("SCHED_FIFO") : QStringLiteral("SCHED_OTHER"));
+        QCOMPARE(rt[QStringLiteral("priority")].toInt(), granted ? 50 : 0);
+        QVERIFY(rt[QStringLiteral("memory_locked")].isBool());
+        QVERIFY(granted || !rt[QStringLiteral("reason")].toString().isEmpty());
+    }
+
+    void testBenchControlWithoutRealTimeSaysSo()
+    {
+        const Run r =
+            runSare({QStringLiteral("bench"), QStringLiteral("control"), QStringLiteral("--seconds"),
+                     QStringLiteral("1"), QStringLiteral("--no-realtime")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY2(r.out.contains("link thread: real-time scheduling not requested"), r.out.constData());
     }
 
     void testVirtualCanPortOnRequestIsWatchable()
