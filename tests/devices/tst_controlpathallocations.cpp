@@ -60,7 +60,10 @@ private:
 } // namespace
 
 #ifdef SARE_SANITIZED
-#include <sanitizer/allocator_interface.h>
+// Declared here: GCC ships the runtime function but not its header (allocator_interface.h).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void *,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void *));
 namespace {
 void onMalloc(const volatile void *, std::size_t)
 {
