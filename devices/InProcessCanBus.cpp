@@ -3,6 +3,7 @@
 #include <QCanBus>
 #include <QHash>
 #include <QSocketNotifier>
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <mutex>
@@ -10,6 +11,24 @@
 #include <unistd.h>
 
 namespace sare::devices {
+
+struct InProcessWake {
+    InProcessWake() : fd(eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {}
+    ~InProcessWake()
+    {
+        if (fd >= 0)
+            ::close(fd);
+    }
+    InProcessWake(const InProcessWake &) = delete;
+    InProcessWake &operator=(const InProcessWake &) = delete;
+    void signal() const
+    {
+        const std::uint64_t one = 1;
+        while (::write(fd, &one, sizeof one) < 0 && errno == EINTR) {
+        }
+    }
+    const int fd;
+};
 
 namespace {
 
@@ -55,7 +74,7 @@ void InProcessCanBus::drainPending(QCanBusDevice *device)
 }
 
 InProcessCanDevice::InProcessCanDevice(const QString &busName, QObject *parent)
-    : QCanBusDevice(parent), m_busName(busName), m_wakeFd(eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC))
+    : QCanBusDevice(parent), m_busName(busName), m_wake(std::make_shared<InProcessWake>())
 {
     // Room for a reader a third of a second behind at the suit's rates before a list must grow.
     constexpr qsizetype kBatchFrames = 256;
@@ -65,10 +84,8 @@ InProcessCanDevice::InProcessCanDevice(const QString &busName, QObject *parent)
 
 InProcessCanDevice::~InProcessCanDevice()
 {
-    close(); // unregister before QObject teardown: no writer can reach us after this
-    delete m_wakeNotifier; // before its descriptor goes
-    if (m_wakeFd >= 0)
-        ::close(m_wakeFd);
+    close();               // unregister before QObject teardown: no writer can reach us after this
+    delete m_wakeNotifier; // before its descriptor can go
 }
 
 bool InProcessCanDevice::open()
@@ -77,12 +94,12 @@ bool InProcessCanDevice::open()
         setError(tr("in-process bus: empty bus name"), ConnectionError);
         return false;
     }
-    if (m_wakeFd < 0) {
+    if (m_wake->fd < 0) {
         setError(tr("in-process bus %1: no eventfd").arg(m_busName), ConnectionError);
         return false;
     }
     if (!m_wakeNotifier) { // made here, on the thread the device reads on
-        m_wakeNotifier = new QSocketNotifier(m_wakeFd, QSocketNotifier::Read, this);
+        m_wakeNotifier = new QSocketNotifier(m_wake->fd, QSocketNotifier::Read, this);
         connect(m_wakeNotifier, &QSocketNotifier::activated, this, &InProcessCanDevice::onWake);
     }
     Registry &r = registry();
@@ -122,37 +139,45 @@ bool InProcessCanDevice::writeFrame(const QCanBusFrame &frame)
         setError(tr("in-process bus %1: invalid frame").arg(m_busName), WriteError);
         return false;
     }
+    // Readers are woken after the bus lock is released: one woken inside it (the real-time link
+    // thread preempting this writer) would find the lock held at its own first write and wait
+    // for this thread to be scheduled again.
+    std::array<std::shared_ptr<InProcessWake>, 4> wake;
+    std::size_t woken = 0;
     Registry &r = registry();
     {
         const std::lock_guard lock(r.mutex);
         const auto it = r.buses.constFind(m_busName);
         if (it != r.buses.cend())
-            for (InProcessCanDevice *peer : *it)
-                if (peer != this)
-                    peer->deliver(frame);
+            for (InProcessCanDevice *peer : *it) {
+                if (peer == this || !peer->deliver(frame))
+                    continue;
+                if (woken < wake.size())
+                    wake[woken++] = peer->m_wake; // a reference count, no allocation
+                else
+                    peer->m_wake->signal();
+            }
     }
+    for (std::size_t i = 0; i < woken; ++i)
+        wake[i]->signal();
     emit framesWritten(1);
     return true;
 }
 
-void InProcessCanDevice::deliver(const QCanBusFrame &frame)
+bool InProcessCanDevice::deliver(const QCanBusFrame &frame)
 {
-    {
-        const std::lock_guard lock(m_incomingMutex);
-        m_incoming.append(frame); // within the capacity a previous batch left: no allocation
-        if (m_wakePending)
-            return;
-        m_wakePending = true; // one wake-up per batch, not per frame
-    }
-    const std::uint64_t one = 1;
-    while (::write(m_wakeFd, &one, sizeof one) < 0 && errno == EINTR) {
-    }
+    const std::lock_guard lock(m_incomingMutex);
+    m_incoming.append(frame); // within the capacity a previous batch left: no allocation
+    if (m_wakePending)
+        return false;
+    m_wakePending = true; // one wake-up per batch, not per frame
+    return true;
 }
 
 void InProcessCanDevice::onWake()
 {
     std::uint64_t count = 0;
-    while (::read(m_wakeFd, &count, sizeof count) < 0 && errno == EINTR) {
+    while (::read(m_wake->fd, &count, sizeof count) < 0 && errno == EINTR) {
     }
     drainIncoming();
 }

@@ -20,10 +20,13 @@
 #include <QCanBusDevice>
 #include <QList>
 #include <QString>
+#include <memory>
 
 class QSocketNotifier;
 
 namespace sare::devices {
+
+struct InProcessWake; // the eventfd a device is woken through
 
 class InProcessCanDevice final : public QCanBusDevice {
     Q_OBJECT
@@ -35,8 +38,9 @@ public:
     QString interpretErrorFrame(const QCanBusFrame &) override { return QString(); }
     QString busName() const { return m_busName; }
 
-    void deliver(const QCanBusFrame &frame); // any thread (the bus calls it)
-    void drainIncoming();                    // own thread: take what was delivered now
+    // Any thread, under the bus lock (the bus calls it); true when the reader must be woken.
+    bool deliver(const QCanBusFrame &frame);
+    void drainIncoming(); // own thread: take what was delivered now
 
 protected:
     bool open() override;
@@ -50,7 +54,7 @@ private:
     QList<QCanBusFrame> m_incoming; // writers append under the mutex
     QList<QCanBusFrame> m_draining; // own thread: swapped with m_incoming, emptied, reused
     bool m_wakePending = false;
-    int m_wakeFd = -1;
+    std::shared_ptr<InProcessWake> m_wake; // writers hold it past the bus lock to signal it
     QSocketNotifier *m_wakeNotifier = nullptr;
 };
 
