@@ -21,5 +21,6 @@ sare_add_qtest(tst_emergentefficiency SOURCES tst_emergentefficiency.cpp Efficie
 sare_add_qtest(tst_subjectmodel SOURCES tst_subjectmodel.cpp LIBS sare_sim LABEL devices)
 # Counts every heap allocation on the control path (replaces operator new and malloc in its
 # own executable only).
-sare_add_qtest(tst_controlpathallocations SOURCES tst_controlpathallocations.cpp LIBS sare_runtime LABEL devices)
+sare_add_qtest(tst_controlpathallocations SOURCES tst_controlpathallocations.cpp CountingAllocator.h
+               CountingAllocator.cpp LIBS sare_runtime LABEL devices)
 sare_add_qtest(tst_realtimescheduling SOURCES tst_realtimescheduling.cpp LIBS sare_runtime LABEL devices)

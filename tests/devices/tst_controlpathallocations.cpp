@@ -4,10 +4,8 @@
 // (live view, recorder, frame log, events), over a lift cycle that arms, assists and
 // re-pressurises.
 //
-// Every heap allocation of the measured thread is counted. operator new/delete are replaced
-// here, and so are malloc and its family: Qt's containers (QByteArray, QList, QString)
-// allocate with malloc, not operator new, so counting new alone would miss the allocations
-// that matter. Under ASan or TSan, which own malloc, the sanitizer's allocator hooks count.
+// Every heap allocation of the measured thread is counted, malloc and operator new alike
+// (CountingAllocator: Qt's containers allocate with malloc).
 #include "devices/FrameCodec.h"
 #include "devices/InProcessCanBus.h"
 #include "devices/LinkSettings.h"
@@ -15,192 +13,15 @@
 #include "devices/SuitLink.h"
 #include "devices/SuitLinkThread.h"
 #include "devices/runtime/ControlLoop.h"
+#include "tests/devices/CountingAllocator.h"
 
 #include <QtTest>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <vector>
-
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define SARE_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define SARE_SANITIZED 1
-#endif
-#endif
-
-namespace {
-
-thread_local bool t_measuring = false; // static TLS of the executable: reading it never allocates
-std::atomic<std::uint64_t> g_allocations{0};
-
-void countAllocation()
-{
-    if (t_measuring)
-        g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-
-// Counts the allocations of this thread while it lives.
-class Measure {
-public:
-    Measure() : m_start(g_allocations.load()) { t_measuring = true; }
-    ~Measure() { t_measuring = false; }
-    Measure(const Measure &) = delete;
-    Measure &operator=(const Measure &) = delete;
-    std::uint64_t count() const { return g_allocations.load() - m_start; }
-    void pause() { t_measuring = false; }
-    void resume() { t_measuring = true; }
-
-private:
-    std::uint64_t m_start;
-};
-
-} // namespace
-
-#ifdef SARE_SANITIZED
-// Declared here: GCC ships the runtime function but not its header (allocator_interface.h).
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void *,
-                                                                             std::size_t),
-                                                         void (*free_hook)(const volatile void *));
-namespace {
-void onMalloc(const volatile void *, std::size_t)
-{
-    countAllocation();
-}
-void onFree(const volatile void *) {}
-const int g_hooks = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree);
-} // namespace
-#else
-extern "C" {
-void *__libc_malloc(std::size_t size);
-void *__libc_calloc(std::size_t count, std::size_t size);
-void *__libc_realloc(void *p, std::size_t size);
-void *__libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void *p);
-
-// Interposed for the whole process (the executable's definitions come first); glibc's
-// allocator does the work.
-void *malloc(std::size_t size) noexcept
-{
-    countAllocation();
-    return __libc_malloc(size);
-}
-void *calloc(std::size_t count, std::size_t size) noexcept
-{
-    countAllocation();
-    return __libc_calloc(count, size);
-}
-void *realloc(void *p, std::size_t size) noexcept
-{
-    countAllocation();
-    return __libc_realloc(p, size);
-}
-void *memalign(std::size_t alignment, std::size_t size) noexcept
-{
-    countAllocation();
-    return __libc_memalign(alignment, size);
-}
-void *aligned_alloc(std::size_t alignment, std::size_t size) noexcept
-{
-    countAllocation();
-    return __libc_memalign(alignment, size);
-}
-int posix_memalign(void **out, std::size_t alignment, std::size_t size) noexcept
-{
-    countAllocation();
-    void *p = __libc_memalign(alignment, size);
-    if (!p)
-        return ENOMEM;
-    *out = p;
-    return 0;
-}
-void free(void *p) noexcept
-{
-    __libc_free(p);
-}
-}
-
-namespace {
-void *allocate(std::size_t size)
-{
-    countAllocation();
-    if (void *p = __libc_malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-void *allocateAligned(std::size_t size, std::align_val_t alignment)
-{
-    countAllocation();
-    if (void *p = __libc_memalign(std::size_t(alignment), size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-} // namespace
-
-void *operator new(std::size_t size)
-{
-    return allocate(size);
-}
-void *operator new[](std::size_t size)
-{
-    return allocate(size);
-}
-void *operator new(std::size_t size, const std::nothrow_t &) noexcept
-{
-    countAllocation();
-    return __libc_malloc(size ? size : 1);
-}
-void *operator new[](std::size_t size, const std::nothrow_t &) noexcept
-{
-    countAllocation();
-    return __libc_malloc(size ? size : 1);
-}
-void *operator new(std::size_t size, std::align_val_t alignment)
-{
-    return allocateAligned(size, alignment);
-}
-void *operator new[](std::size_t size, std::align_val_t alignment)
-{
-    return allocateAligned(size, alignment);
-}
-void operator delete(void *p) noexcept
-{
-    __libc_free(p);
-}
-void operator delete[](void *p) noexcept
-{
-    __libc_free(p);
-}
-void operator delete(void *p, std::size_t) noexcept
-{
-    __libc_free(p);
-}
-void operator delete[](void *p, std::size_t) noexcept
-{
-    __libc_free(p);
-}
-void operator delete(void *p, std::align_val_t) noexcept
-{
-    __libc_free(p);
-}
-void operator delete[](void *p, std::align_val_t) noexcept
-{
-    __libc_free(p);
-}
-void operator delete(void *p, std::size_t, std::align_val_t) noexcept
-{
-    __libc_free(p);
-}
-void operator delete[](void *p, std::size_t, std::align_val_t) noexcept
-{
-    __libc_free(p);
-}
-#endif
 
 using namespace sare;
 using namespace sare::runtime;
+using sare::test::Measure;
 
 namespace {
 
@@ -429,8 +250,8 @@ private Q_SLOTS:
             QMetaObject::invokeMethod(
                 link,
                 [on, &count] {
-                    t_measuring = on;
-                    count = g_allocations.load();
+                    sare::test::countAllocationsOnThisThread(on);
+                    count = sare::test::allocationsCounted();
                 },
                 Qt::BlockingQueuedConnection);
             return count;
