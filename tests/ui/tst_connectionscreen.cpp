@@ -59,6 +59,9 @@ private Q_SLOTS:
         QTest::mouseClick(rig.window.findChild<QToolButton *>(QStringLiteral("diagnostics")), Qt::LeftButton);
         QVERIFY(diagnostics->isVisible());
         QTRY_VERIFY(diagnostics->text().contains(QStringLiteral("Host stalls")));
+        // The simulated suit's link thread does not ask for real time; a hardware one says what it got.
+        QVERIFY(
+            diagnostics->text().contains(QStringLiteral("Link thread: real-time scheduling not requested")));
 
         // Disconnect: the table and the status bar say so.
         QTest::mouseClick(rig.window.findChild<QPushButton *>(QStringLiteral("disconnectButton")),
