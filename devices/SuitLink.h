@@ -17,7 +17,6 @@
 #include "devices/SuitMessages.h"
 
 #include <QCanBusDevice>
-#include <QMutex>
 #include <QObject>
 #include <QPointer>
 #include <QTimer>
@@ -53,11 +52,12 @@ public:
     void requestIdentity(std::uint8_t targetNode = kAllNodes);
     void send(const OutgoingMessage &message); // any protocol message (simulated nodes)
 
-    LinkStatistics lastStatistics() const; // copy of the last statisticsUpdated
-
     // Link thread only: reads every frame the device already holds (so timeouts are judged
     // after them), and the host clock at which the frame being handled was read.
     void drainReceived();
+    // Link thread only: the receive path of one frame as read from the device (decode, sink,
+    // signals). readFrames() calls it per frame; tests drive it directly.
+    void handleFrame(const QCanBusFrame &frame);
     control::TimeUs frameReadWallUs() const { return m_frameWallUs; }
     control::TimeUs frameReceivedUs() const { return m_frameUs; } // the time it is judged at
 
@@ -120,9 +120,6 @@ private:
     QTimer m_heartbeatTimer;
     QTimer m_identityTimer;
     QTimer m_statisticsTimer;
-
-    mutable QMutex m_statisticsMutex;
-    LinkStatistics m_published;
 };
 
 } // namespace sare::devices

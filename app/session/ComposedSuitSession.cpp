@@ -45,6 +45,7 @@ ComposedSuitSession::ComposedSuitSession(const QString &connection,
         m_suit = std::make_unique<sim::SimulatedSuit>(config, m_clock);
         options.peer = m_suit.get();
         options.time = &m_clock;
+        options.realTimeScheduling = false; // SCHED_FIFO and locked memory are for the hardware
     }
     if (wearer) {
         options.spine = wearer->spine;

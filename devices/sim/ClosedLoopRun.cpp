@@ -138,6 +138,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
     so.settings = options.controller;
     so.spine = suit.config().subject.spine; // the subject's own sensor height (SubjectModel)
     so.spineSource = QStringLiteral("simulated subject model");
+    so.realTimeScheduling = options.realTimeScheduling;
     runtime::SuitSession session(so);
     SimulatedRunMonitor monitor(&session.auxiliaryInput(), suit.config().emg.sampleRateHz);
     Operator op(monitor, session, options);
@@ -216,6 +217,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopOptions &options)
     result.finalActuatorState = suit.actuator().state();
     result.latency = session.latency();
     result.hostStalls = status.hostStalls;
+    result.realTime = status.realTime;
     result.recordDropped = status.recordDropped;
     result.frameLogDropped = status.frameLogDropped;
     session.pollEvents();
