@@ -6,9 +6,11 @@
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
+#include "app/cli/SessionReport.h"
 #include "app/cli/StopSignals.h"
 
 #include "devices/LinkSettings.h"
+#include "devices/runtime/RealTimeScheduling.h"
 #include "devices/sim/ClosedLoopRun.h"
 #include "devices/sim/SimClock.h"
 #include "devices/sim/SimulatedSuit.h"
@@ -27,7 +29,7 @@ namespace {
 
 const char *const kEmulateUsage =
     R"(usage: sare emulate --connect URL [--subject N] [--scenario S] [--inject FAULT@SEC ...]
-                    [--duration S] [--first-lift S] [--json]
+                    [--duration S] [--first-lift S] [--no-realtime] [--json]
 
   --connect URL       the bus: socketcan:vcan0, virtualcan:tcp://127.0.0.1:PORT/can0, or
                       PLUGIN:INTERFACE of another installed Qt CAN plugin (not sim: that is the
@@ -40,6 +42,8 @@ const char *const kEmulateUsage =
                       status-lost, heartbeat-lost, estop
   --duration S        stop after S seconds (default: until SIGINT/SIGTERM)
   --first-lift S      the worker stands upright this long before the first lift (default 3)
+  --no-realtime       do not ask for real-time scheduling (SCHED_FIFO 40, below the host's link
+                      thread) for the nodes' steps
   --json              print what was sent and received as one JSON object at the end
 
 Prints "emulate: ..." on stderr once its bus device is connected. The actuator node holds its
@@ -51,6 +55,7 @@ struct EmulateOptions {
     sim::ClosedLoopOptions suit; // the same suit as `sare simulate` for this subject and scenario
     double durationS = 30.0 * 24 * 3600;
     bool json = false;
+    bool noRealTime = false;
 };
 
 EmulateOptions parse(const QStringList &args, bool *help)
@@ -58,7 +63,7 @@ EmulateOptions parse(const QStringList &args, bool *help)
     const CommandLine cl(args,
                          {QStringLiteral("connect"), QStringLiteral("subject"), QStringLiteral("scenario"),
                           QStringLiteral("inject"), QStringLiteral("duration"), QStringLiteral("first-lift")},
-                         {QStringLiteral("json"), QStringLiteral("help")});
+                         {QStringLiteral("json"), QStringLiteral("no-realtime"), QStringLiteral("help")});
     *help = cl.flag(QStringLiteral("help"));
     EmulateOptions o;
     if (*help)
@@ -92,6 +97,7 @@ EmulateOptions parse(const QStringList &args, bool *help)
         o.durationS = cl.number(QStringLiteral("duration"), 0.1, 30.0 * 24 * 3600);
     o.suit.firstLiftAtS = cl.number(QStringLiteral("first-lift"), 3.0, 0.0, 3600.0);
     o.json = cl.flag(QStringLiteral("json"));
+    o.noRealTime = cl.flag(QStringLiteral("no-realtime"));
     return o;
 }
 
@@ -106,6 +112,14 @@ int runEmulate(const QStringList &args)
     const devices::LinkSettings &bus = o.bus;
 
     StopSignals::install();
+    // The nodes' 1 ms steps on time as firmware keeps them, on a loaded bench machine too: real-time
+    // scheduling below the host's link thread (50), so on one machine the host is never preempted
+    // by its own suit. No memory lock: a bench tool, not the control path.
+    runtime::RealTimeRequest rt;
+    rt.enabled = !o.noRealTime;
+    rt.priority = 40;
+    rt.lockMemory = false;
+    const runtime::RealTimeScheduling scheduling(rt);
     sim::SimClock clock(sim::SimClock::Mode::RealTime);
     sim::SimulatedSuit suit(sim::simulatedSuitConfig(o.suit), clock);
     suit.setStopCondition([] { return StopSignals::received() != 0; });
@@ -144,7 +158,8 @@ int runEmulate(const QStringList &args)
                        {QStringLiteral("host_frames_received"), double(suit.hostFramesReceived())},
                        {QStringLiteral("write_failures"), double(suit.writeFailures())},
                        {QStringLiteral("lifts"), suit.liftsCompleted()},
-                       {QStringLiteral("interrupted_by_signal"), StopSignals::received()}};
+                       {QStringLiteral("interrupted_by_signal"), StopSignals::received()},
+                       {QStringLiteral("realtime"), realTimeJson(scheduling.grant())}};
     QJsonArray faults;
     for (const sim::ScheduledFault &f : o.suit.faults)
         faults.append(QJsonObject{{QStringLiteral("fault"), QLatin1String(sim::toString(f.kind))},

@@ -104,10 +104,23 @@ QJsonObject sessionReportJson(const runtime::SuitSession &session, control::Time
                                   {QStringLiteral("limit"), f.record.limit}});
     o[QStringLiteral("faults")] = faults;
     o[QStringLiteral("host_stalls")] = double(st.hostStalls);
+    o[QStringLiteral("realtime")] = realTimeJson(st.realTime); // the link thread's
     o[QStringLiteral("rings_dropped")] =
         QJsonObject{{QStringLiteral("recorder"), double(st.recordDropped)},
                     {QStringLiteral("frame_log"), double(st.frameLogDropped)},
                     {QStringLiteral("events"), double(st.eventsDropped)}};
+    return o;
+}
+
+QJsonObject realTimeJson(const runtime::RealTimeGrant &g)
+{
+    QJsonObject o;
+    o[QStringLiteral("requested")] = g.requested;
+    o[QStringLiteral("granted")] = g.granted;
+    o[QStringLiteral("policy")] = g.policy;
+    o[QStringLiteral("priority")] = g.priority;
+    o[QStringLiteral("memory_locked")] = g.memoryLocked;
+    o[QStringLiteral("reason")] = g.reason;
     return o;
 }
 

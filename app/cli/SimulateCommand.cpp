@@ -78,18 +78,6 @@ QJsonObject latencyJson(const runtime::LatencyHistogram &h, double scale)
     return o;
 }
 
-QJsonObject realTimeJson(const runtime::RealTimeGrant &g)
-{
-    QJsonObject o;
-    o[QStringLiteral("requested")] = g.requested;
-    o[QStringLiteral("granted")] = g.granted;
-    o[QStringLiteral("policy")] = g.policy;
-    o[QStringLiteral("priority")] = g.priority;
-    o[QStringLiteral("memory_locked")] = g.memoryLocked;
-    o[QStringLiteral("reason")] = g.reason;
-    return o;
-}
-
 QJsonObject resultJson(const sim::ClosedLoopOptions &options, const sim::ClosedLoopResult &r)
 {
     QJsonObject o;
