@@ -216,7 +216,9 @@ void SessionRecorder::handleAux(const AuxRecord &r)
     case AuxRecord::Kind::LiftEnd: {
         const TimeUs start =
             std::size_t(r.index) < m_liftStartUs.size() ? m_liftStartUs[std::size_t(r.index)] : r.timeUs;
-        annotate(start, double(r.timeUs - start) * 1e-6, QStringLiteral("lift %1").arg(r.index + 1));
+        // Simulation truth, named apart from a trial's "lift N" marks (a lift the runner counted),
+        // so a reader of the file never takes one for the other.
+        annotate(start, double(r.timeUs - start) * 1e-6, QStringLiteral("sim lift %1").arg(r.index + 1));
         break;
     }
     case AuxRecord::Kind::FaultInjected:

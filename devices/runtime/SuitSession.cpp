@@ -289,8 +289,13 @@ bool SuitSession::stopRecording(QString *error)
 
 void SuitSession::mark(const QString &text)
 {
+    markAt(m_time->nowUs(), text);
+}
+
+void SuitSession::markAt(control::TimeUs atUs, const QString &text)
+{
     if (m_writer)
-        m_writer->recorder().mark(m_time->nowUs(), text);
+        m_writer->recorder().mark(atUs, text);
 }
 
 bool SuitSession::startFrameLog(const QString &path, QString *error)

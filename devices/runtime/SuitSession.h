@@ -107,6 +107,9 @@ public:
     bool startRecording(const RecordingRequest &request, QString *error);
     bool stopRecording(QString *error);
     void mark(const QString &text);
+    // An annotation at a given session time (a trial's lift at the strain sample that ended it,
+    // not when the trial service got round to it).
+    void markAt(control::TimeUs atUs, const QString &text);
     bool startFrameLog(const QString &path, QString *error);
     bool stopFrameLog(QString *error);
 

@@ -237,8 +237,10 @@ void TrialService::carryOut(const std::vector<trial::TrialEvent> &events)
         case K::StartRecording: startRecording(e.text); break;
         case K::StopRecording: stopRecording(); break;
         case K::Annotate:
+            // At the runner's time, the session time of the strain sample (or clock step) that
+            // caused it: a lift's mark lies on the sample that ended the lift in the file.
             if (m_session)
-                m_session->mark(e.text);
+                m_session->markAt(control::TimeUs(std::llround(e.timeS * 1e6)), e.text);
             break;
         case K::PhaseChanged: setUpWorker(e); break;
         default: break;

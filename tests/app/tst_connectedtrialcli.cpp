@@ -18,6 +18,7 @@
 #include <QTcpServer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 
 namespace {
 
@@ -49,6 +50,35 @@ struct TrialProcess {
         return QJsonDocument::fromJson(process.readAllStandardOutput()).object();
     }
 };
+
+// From the file alone, with the channels' and annotations' onsets as the reader applies them
+// (the first record's sub-second start included): each lift the trial counted is marked at the
+// strain sample that ended it, the first under the lower threshold (3 %) after the lift, within
+// one sample period plus one frame (2 ms each at 500 Hz).
+void checkLiftMarksLieOnTheStrain(const sare::storage::Recording &rec, const QString &file)
+{
+    const sare::storage::Channel *strain = rec.findChannel(QStringLiteral("Strain"));
+    QVERIFY2(strain && strain->sampleRateHz == 500.0, qPrintable(file));
+    constexpr double kLowerPct = 3.0;
+    int marks = 0;
+    for (const sare::storage::Event &e : rec.events) {
+        // The trial's marks; the simulator's own are "sim lift N".
+        if (!e.text.startsWith(QLatin1String("lift ")) || e.text.contains(QLatin1String("invalid")))
+            continue;
+        ++marks;
+        const long k = std::lround((e.timeS - strain->startOffsetS) * strain->sampleRateHz);
+        bool crossing = false;
+        for (long j = std::max(1L, k - 2); j <= k + 2 && j < long(strain->samples.size()); ++j)
+            crossing = crossing || (strain->samples[std::size_t(j)] < kLowerPct &&
+                                    strain->samples[std::size_t(j - 1)] >= kLowerPct);
+        QVERIFY2(crossing,
+                 qPrintable(QStringLiteral("%1: '%2' at %3 s is not where the strain fell under %4 %")
+                                .arg(file, e.text)
+                                .arg(e.timeS)
+                                .arg(kLowerPct)));
+    }
+    QVERIFY2(marks >= 2, qPrintable(file));
+}
 
 QStringList common(const QString &protocol, const QString &out)
 {
@@ -92,9 +122,7 @@ private Q_SLOTS:
             QCOMPARE(run[QStringLiteral("valid_lifts")].toInt(), 2);
             const QString file = run[QStringLiteral("file")].toString();
             QVERIFY2(QFileInfo::exists(file), qPrintable(file));
-            // The simulated worker's sensor height is the one the channels were computed with.
-            const auto rec = sare::storage::RecordingReader().read(file);
-            QVERIFY(rec.findChannel(QStringLiteral("Lumbar flexion")));
+            checkLiftMarksLieOnTheStrain(sare::storage::RecordingReader().read(file), file);
         }
         QCOMPARE(o[QStringLiteral("suit")][QStringLiteral("latched_fault")].toString(),
                  QStringLiteral("none"));

@@ -160,7 +160,7 @@ private Q_SLOTS:
                   QStringLiteral("end %1 run 1").arg(trial::scenarioName(run.scenario))})
                 QVERIFY2(texts.contains(want), qPrintable(name + QStringLiteral(": ") + texts.join('|')));
             // The runner's lift marks are instants at the counted lift's end, inside the recording;
-            // the simulated suit's own "lift N" annotations (its ground truth) span the movement.
+            // the simulated suit's own "sim lift N" annotations (its ground truth) span the movement.
             const storage::Recording rec = storage::RecordingReader().read(path);
             for (const trial::CountedLift &lift : run.lifts) {
                 const double endInFileS = lift.endS - run.recordingStartS;
