@@ -164,7 +164,7 @@ private slots:
             texts << e.text;
         const QString all = texts.join(QLatin1Char('|'));
         QVERIFY2(all.contains(QStringLiteral("scenario start")), qPrintable(all));
-        QVERIFY(all.contains(QStringLiteral("lift 1")));
+        QVERIFY(all.contains(QStringLiteral("sim lift 1"))); // the simulated worker's own, its ground truth
         QVERIFY(all.contains(QStringLiteral("assist on")));
         QVERIFY(all.contains(QStringLiteral("inject estop")));
         QVERIFY(all.contains(QStringLiteral("fault e-stop")));
