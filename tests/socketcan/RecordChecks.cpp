@@ -296,10 +296,15 @@ void TestSocketCanVm::fullTransmitQueue()
                                                        "rate", "1100kbit", "burst", "256", "limit", "16"});
     if (!tbf.isEmpty())
         QSKIP(qPrintable(QStringLiteral("no token-bucket qdisc in this VM (sch_tbf): %1").arg(tbf)));
+    // The nodes and the host at normal priority, as the flooders are: with SCHED_FIFO (the
+    // default of both) they win the queue against the flood nearly every time, and a full queue
+    // is what this check is about.
+    qputenv("SARE_NO_REALTIME", "1");
     auto suit = startEmulate(QStringLiteral("flood-emulate"), QStringLiteral("unloaded-unassisted"));
-    QVERIFY(suit);
     const QString edf = workPath(QStringLiteral("flood.edf"));
     auto rec = startRecord(QStringLiteral("flood-record"), edf, 8);
+    qunsetenv("SARE_NO_REALTIME");
+    QVERIFY(suit);
     QVERIFY(rec);
     // The flood while the recording runs, not while record is still starting (seconds in the VM).
     QVERIFY2(rec->waitForStderr("record: connected", 60000), qPrintable(rec->describe()));
@@ -327,9 +332,11 @@ void TestSocketCanVm::fullTransmitQueue()
     const QJsonObject e = suit->json(&error);
     qInfo("record: %s", qPrintable(summary(r)));
     qInfo("emulate: %s", qPrintable(jsonText(e)));
+    // Each side counts what the kernel refused; which side meets the full queue is the scheduler's.
     const double failed =
         r[QStringLiteral("tx_failed")].toDouble() + r[QStringLiteral("tx_dropped")].toDouble();
-    QVERIFY2(failed > 0, qPrintable(QStringLiteral("no send failure counted: %1").arg(jsonText(r))));
-    QVERIFY2(e[QStringLiteral("write_failures")].toDouble() > 0,
-             qPrintable(QStringLiteral("emulate counted no write failure: %1").arg(jsonText(e))));
+    const double suitFailed = e[QStringLiteral("write_failures")].toDouble();
+    qInfo("send failures counted: host %g, nodes %g", failed, suitFailed);
+    QVERIFY2(failed + suitFailed > 0,
+             qPrintable(QStringLiteral("no send failure counted: %1 / %2").arg(jsonText(r), jsonText(e))));
 }
