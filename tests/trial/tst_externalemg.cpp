@@ -1,7 +1,7 @@
 // External EMG per scenario run (docs/trials.md, "External EMG"): a simulated
 // trial recorded with `sare trial run --db`, its EMG written out again as the
 // lab's files would hold it — a CSV that started 7.25 s before the suit's
-// recording, an EDF+ that started 3 s before with the same "lift 1"
+// recording, an EDF+ that started 3 s before with the same "sim lift 1"
 // annotation — attached with `sare trial attach-emg` by offset and by
 // annotation, then `sare report --db` analyses the session again: the same E
 // as from the suit's own EMG, the channel named after the file, and a run
@@ -158,12 +158,12 @@ private slots:
                      m_tmp.filePath("missing.csv"), "--channel", "2", "--offset", "0"});
         QCOMPARE(r.exitCode, 1);
         r = runSare({"trial", "attach-emg", "--db", m_db, "--run", id, "--file", csv, "--channel", "2",
-                     "--offset", "0", "--align-annotation", "lift 1"});
+                     "--offset", "0", "--align-annotation", "sim lift 1"});
         QCOMPARE(r.exitCode, 2); // one of the two, not both
         r = runSare({"trial", "attach-emg", "--db", m_db, "--run", id, "--file", csv, "--channel", "2",
-                     "--align-annotation", "lift 1"});
+                     "--align-annotation", "sim lift 1"});
         QCOMPARE(r.exitCode, 1); // a CSV carries no annotations
-        QVERIFY2(r.err.contains("\"lift 1\" is not in bad.csv"), r.err.constData());
+        QVERIFY2(r.err.contains("\"sim lift 1\" is not in bad.csv"), r.err.constData());
 
         QString error;
         auto db = storage::StudioDatabase::open(m_db, &error);
@@ -195,15 +195,16 @@ private slots:
                      << "--offset"
                      << "-7.25";
             } else {
-                const auto lift1 = std::find_if(suit.events.begin(), suit.events.end(),
-                                                [](const storage::Event &e) { return e.text == "lift 1"; });
+                const auto lift1 =
+                    std::find_if(suit.events.begin(), suit.events.end(),
+                                 [](const storage::Event &e) { return e.text == "sim lift 1"; });
                 QVERIFY(lift1 != suit.events.end());
                 const QString edf = m_tmp.filePath(run.recording + "-lab.edf");
-                writeEdf(edf, emg, 3, lift1->timeS, "lift 1");
+                writeEdf(edf, emg, 3, lift1->timeS, "sim lift 1");
                 args << "--file" << edf << "--channel"
                      << "LES R"
                      << "--align-annotation"
-                     << "lift 1";
+                     << "sim lift 1";
             }
             const auto r = runSare(args);
             QVERIFY2(r.exitCode == 0, r.err.constData());
@@ -215,7 +216,7 @@ private slots:
                      qPrintable(QString::number(o["offset_s"].toDouble(), 'g', 12)));
         }
         const auto list = runSare({"trial", "list", "--db", m_db});
-        QVERIFY2(list.out.contains("EMG from") && list.out.contains("annotation:lift 1"),
+        QVERIFY2(list.out.contains("EMG from") && list.out.contains("annotation:sim lift 1"),
                  list.out.constData());
 
         const auto r =
