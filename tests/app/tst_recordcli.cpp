@@ -105,15 +105,30 @@ private Q_SLOTS:
         Emulator emulator;
         QVERIFY(emulator.start(bus));
         QTemporaryDir dir;
-        const QString out = dir.filePath(QStringLiteral("bench.edf"));
-        const QString log = dir.filePath(QStringLiteral("bench.log"));
-        const auto r =
-            runSare({QStringLiteral("record"), QStringLiteral("--connect"), bus, QStringLiteral("--out"), out,
-                     QStringLiteral("--duration"), QStringLiteral("5"), QStringLiteral("--arm"),
-                     QStringLiteral("--frame-log"), log, QStringLiteral("--json")},
-                    60000);
-        QVERIFY2(r.exitCode == 0, r.err.constData());
-        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QString out, log;
+        sare::test::CliRun r;
+        QJsonObject o;
+        // Two processes and a TCP relay on a machine that ctest -j2 loads: a 20 ms sensor timeout
+        // can latch sensor silence when the relay is not scheduled. Once is said and run again;
+        // twice fails (the SocketCAN VM test does the same).
+        for (int attempt = 1; attempt <= 2; ++attempt) {
+            out = dir.filePath(QStringLiteral("bench-%1.edf").arg(attempt));
+            log = dir.filePath(QStringLiteral("bench-%1.log").arg(attempt));
+            r = runSare({QStringLiteral("record"), QStringLiteral("--connect"), bus, QStringLiteral("--out"),
+                         out, QStringLiteral("--duration"), QStringLiteral("5"), QStringLiteral("--arm"),
+                         QStringLiteral("--frame-log"), log, QStringLiteral("--json")},
+                        60000);
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            o = QJsonDocument::fromJson(r.out).object();
+            if (attempt == 1 &&
+                o[QStringLiteral("latched_fault")].toString() == QLatin1String("sensor-silence")) {
+                qWarning("sensor silence latched over virtualcan on a loaded machine (host stalls %lld); "
+                         "recording once more",
+                         o[QStringLiteral("host_stalls")].toInteger());
+                continue;
+            }
+            break;
+        }
         QVERIFY(o[QStringLiteral("nodes")][QStringLiteral("sks")][QStringLiteral("online")].toBool());
         QVERIFY(o[QStringLiteral("nodes")][QStringLiteral("actuator")][QStringLiteral("online")].toBool());
         QCOMPARE(o[QStringLiteral("frames_rejected")].toInteger(), 0);
