@@ -173,7 +173,7 @@ void TrialService::tick()
     keepArmed(st);
     // Arming is refused while the subject is bent (e.g. resumed mid-lift): such a lift is not
     // an assisted one, and the runner counts it invalid and cues another.
-    m_runner->noteAssistance(sessionNowS(), assisting());
+    m_runner->noteAssistance(sessionNowS(), control::isAssistActive(st.controllerState));
     // Every strain sample in time order, so lifts are counted as the controller saw them.
     for (const devices::LiveSample &s : m_strain->samplesAfter(m_fedUntilS)) {
         if (s.timeS <= m_fedUntilS)
@@ -265,11 +265,6 @@ void TrialService::setUpWorker(const trial::TrialEvent &e)
                       trial::isAssisted(*e.scenario));
     else if (e.phase == trial::TrialPhase::Finished || e.phase == trial::TrialPhase::Aborted)
         m_workerSetup(0.0, true);
-}
-
-bool TrialService::assisting() const
-{
-    return m_session && control::isAssistActive(m_session->status().controllerState);
 }
 
 void TrialService::noteChanges()

@@ -119,7 +119,6 @@ private:
     void noteAbandonFailure(const QString &error);
     void setUpWorker(const trial::TrialEvent &phaseChange);
     double sessionNowS() const;
-    bool assisting() const;
     template <typename Command> bool command(QString *error, Command &&c);
 
     QTimer m_timer;
