@@ -30,7 +30,7 @@ MinimumJerkPoint minimumJerk(double timeS, double durationS)
 }
 
 LiftTrajectory::LiftTrajectory(const LiftProfile &profile, std::uint64_t seed)
-    : m_profile(profile), m_seed(seed)
+    : m_profile(profile), m_seed(seed), m_ownOriginS(profile.startDelayS)
 {
     const double movement = profile.flexionS + profile.holdS + profile.extensionS;
     if (!(profile.flexionS > 0) || !(profile.extensionS > 0) || profile.holdS < 0 || profile.startDelayS < 0)
@@ -39,6 +39,8 @@ LiftTrajectory::LiftTrajectory(const LiftProfile &profile, std::uint64_t seed)
         throw std::invalid_argument("LiftTrajectory: period shorter than flexion + hold + extension");
     if (profile.hipMinDeg > profile.hipMaxDeg || profile.lumbarMinDeg > profile.lumbarMaxDeg)
         throw std::invalid_argument("LiftTrajectory: depth range min above max");
+    if (profile.cueReactionS < 0)
+        throw std::invalid_argument("LiftTrajectory: negative cue reaction time");
 }
 
 void LiftTrajectory::depthOf(int index, double &hipRad, double &lumbarRad) const
@@ -51,19 +53,78 @@ void LiftTrajectory::depthOf(int index, double &hipRad, double &lumbarRad) const
 
 int LiftTrajectory::liftsStartedBy(double timeS) const
 {
-    if (timeS < m_profile.startDelayS)
-        return 0;
-    return int(std::floor((timeS - m_profile.startDelayS) / m_profile.periodS)) + 1;
+    return latestLiftAt(timeS).index + 1;
+}
+
+LiftTrajectory::LiftAt LiftTrajectory::ownLiftAt(double timeS) const
+{
+    if (timeS < m_ownOriginS)
+        return {};
+    const int n = int(std::floor((timeS - m_ownOriginS) / m_profile.periodS));
+    return {m_ownFirstIndex + n, m_ownOriginS + n * m_profile.periodS};
+}
+
+LiftTrajectory::LiftAt LiftTrajectory::latestLiftAt(double timeS) const
+{
+    if (timeS < m_switchS)
+        return ownLiftAt(timeS); // before any switch (times only go forward across one)
+    if (!m_followsCues) {
+        const LiftAt own = ownLiftAt(timeS);
+        return own.index >= 0 ? own : m_beforeSwitch;
+    }
+    const auto after = std::upper_bound(m_cuedStartsS.begin(), m_cuedStartsS.end(), timeS);
+    if (after == m_cuedStartsS.begin())
+        return m_beforeSwitch;
+    const int k = int(after - m_cuedStartsS.begin()) - 1;
+    return {m_cuedFirstIndex + k, m_cuedStartsS[std::size_t(k)]};
+}
+
+void LiftTrajectory::followCues(bool on, double atS)
+{
+    if (on == m_followsCues)
+        return;
+    const LiftAt last = latestLiftAt(atS);
+    m_beforeSwitch = last;
+    m_switchS = atS;
+    if (on) {
+        m_cuedStartsS.clear();
+        m_cuedFirstIndex = last.index + 1;
+        if (last.index >= 0 && atS < last.startS + movementS()) { // the lift under way completes
+            m_cuedStartsS.push_back(last.startS);
+            m_cuedFirstIndex = last.index;
+        }
+    } else {
+        // Upright for the rest of a period, then the own cadence again.
+        m_ownFirstIndex = last.index + 1;
+        m_ownOriginS = std::max(atS, last.index >= 0 ? last.startS + m_profile.periodS : atS);
+    }
+    m_followsCues = on;
+}
+
+void LiftTrajectory::cue(double atS)
+{
+    if (!m_followsCues)
+        return;
+    double startS = atS + m_profile.cueReactionS;
+    if (!m_cuedStartsS.empty()) {
+        if (m_cuedStartsS.back() > atS)
+            return; // one is waiting: this cue is the same lift to the subject
+        startS = std::max(startS, m_cuedStartsS.back() + m_profile.periodS);
+    } else if (m_beforeSwitch.index >= 0) {
+        startS = std::max(startS, m_beforeSwitch.startS + m_profile.periodS);
+    }
+    m_cuedStartsS.push_back(startS);
 }
 
 JointState LiftTrajectory::at(double timeS) const
 {
     JointState s;
-    if (timeS < m_profile.startDelayS)
+    const LiftAt lift = latestLiftAt(timeS);
+    if (lift.index < 0)
         return s;
-    const int index = liftsStartedBy(timeS) - 1;
+    const int index = lift.index;
     s.liftIndex = index;
-    const double local = timeS - liftStartS(index);
+    const double local = timeS - lift.startS;
     double hipDepth = 0, lumbarDepth = 0;
     depthOf(index, hipDepth, lumbarDepth);
 

@@ -4,8 +4,15 @@
 // minimum-jerk profile (Flash & Hogan 1985) so velocities and accelerations are
 // smooth for the inverse dynamics. Each lift's depth varies a little, drawn
 // deterministically from the seed and the lift's index.
+//
+// In a trial the subject follows the cues instead (followCues): upright until
+// cued, each lift starting a reaction time after its cue, never sooner than one
+// period after the previous lift's start (the subject's own pace is the
+// fastest), and at most one cue waiting; a lift under way at the switch is
+// completed. Times only go forward across a switch or a cue.
 
 #include <cstdint>
+#include <vector>
 
 namespace sare::sim {
 
@@ -18,6 +25,9 @@ struct LiftProfile {
     double flexionS = 1.5;
     double holdS = 0.4;
     double extensionS = 1.5;
+    // Cue to the start of the stoop: simple reaction times to a visual or auditory cue are about
+    // 0.2-0.3 s in healthy adults; the longer end, as a whole-body movement follows.
+    double cueReactionS = 0.3;
     // At the bottom of a stoop lift the hands reach a load at the feet: trunk inclination
     // about 105-120°. The lumbar part is what the SKS sees; the paper puts the spine's axial
     // strain in stoop lifting at up to 20 % (ref [21]), i.e. ~57° here (κL, DESIGN §4), so
@@ -47,6 +57,13 @@ public:
     JointState at(double timeS) const;
     const LiftProfile &profile() const { return m_profile; }
 
+    // From atS on: lift only when cued (true), or at the own cadence again, from one period on.
+    void followCues(bool on, double atS);
+    bool followsCues() const { return m_followsCues; }
+    // A cue heard at atS; ignored while a cued lift is still waiting to start.
+    void cue(double atS);
+
+    // Own cadence: the start of lift `index` (before any switch to cues).
     double liftStartS(int index) const { return m_profile.startDelayS + index * m_profile.periodS; }
     double liftEndS(int index) const
     {
@@ -58,8 +75,25 @@ public:
     void depthOf(int index, double &hipRad, double &lumbarRad) const;
 
 private:
+    struct LiftAt {
+        int index = -1;      // -1: none has started
+        double startS = 0.0; // when it started
+    };
+    LiftAt ownLiftAt(double timeS) const;
+    LiftAt latestLiftAt(double timeS) const;
+    double movementS() const { return m_profile.flexionS + m_profile.holdS + m_profile.extensionS; }
+
     LiftProfile m_profile;
     std::uint64_t m_seed;
+    // Own cadence: lift ownFirstIndex starts at ownOriginS, one every period.
+    double m_ownOriginS = 0.0;
+    int m_ownFirstIndex = 0;
+    // Cued: the lifts' starts since the switch; cuedFirstIndex is the first one's index.
+    bool m_followsCues = false;
+    double m_switchS = 0.0;
+    LiftAt m_beforeSwitch; // the last lift started before the latest switch
+    std::vector<double> m_cuedStartsS;
+    int m_cuedFirstIndex = 0;
 };
 
 } // namespace sare::sim

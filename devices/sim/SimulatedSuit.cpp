@@ -205,6 +205,12 @@ void SimulatedSuit::doStep(TimeUs timeUs)
     if (const bool worn = m_requestedMsamCoupled.load(std::memory_order_relaxed);
         worn != m_subject.config().msamCoupled)
         m_subject.setMsamCoupled(worn);
+    if (const bool cued = m_requestedFollowsCues.load(std::memory_order_relaxed);
+        cued != m_subject.trajectory().followsCues())
+        m_subject.followCues(cued, timeS);
+    for (const std::uint64_t heard = m_cuesHeard.load(std::memory_order_relaxed); m_cuesTaken < heard;
+         ++m_cuesTaken)
+        m_subject.cueLift(timeS);
     m_lastSample = m_subject.sample(timeS, m_actuator.positionMm());
     const SubjectSample &s = m_lastSample;
 

@@ -108,6 +108,10 @@ public:
     // would: the box for the loaded ones, the MSAM for the assisted ones).
     void setHandLoadKg(double kg) { m_requestedHandLoadKg.store(kg, std::memory_order_relaxed); }
     void setMsamCoupled(bool coupled) { m_requestedMsamCoupled.store(coupled, std::memory_order_relaxed); }
+    // Any thread, from the suit's next step: the worker lifts only when cued (a trial), or at its own
+    // cadence; cueLift is one cue heard now (LiftTrajectory::followCues, cue).
+    void setFollowsCues(bool on) { m_requestedFollowsCues.store(on, std::memory_order_relaxed); }
+    void cueLift() { m_cuesHeard.fetch_add(1, std::memory_order_relaxed); }
 
     // SuitPeer: the session's bus; startRealTime() runs until stop() (or realTimeDurationS).
     QObject *peerObject() override { return this; }
@@ -162,6 +166,9 @@ private:
     VirtualSubject m_subject;
     std::atomic<double> m_requestedHandLoadKg;
     std::atomic<bool> m_requestedMsamCoupled;
+    std::atomic<bool> m_requestedFollowsCues{false};
+    std::atomic<std::uint64_t> m_cuesHeard{0};
+    std::uint64_t m_cuesTaken = 0; // the suit's thread
     SksSensorNode m_sks;
     ActuatorNode m_actuator;
     SyntheticEmg m_emg;

@@ -82,6 +82,9 @@ public:
     void setHandLoadKg(double kg) { m_config.handLoadKg = kg; }
     void setMsamCoupled(bool coupled) { m_config.msamCoupled = coupled; }
     const LiftTrajectory &trajectory() const { return m_trajectory; }
+    // A trial's cues (LiftTrajectory::followCues, cue): from timeS on.
+    void followCues(bool on, double timeS) { m_trajectory.followCues(on, timeS); }
+    void cueLift(double timeS) { m_trajectory.cue(timeS); }
     const model::LinkedSegmentModel &body() const { return m_body; }
     const model::MsamModel &msam() const { return m_msam; }
     const model::SpineCurvature &spine() const { return m_spine; }
