@@ -35,7 +35,7 @@ struct ScenarioRun {
     TrialScenario scenario = TrialScenario::UnloadedUnassisted;
     int attempt = 1;              // 1 for the first run of this scenario, 2 for its repeat, ...
     QString recordingName;        // what StartRecording asked for
-    double recordingStartS = 0.0; // runner clock when the recording was requested
+    double recordingStartS = 0.0; // runner clock at the file's zero (TrialRunner::recordingStarted)
     double recordingEndS = 0.0;
     std::vector<CountedLift> lifts;
     RunOutcome outcome = RunOutcome::InProgress;

@@ -388,6 +388,15 @@ std::vector<TrialEvent> TrialRunner::resume()
     return out;
 }
 
+void TrialRunner::recordingStarted(const QString &recordingName, double fileZeroS)
+{
+    for (auto run = m_record.runs.rbegin(); run != m_record.runs.rend(); ++run)
+        if (run->recordingName == recordingName) {
+            run->recordingStartS = fileZeroS;
+            return;
+        }
+}
+
 std::vector<TrialEvent> TrialRunner::abort(const QString &reason)
 {
     if (done())

@@ -48,6 +48,10 @@ public:
     // an unassisted one) is counted invalid with that reason and cued again, so E compares
     // assisted with unassisted lifts only. Callers that never report keep every lift.
     void noteAssistance(double nowS, bool assisting);
+    // The recording the runner asked for has its zero at fileZeroS on the runner's clock (a
+    // recorder starts when it is asked, which a live caller may do later than the runner's clock
+    // says): lift windows are kept relative to the file's zero, not to the request.
+    void recordingStarted(const QString &recordingName, double fileZeroS);
 
     std::vector<TrialEvent> proceed();                             // Instructions -> Countdown
     std::vector<TrialEvent> skip();                                // end Relaxation or Rest now

@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -255,6 +256,12 @@ bool SuitSession::startRecording(const RecordingRequest &request, QString *error
     r.groundTruth = m_options.peer != nullptr; // only a simulated suit knows its forces
     r.spine = m_options.spine;
     r.spineSource = m_options.spineSource;
+    if (m_options.clockIsSimulated) {
+        // A lockstep suit's streams arrive in bursts: none is silent, however far behind it is in
+        // wall time; and the run is reproducible from its seed, so nothing is synced per record.
+        r.silentChannelLagS = std::max(r.silentChannelLagS, 3600.0);
+        r.syncToDisk = false;
+    }
     bool ok = false;
     QString why;
     QMetaObject::invokeMethod(
@@ -266,6 +273,7 @@ bool SuitSession::startRecording(const RecordingRequest &request, QString *error
     }
     m_recording = true;
     m_recordingPath = request.path;
+    m_recordingStartUs = r.startUs;
     if (m_loop)
         m_loop->setRecording(true);
     return true;

@@ -106,6 +106,8 @@ public:
 
     bool startRecording(const RecordingRequest &request, QString *error);
     bool stopRecording(QString *error);
+    // Session time of the current (or last) recording's zero: when startRecording was called.
+    control::TimeUs recordingStartUs() const { return m_recordingStartUs; }
     void mark(const QString &text);
     // An annotation at a given session time (a trial's lift at the strain sample that ended it,
     // not when the trial service got round to it).
@@ -168,6 +170,7 @@ private:
     devices::LinkStatistics m_statistics;
     bool m_recording = false;
     QString m_recordingPath;
+    control::TimeUs m_recordingStartUs = 0;
     std::vector<SessionFault> m_faults;
     std::vector<control::StateTransition> m_transitions;
     std::unique_ptr<RealTimeScheduling> m_realTime; // made on the link thread

@@ -13,9 +13,10 @@
 namespace sare::runtime {
 
 namespace {
-// Strain samples reach the feed a few tens of ms after their session time; the runner's clock
-// runs this far behind the session's when no sample comes, so late samples keep their own times.
-constexpr double kSampleLagS = 0.1;
+// Strain samples reach the feed a few tens of ms after their session time, more on a loaded host;
+// the runner's clock runs this far behind the session's when no sample comes (timers go on while
+// the sensor is silent), so a late sample is never skipped by a clock that ran ahead of it.
+constexpr double kSampleLagS = 0.5;
 constexpr double kNoStrain = std::numeric_limits<double>::quiet_NaN(); // LiftCounter ignores it
 constexpr double kArmRetryS = 0.25; // arming is refused while the subject is not upright
 constexpr double kInfinityS = std::numeric_limits<double>::infinity();
@@ -146,8 +147,10 @@ bool TrialService::start(SuitSession &session, StrainFeed &strain, const trial::
     });
     m_strain->samplesAfter(kInfinityS); // what is already in the feed was before the trial
     m_fedUntilS = sessionNowS() - kSampleLagS;
+    if (m_workerFollowsCues)
+        m_workerFollowsCues(true);
     carryOut(m_runner->start(m_fedUntilS));
-    if (isRunning()) // not stopped at once by a database that refused the first recording
+    if (isRunning() && !m_pacedByCaller) // not stopped at once by a database that refused the first recording
         m_timer.start();
     Q_EMIT changed();
     return true;
@@ -243,6 +246,14 @@ void TrialService::carryOut(const std::vector<trial::TrialEvent> &events)
                 m_session->markAt(control::TimeUs(std::llround(e.timeS * 1e6)), e.text);
             break;
         case K::PhaseChanged: setUpWorker(e); break;
+        case K::Cue:
+            // In the file too: a reader sees when each lift was asked for, and the reaction time.
+            if (m_session)
+                m_session->markAt(control::TimeUs(std::llround(e.timeS * 1e6)),
+                                  QStringLiteral("cue %1").arg(e.lift));
+            if (m_workerCue)
+                m_workerCue();
+            break;
         default: break;
         }
         Q_EMIT trialEvent(e);
@@ -258,6 +269,9 @@ void TrialService::setUpWorker(const trial::TrialEvent &e)
     // (assisted) or has it taken off, as `sare trial run --simulate` simulates the scenarios: a
     // worn MSAM pulls like a spring even disarmed. After the trial the worker wears the suit,
     // unloaded. On a real suit the operator does this, guided by the instructions' cue.
+    const bool ended = e.phase == trial::TrialPhase::Finished || e.phase == trial::TrialPhase::Aborted;
+    if (ended && m_workerFollowsCues)
+        m_workerFollowsCues(false);
     if (!m_workerSetup)
         return;
     if (e.phase == trial::TrialPhase::Instructions && e.scenario)
@@ -322,6 +336,9 @@ void TrialService::startRecording(const QString &name)
     }
     file.open = true;
     m_openRecording = name;
+    // The file's zero is now, the session's time; the runner asked at its own clock, which runs
+    // behind the session's by the strain feed's lag: its lift windows must be the file's.
+    m_runner->recordingStarted(name, double(m_session->recordingStartUs()) * 1e-6);
 }
 
 void TrialService::stopRecording()

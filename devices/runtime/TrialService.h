@@ -71,6 +71,13 @@ public:
     {
         m_workerSetup = std::move(setup);
     }
+    // A simulated worker follows the trial's cues from its start to its end (followsCues) and hears
+    // each cue (cue); a worker on the floor hears the operator and nothing is called.
+    void setWorkerCues(std::function<void(bool followsCues)> follows, std::function<void()> cue)
+    {
+        m_workerFollowsCues = std::move(follows);
+        m_workerCue = std::move(cue);
+    }
 
     // Starts a trial on the open session; false with *error when a trial is running, the output
     // directory cannot be made, would mix with an earlier trial's recordings, or the options do
@@ -94,8 +101,14 @@ public:
     int lastValidLift() const; // the newest valid lift of the latest run; 0 when there is none
     bool markLastLiftInvalid(const QString &reason, QString *error = nullptr);
     bool abort(const QString &reason, QString *error = nullptr);
+    // The program is stopping (a signal), not the operator: the trial stops safely as when the
+    // session closes, and is kept as interrupted (resumable), not aborted.
+    void interrupt(const QString &reason) { safeStop(reason); }
 
     void setStepIntervalMs(int ms) { m_timer.setInterval(ms); }
+    // A lockstep caller (the simulated suit on the simulated clock) calls tick() itself after each
+    // step of the suit; the service's own timer is not started.
+    void setPacedByCaller(bool paced) { m_pacedByCaller = paced; }
     // The runner wants assistance now; the controller arms only with the subject upright, so the
     // service asks again until it is armed.
     bool assistanceWanted() const { return m_wantArmed; }
@@ -133,6 +146,9 @@ private:
     bool m_wantArmed = false;
     double m_lastArmRequestS = -1e9;
     std::function<void(double, bool)> m_workerSetup;
+    std::function<void(bool)> m_workerFollowsCues;
+    std::function<void()> m_workerCue;
+    bool m_pacedByCaller = false;
     std::unique_ptr<trialdb::TrialDatabaseLink> m_link;
     bool m_linkBroken = false; // this trial is no longer followed (the failure was recorded)
     bool m_endKept = false;    // the trial's end is registered
