@@ -29,6 +29,10 @@ public:
     // The simulated worker is set up for a trial scenario: this load in the hands, the MSAM worn
     // or taken off. False, and nothing happens, on a real suit, where the operator does it.
     virtual bool setSimulatedScenario(double /*handLoadKg*/, bool /*wearsMsam*/) { return false; }
+    // The simulated worker lifts only when cued (a trial runs) or at its own cadence; a cue heard
+    // now. False, and nothing happens, on a real suit, where the worker hears the operator.
+    virtual bool setSimulatedWorkerFollowsCues(bool /*on*/) { return false; }
+    virtual bool cueSimulatedLift() { return false; }
 };
 
 class SuitSessionFactory {
@@ -68,6 +72,12 @@ public:
     {
         return m_handle && m_handle->setSimulatedScenario(handLoadKg, wearsMsam);
     }
+    bool setSimulatedWorkerFollowsCues(bool on)
+    {
+        return m_handle && m_handle->setSimulatedWorkerFollowsCues(on);
+    }
+    bool cueSimulatedLift() { return m_handle && m_handle->cueSimulatedLift(); }
+    SuitSessionHandle *handle() const { return m_handle.get(); } // null without a session
     QString manualArmBlocked() const { return m_manualArmBlocked; }
 
 Q_SIGNALS:

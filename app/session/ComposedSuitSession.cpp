@@ -1,9 +1,12 @@
 #include "app/session/ComposedSuitSession.h"
 
+#include "devices/sim/ClosedLoopRun.h"
 #include "devices/sim/SimulatedRunMonitor.h"
 #include "devices/sim/SimulatedSuit.h"
 #include "devices/sim/SubjectModel.h"
 #include "devices/sim/SubjectProfile.h"
+
+#include <stdexcept>
 
 namespace sare::composition {
 
@@ -17,17 +20,20 @@ ComposedSuitSession::ComposedSuitSession(const QString &connection,
                                          const control::ControllerSettings &settings,
                                          devices::LiveSignals *live, const SimulatedWorker &worker,
                                          const std::optional<WearerGeometry> &wearer)
+    : m_lockstep(worker.lockstep && isSimulatedConnection(connection)),
+      m_clock(m_lockstep ? sim::SimClock::Mode::Stepped : sim::SimClock::Mode::RealTime)
 {
     runtime::SessionOptions options;
     options.settings = settings;
     options.connection = connection;
     options.live = live;
     if (isSimulatedConnection(connection)) {
-        sim::SimulatedSuitConfig config;
-        // The sourced physiology (resources/subjects/), so a session on the simulated suit measures
-        // what `sare simulate` measures for the same subject.
-        config.subject.profile = sim::SubjectProfile::fromSeed(worker.subjectSeed);
-        sim::SubjectModel::builtIn().applyTo(config.subject);
+        // The sourced physiology (resources/subjects/) and the noise streams of this subject, so a
+        // session on the simulated suit measures what `sare simulate` measures for the same subject.
+        sim::ClosedLoopOptions subject;
+        subject.subjectSeed = worker.subjectSeed;
+        subject.subjectModel = sim::SubjectModel::builtIn();
+        sim::SimulatedSuitConfig config = sim::simulatedSuitConfig(subject);
         config.subject.msamCoupled = worker.wearsMsam;
         config.subject.handLoadKg = worker.handLoadKg;
         if (worker.firstLiftS >= 0.0)
@@ -46,6 +52,11 @@ ComposedSuitSession::ComposedSuitSession(const QString &connection,
         options.peer = m_suit.get();
         options.time = &m_clock;
         options.realTimeScheduling = false; // SCHED_FIFO and locked memory are for the hardware
+        if (m_lockstep) {
+            options.lockstep = true;
+            options.clockIsSimulated = true;
+            options.linkOnCallerThread = true;
+        }
     }
     if (wearer) {
         options.spine = wearer->spine;
@@ -57,6 +68,7 @@ ComposedSuitSession::ComposedSuitSession(const QString &connection,
         m_emg = std::make_unique<sim::SimulatedRunMonitor>(&m_session->auxiliaryInput(),
                                                            m_suit->config().emg.sampleRateHz);
         m_suit->setObserver(m_emg.get());
+        m_suit->setFollowsCues(worker.followsCues);
     }
 }
 
@@ -67,6 +79,34 @@ bool ComposedSuitSession::setSimulatedScenario(double handLoadKg, bool wearsMsam
     m_suit->setHandLoadKg(handLoadKg);
     m_suit->setMsamCoupled(wearsMsam);
     return true;
+}
+
+bool ComposedSuitSession::setSimulatedWorkerFollowsCues(bool on)
+{
+    if (!m_suit)
+        return false;
+    m_suit->setFollowsCues(on);
+    return true;
+}
+
+bool ComposedSuitSession::cueSimulatedLift()
+{
+    if (!m_suit)
+        return false;
+    m_suit->cueLift();
+    return true;
+}
+
+std::int64_t ComposedSuitSession::advance(double seconds)
+{
+    if (!m_lockstep)
+        throw std::logic_error("ComposedSuitSession::advance: the session is not lockstep");
+    sim::SimulatedSuit &suit = *m_suit;
+    runtime::SuitSession &session = *m_session;
+    return suit
+        .runFast(seconds,
+                 [&] { return session.lockstepSettled(suit.sinkFramesSent(), suit.hostFramesReceived()); })
+        .stalls;
 }
 
 ComposedSuitSession::~ComposedSuitSession()

@@ -29,6 +29,13 @@ struct SimulatedWorker {
     double liftPeriodS = -1.0;     // > 0: a lift every this many seconds (the phases scaled)
     double handLoadKg = 0.0;
     bool wearsMsam = true;
+    // Fast and repeatable: the suit, the link and the control loop run on the caller's thread on
+    // the simulated clock, which stands still until advance() (`sare trial run --simulate`, tests);
+    // otherwise the suit runs on its own thread at 1x.
+    bool lockstep = false;
+    // Upright from the start until cued (a batch trial), instead of lifting at its own cadence
+    // until a trial begins (the Live screen's worker).
+    bool followsCues = false;
 };
 
 // The wearer's sensor geometry as measured (the fitting, or given on the command line): what the
@@ -55,9 +62,19 @@ public:
     // The simulated worker takes this load and wears or takes off the MSAM from the suit's next
     // step; false, and nothing happens, on a real suit (the operator does it).
     bool setSimulatedScenario(double handLoadKg, bool wearsMsam);
+    // The simulated worker lifts only when cued (a trial) or at its own cadence; cueSimulatedLift is
+    // one cue heard now. False, and nothing happens, on a real suit (the worker hears the operator).
+    bool setSimulatedWorkerFollowsCues(bool on);
+    bool cueSimulatedLift();
+    // Lockstep only: runs the simulated suit this much further in simulated time, the host's link,
+    // controller and recorder answering every step. Returns the lockstep barrier's stalls (frames
+    // lost or the host stuck for a second of wall time); throws std::logic_error when not lockstep.
+    std::int64_t advance(double seconds);
+    bool lockstep() const { return m_lockstep; }
 
 private:
-    sim::SimClock m_clock{sim::SimClock::Mode::RealTime};
+    bool m_lockstep = false;
+    sim::SimClock m_clock;
     std::unique_ptr<sim::SimulatedRunMonitor> m_emg; // the suit's observer: outlives it
     std::unique_ptr<sim::SimulatedSuit> m_suit;
     std::unique_ptr<runtime::SuitSession> m_session;

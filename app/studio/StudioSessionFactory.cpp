@@ -13,6 +13,8 @@ StudioSessionFactory::create(const QString &connection, const control::Controlle
             *error = QObject::tr("no connection given");
         return nullptr;
     }
+    if (m_worker)
+        return std::make_unique<StudioSuitSession>(connection, settings, live, *m_worker);
     return std::make_unique<StudioSuitSession>(connection, settings, live, m_simulatedFirstLiftS,
                                                m_simulatedLiftPeriodS);
 }

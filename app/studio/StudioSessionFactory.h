@@ -3,7 +3,10 @@
 // and "sim:PORT" get the simulated suit as the session's peer, every other
 // connection string goes to the hardware path unchanged.
 
+#include "app/session/ComposedSuitSession.h"
 #include "ui/SuitConnection.h"
+
+#include <optional>
 
 namespace sare::studio {
 
@@ -22,9 +25,14 @@ public:
     // to run four scenarios in seconds.
     void setSimulatedLiftPeriodS(double seconds) { m_simulatedLiftPeriodS = seconds; }
 
+    // The whole simulated worker of sessions created after the call, in place of the two above
+    // (tests: a lockstep session advanced by the test, StudioSuitSession::composed()).
+    void setSimulatedWorker(const composition::SimulatedWorker &worker) { m_worker = worker; }
+
 private:
     double m_simulatedFirstLiftS = -1.0;
     double m_simulatedLiftPeriodS = -1.0;
+    std::optional<composition::SimulatedWorker> m_worker;
 };
 
 } // namespace sare::studio

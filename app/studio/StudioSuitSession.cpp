@@ -17,4 +17,10 @@ StudioSuitSession::StudioSuitSession(const QString &connection, const control::C
 {
 }
 
+StudioSuitSession::StudioSuitSession(const QString &connection, const control::ControllerSettings &settings,
+                                     devices::LiveSignals &live, const composition::SimulatedWorker &worker)
+    : m_composed(connection, settings, &live, worker)
+{
+}
+
 } // namespace sare::studio

@@ -14,15 +14,25 @@ public:
     StudioSuitSession(const QString &connection, const control::ControllerSettings &settings,
                       devices::LiveSignals &live, double simulatedFirstLiftS = -1.0,
                       double simulatedLiftPeriodS = -1.0);
+    StudioSuitSession(const QString &connection, const control::ControllerSettings &settings,
+                      devices::LiveSignals &live, const composition::SimulatedWorker &worker);
 
     runtime::SuitSession &session() override { return m_composed.session(); }
     bool setSimulatedScenario(double handLoadKg, bool wearsMsam) override
     {
         return m_composed.setSimulatedScenario(handLoadKg, wearsMsam);
     }
+    bool setSimulatedWorkerFollowsCues(bool on) override
+    {
+        return m_composed.setSimulatedWorkerFollowsCues(on);
+    }
+    bool cueSimulatedLift() override { return m_composed.cueSimulatedLift(); }
+    // A lockstep session (tests) is advanced through it (ComposedSuitSession::advance).
+    composition::ComposedSuitSession &composed() { return m_composed; }
+
+    static composition::SimulatedWorker worker(double firstLiftS, double liftPeriodS);
 
 private:
-    static composition::SimulatedWorker worker(double firstLiftS, double liftPeriodS);
     composition::ComposedSuitSession m_composed;
 };
 

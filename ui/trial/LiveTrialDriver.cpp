@@ -32,6 +32,8 @@ LiveTrialDriver::LiveTrialDriver(SuitConnection &connection, LiveHistory &histor
 {
     m_service.setWorkerSetup(
         [this](double loadKg, bool wearsMsam) { m_connection.setSimulatedScenario(loadKg, wearsMsam); });
+    m_service.setWorkerCues([this](bool on) { m_connection.setSimulatedWorkerFollowsCues(on); },
+                            [this] { m_connection.cueSimulatedLift(); });
     connect(&m_connection, &SuitConnection::sessionClosing, this,
             [this](runtime::SuitSession *s) { m_service.sessionClosing(s); });
     connect(&m_service, &runtime::TrialService::trialEvent, this, &LiveTrialDriver::trialEvent);
