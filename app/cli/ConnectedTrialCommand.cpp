@@ -283,7 +283,8 @@ int runConnectedTrial(const QStringList &args)
     StopSignals::install();
     devices::LiveSignals live;
     // With sim, the simulated worker of the Trials screen: this subject number's anthropometry,
-    // lifting at its own cadence (it does not follow the cues, as a worker on the floor may not).
+    // following the trial's cues
+    // from the trial's start (TrialService::setWorkerCues), as the Trials screen's does.
     composition::SimulatedWorker worker;
     worker.subjectSeed = std::uint64_t(o.subjectNumber);
     composition::ComposedSuitSession composed(o.connection, control::ControllerSettings{}, &live, worker,
@@ -291,6 +292,8 @@ int runConnectedTrial(const QStringList &args)
     runtime::SuitSession &session = composed.session();
     service.setWorkerSetup(
         [&composed](double loadKg, bool wearsMsam) { composed.setSimulatedScenario(loadKg, wearsMsam); });
+    service.setWorkerCues([&composed](bool on) { composed.setSimulatedWorkerFollowsCues(on); },
+                          [&composed] { composed.cueSimulatedLift(); });
     QString error;
     if (!session.connectSuit(&error))
         return runtimeFailure(QStringLiteral("trial: cannot connect to %1: %2").arg(o.connection, error));
@@ -345,7 +348,7 @@ int runConnectedTrial(const QStringList &args)
 
     while (service.isRunning()) {
         if (const int signal = StopSignals::received()) {
-            service.abort(QStringLiteral("stopped by signal %1").arg(signal));
+            service.interrupt(QStringLiteral("stopped by signal %1").arg(signal));
             break;
         }
         pump(50);

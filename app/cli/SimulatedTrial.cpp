@@ -1,21 +1,16 @@
 #include "app/cli/SimulatedTrial.h"
 
-#include "core/control/ControllerState.h"
-#include "core/control/FaultCode.h"
-#include "core/storage/EdfRewriter.h"
+#include "app/session/ComposedSuitSession.h"
 #include "core/storage/RecordingReader.h"
-#include "devices/sim/ClosedLoopRun.h"
-#include "devices/sim/LiftTrajectory.h"
+#include "devices/LiveSignals.h"
+#include "devices/runtime/SuitSession.h"
 
+#include <QCoreApplication>
 #include <QDir>
-#include <QFile>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QThread>
 
-#include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <stdexcept>
 
 namespace sare::cli {
@@ -24,236 +19,21 @@ namespace {
 
 using trial::TrialEvent;
 using trial::TrialEventKind;
-using trial::TrialScenario;
 
-constexpr double kIdleStepS = 0.1; // runner clock step while nothing is recorded
+constexpr double kTickS = 0.02;         // the service's step, as its own timer's in the GUI
+constexpr double kSettleS = 0.5;        // lockstep: the suit's time before the trial starts
+constexpr int kConnectTimeoutMs = 5000; // both nodes online
 
-// The recording's "Controller state" channel holds int(ControllerState).
-bool assistingState(double value)
+[[noreturn]] void fail(const QString &subject, const QString &why)
 {
-    return control::isAssistActive(control::ControllerState(int(std::lround(value))));
+    throw std::runtime_error(QStringLiteral("%1: %2").arg(subject, why).toStdString());
 }
 
-sim::Scenario simScenario(TrialScenario scenario, bool armed)
+void pump(int ms)
 {
-    if (trial::isLoaded(scenario))
-        return armed ? sim::Scenario::LoadedAssisted : sim::Scenario::LoadedUnassisted;
-    return armed ? sim::Scenario::UnloadedAssisted : sim::Scenario::UnloadedUnassisted;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, ms);
+    QThread::msleep(std::uint64_t(ms) / 4);
 }
-
-class SubjectDriver {
-public:
-    SubjectDriver(const trial::TrialProtocol &protocol, int subjectNumber,
-                  const SimulatedTrialOptions &options)
-        : m_protocol(protocol), m_options(options), m_runner(protocol, runnerOptions(subjectNumber, options))
-    {
-        m_out.input.subject = subjectCode(subjectNumber);
-        m_out.input.subjectNumber = subjectNumber;
-    }
-
-    SimulatedSubject run()
-    {
-        take(m_runner.start(0.0));
-        while (!m_runner.done()) {
-            if (m_options.stopRequested && m_options.stopRequested()) {
-                take(m_runner.abort(QStringLiteral("stopped by a signal")));
-                break;
-            }
-            if (m_pendingRecording.isEmpty()) {
-                idleStep();
-            } else {
-                recordAndReplay();
-            }
-        }
-        m_out.record = m_runner.record();
-        m_out.simulatedS = m_now;
-        collectInputs();
-        return m_out;
-    }
-
-private:
-    static trial::TrialRunnerOptions runnerOptions(int subjectNumber, const SimulatedTrialOptions &o)
-    {
-        trial::TrialRunnerOptions r;
-        r.subject = subjectCode(subjectNumber);
-        r.subjectNumber = subjectNumber;
-        r.autoProceed = true;
-        r.skipRelaxation = o.skipRelaxation;
-        r.firstScenario = o.firstScenario;
-        return r;
-    }
-
-    // The runner's clock on while nothing is recorded (relaxation, rest, countdown).
-    void idleStep()
-    {
-        if (m_options.realTime)
-            QThread::msleep(std::uint64_t(kIdleStepS * 1000.0));
-        m_now += kIdleStepS;
-        take(m_runner.step(m_now, 0.0));
-    }
-
-    void take(const std::vector<TrialEvent> &events)
-    {
-        for (const TrialEvent &e : events) {
-            m_out.events.push_back(e);
-            switch (e.kind) {
-            case TrialEventKind::ArmAssistance: m_armed = true; break;
-            case TrialEventKind::DisarmAssistance: m_armed = false; break;
-            case TrialEventKind::StartRecording:
-                m_pendingRecording = e.text;
-                m_recordingFirstEvent = m_out.events.size() - 1;
-                m_pendingScenario = e.phase == trial::TrialPhase::Baseline ? std::nullopt : e.scenario;
-                break;
-            case TrialEventKind::StopRecording: m_recordingStopped = true; break;
-            case TrialEventKind::LiftCounted:
-                if (m_options.progress)
-                    m_options.progress(
-                        QStringLiteral("%1 %2: lift %3")
-                            .arg(m_out.input.subject, trial::scenarioName(*e.scenario), e.text));
-                break;
-            default: break;
-            }
-        }
-    }
-
-    // One closed-loop run for the recording the runner asked for, then the runner
-    // steps through its strain until it stops the recording.
-    void recordAndReplay()
-    {
-        const QString name = m_pendingRecording;
-        const std::optional<TrialScenario> scenario = m_pendingScenario;
-        m_pendingRecording.clear();
-        m_recordingStopped = false;
-        if (scenario && trial::isAssisted(*scenario) != m_armed)
-            throw std::logic_error("simulated trial: assistance state does not match the scenario");
-
-        sim::ClosedLoopOptions o;
-        o.scenario = simScenario(scenario.value_or(TrialScenario::UnloadedUnassisted), m_armed);
-        o.outPath = QDir(m_options.outDir).filePath(name + QStringLiteral(".edf"));
-        o.subjectSeed = (m_options.seed - 1) * 1000 + std::uint64_t(m_out.input.subjectNumber);
-        o.realTime = m_options.realTime;
-        if (scenario) {
-            // Long enough for the protocol's lifts after the countdown, the subject
-            // stooping 0.3 s after each cue; the lift itself lasts 3.4 s.
-            // The virtual subject keeps its own cadence (sim::LiftProfile), whatever the cues say.
-            const double period = std::max(m_protocol.cadenceS, sim::LiftProfile{}.periodS);
-            o.firstLiftAtS = m_protocol.countdownS + 0.3;
-            o.durationS = m_protocol.countdownS + m_protocol.liftsPerScenario * period + 1.5;
-        } else {
-            o.firstLiftAtS = m_protocol.baselineS + 60.0; // upright all through the baseline
-            o.durationS = m_protocol.baselineS + 0.5;
-        }
-        o.stopRequested = m_options.stopRequested;
-        if (m_options.recordingStarting)
-            m_options.recordingStarting(o.outPath, scenario, m_runner.scenarioPosition(),
-                                        scenario ? m_runner.record().runs.back().attempt : 1);
-        const sim::ClosedLoopResult result = sim::runClosedLoop(o);
-        m_out.runs.push_back({name, o.outPath, result.simulatedS, result.wallS, result.lifts});
-        m_out.wallS += result.wallS;
-
-        const storage::Recording recording = storage::RecordingReader().read(o.outPath);
-        const storage::Channel *strain = recording.findChannel(QStringLiteral("Strain"));
-        const storage::Channel *state = recording.findChannel(QStringLiteral("Controller state"));
-        if (!strain || strain->sampleRateHz <= 0.0)
-            throw std::runtime_error(o.outPath.toStdString() + ": no Strain channel");
-        const double start = m_now;
-        for (std::size_t i = 0; i < strain->samples.size() && !m_recordingStopped && !m_runner.done(); ++i) {
-            m_now = start + strain->startOffsetS + double(i) / strain->sampleRateHz;
-            // What the suit did at this sample, as the trial service reports it live: a lift made
-            // in the wrong state is invalid and cued again, by the same rule as on the screen.
-            if (state && i < state->samples.size())
-                m_runner.noteAssistance(m_now, assistingState(state->samples[i]));
-            take(m_runner.step(m_now, strain->samples[i]));
-        }
-        // A fault the controller latched ends the trial safely, as the trial service does live.
-        if (!result.latchedFaults.empty() && !m_runner.done()) {
-            const control::FaultRecord &f = result.latchedFaults.front().record;
-            take(m_runner.abort(QStringLiteral("fault %1: %2")
-                                    .arg(QLatin1String(control::toString(f.code)),
-                                         QLatin1String(control::describe(f.code)))));
-        }
-        // Past the recording's end the subject stands still until the runner ends the run.
-        while (!m_recordingStopped && !m_runner.done())
-            idleStep();
-        annotate(o.outPath, m_recordingFirstEvent, start);
-        if (m_options.recordingFinished)
-            m_options.recordingFinished(o.outPath, scenario ? &m_runner.record().runs.back() : nullptr);
-        if (scenario && m_options.progress) {
-            const trial::ScenarioRun &run = m_runner.record().runs.back();
-            m_options.progress(QStringLiteral("%1 %2: %3, %4 valid lifts (%5 simulated s in %6 s)")
-                                   .arg(m_out.input.subject, trial::scenarioName(run.scenario),
-                                        trial::runOutcomeName(run.outcome))
-                                   .arg(run.validLifts())
-                                   .arg(result.simulatedS, 0, 'f', 1)
-                                   .arg(result.wallS, 0, 'f', 2));
-        }
-    }
-
-    // The runner's annotations and cues of this recording go into its EDF+ beside
-    // the recorder's own (the closed loop cannot take them while it runs).
-    void annotate(const QString &path, std::size_t firstEvent, double recordingStartS) const
-    {
-        std::vector<storage::EdfAnnotationEntry> all = storage::readEdfAnnotations(path);
-        for (std::size_t i = firstEvent; i < m_out.events.size(); ++i) {
-            const TrialEvent &e = m_out.events[i];
-            if (e.kind == TrialEventKind::StopRecording)
-                break;
-            QString text;
-            if (e.kind == TrialEventKind::Annotate)
-                text = e.text;
-            else if (e.kind == TrialEventKind::Cue)
-                text = QStringLiteral("cue %1").arg(e.lift);
-            else
-                continue;
-            all.push_back({qint64(std::llround((e.timeS - recordingStartS) * 1e4)), -1,
-                           QStringLiteral("trial: ") + text});
-        }
-        const QString annotated = path + QStringLiteral(".annotated");
-        QFile::remove(annotated);
-        storage::rewriteEdfWithAnnotations(path, annotated, all);
-        // rename(2) replaces the file in one step: a kill leaves the old file or the new one under
-        // its registered name, never neither (remove-then-rename had a window with no file).
-        if (::rename(QFile::encodeName(annotated).constData(), QFile::encodeName(path).constData()) != 0)
-            throw std::runtime_error(path.toStdString() +
-                                     ": cannot replace it with its annotated copy: " + std::strerror(errno));
-    }
-
-    void collectInputs()
-    {
-        const trial::TrialRecord &record = m_out.record;
-        for (TrialScenario s : record.order) {
-            const trial::ScenarioRun *run = record.resultRun(s);
-            if (!run)
-                continue;
-            report::ScenarioRunInput in;
-            in.scenario = s;
-            in.attempt = run->attempt;
-            in.recording = run->recordingName;
-            in.lifts = report::liftInputsOf(*run);
-            const QString path = QDir(m_options.outDir).filePath(run->recordingName + QStringLiteral(".edf"));
-            const storage::Recording recording = storage::RecordingReader().read(path);
-            const storage::Channel *emg = recording.findChannel(QStringLiteral("EMG 1"));
-            if (!emg)
-                throw std::runtime_error(path.toStdString() + ": no EMG 1 channel");
-            in.channel = emg->name;
-            in.emg = emg->samples;
-            in.emgRateHz = emg->sampleRateHz;
-            in.emgStartS = emg->startOffsetS;
-            m_out.input.runs.push_back(std::move(in));
-        }
-    }
-
-    const trial::TrialProtocol &m_protocol;
-    const SimulatedTrialOptions &m_options;
-    trial::TrialRunner m_runner;
-    SimulatedSubject m_out;
-    double m_now = 0.0;
-    bool m_armed = false;
-    QString m_pendingRecording;
-    std::optional<TrialScenario> m_pendingScenario;
-    bool m_recordingStopped = false;
-    std::size_t m_recordingFirstEvent = 0; // the StartRecording event of the recording under way
-};
 
 } // namespace
 
@@ -262,10 +42,185 @@ QString subjectCode(int subjectNumber)
     return QStringLiteral("S%1").arg(subjectNumber, 2, 10, QLatin1Char('0'));
 }
 
-SimulatedSubject runSimulatedSubject(const trial::TrialProtocol &protocol, int subjectNumber,
-                                     const SimulatedTrialOptions &options)
+std::uint64_t SimulatedTrial::subjectSeed(std::uint64_t seed, int subjectNumber)
 {
-    return SubjectDriver(protocol, subjectNumber, options).run();
+    return (seed - 1) * 1000 + std::uint64_t(subjectNumber);
+}
+
+SimulatedTrial::SimulatedTrial(const trial::TrialProtocol &protocol, SimulatedTrialOptions options)
+    : m_protocol(protocol), m_options(std::move(options))
+{
+    m_service.setPacedByCaller(!m_options.realTime);
+}
+
+SimulatedTrial::~SimulatedTrial() = default;
+
+void SimulatedTrial::setDatabaseLink(std::unique_ptr<trialdb::TrialDatabaseLink> link)
+{
+    m_service.setDatabaseLink(std::move(link));
+}
+
+SimulatedSubject SimulatedTrial::run(int subjectNumber)
+{
+    const QString code = subjectCode(subjectNumber);
+    SimulatedSubject out;
+    out.input.subject = code;
+    out.input.subjectNumber = subjectNumber;
+
+    devices::LiveSignals live;
+    composition::SimulatedWorker worker;
+    worker.subjectSeed = subjectSeed(m_options.seed, subjectNumber);
+    worker.lockstep = !m_options.realTime;
+    worker.followsCues = true;
+    composition::ComposedSuitSession composed(QStringLiteral("sim"), control::ControllerSettings{}, &live,
+                                              worker);
+    runtime::SuitSession &session = composed.session();
+    m_service.setWorkerSetup(
+        [&composed](double loadKg, bool wearsMsam) { composed.setSimulatedScenario(loadKg, wearsMsam); });
+    m_service.setWorkerCues([&composed](bool on) { composed.setSimulatedWorkerFollowsCues(on); },
+                            [&composed] { composed.cueSimulatedLift(); });
+
+    QString error;
+    if (!session.connectSuit(&error))
+        fail(code, QStringLiteral("cannot connect to the simulated suit: %1").arg(error));
+    // Both nodes answer: the sensor's pressure and the actuator's stroke reach the live signals (a
+    // link's statistics come on a wall-clock timer, which a lockstep suit's time does not follow).
+    std::vector<devices::LiveSample> seen;
+    bool sksSeen = false, actuatorSeen = false;
+    const auto online = [&] {
+        seen.clear();
+        sksSeen = sksSeen || live.pressureKpa.drainInto(seen) > 0;
+        seen.clear();
+        actuatorSeen = actuatorSeen || live.strokeMm.drainInto(seen) > 0;
+        return session.status().linkState == devices::SuitLink::State::Connected && sksSeen && actuatorSeen;
+    };
+    // One step of the suit and the host: simulated time in lockstep, the wall clock otherwise.
+    const auto step = [&] {
+        if (composed.lockstep()) {
+            out.stalls += composed.advance(kTickS);
+            session.pollEvents();
+        } else {
+            pump(int(kTickS * 1000));
+        }
+    };
+    QElapsedTimer wall;
+    wall.start();
+    // In lockstep half a second of the suit's time, whatever the wall clock: every subject's trial
+    // starts at the same simulated time.
+    if (composed.lockstep()) {
+        out.stalls += composed.advance(kSettleS);
+        session.pollEvents();
+    }
+    while (!online() && wall.elapsed() < kConnectTimeoutMs)
+        pump(int(kTickS * 1000));
+    if (!online()) {
+        const QString why = session.status().linkText;
+        session.disconnectSuit();
+        fail(code, QStringLiteral("the simulated suit's nodes were not online (%1)").arg(why));
+    }
+
+    // What the command prints and reports, from the service's own events.
+    QString recordingName;
+    double recordingWallS = 0.0;
+    const QMetaObject::Connection events = QObject::connect(
+        &m_service, &runtime::TrialService::trialEvent, &m_service, [&](const TrialEvent &e) {
+            out.events.push_back(e);
+            if (e.kind == TrialEventKind::StartRecording) {
+                recordingName = e.text;
+                recordingWallS = double(wall.nsecsElapsed()) * 1e-9;
+            } else if (e.kind == TrialEventKind::StopRecording && !recordingName.isEmpty()) {
+                SimulatedRunInfo info;
+                info.recording = std::exchange(recordingName, QString());
+                info.path =
+                    QDir(m_service.outputDir()).filePath(runtime::TrialService::fileNameFor(info.recording));
+                info.wallS = double(wall.nsecsElapsed()) * 1e-9 - recordingWallS;
+                out.runs.push_back(info);
+                const trial::ScenarioRun *run = m_service.runner()->record().runs.empty()
+                                                    ? nullptr
+                                                    : &m_service.runner()->record().runs.back();
+                if (m_options.progress && run && run->recordingName == info.recording)
+                    m_options.progress(QStringLiteral("%1 %2: %3, %4 valid lifts")
+                                           .arg(code, trial::scenarioName(run->scenario),
+                                                trial::runOutcomeName(run->outcome))
+                                           .arg(run->validLifts()));
+            } else if (e.kind == TrialEventKind::LiftCounted && m_options.progress && e.scenario) {
+                m_options.progress(
+                    QStringLiteral("%1 %2: lift %3").arg(code, trial::scenarioName(*e.scenario), e.text));
+            }
+        });
+    const QMetaObject::Connection stopped =
+        QObject::connect(&m_service, &runtime::TrialService::stoppedSafely, &m_service,
+                         [&out](const QString &reason) { out.stoppedReason = reason; });
+
+    trial::TrialRunnerOptions options;
+    options.subject = code;
+    options.subjectNumber = subjectNumber;
+    // The operator's Begin lifting as soon as the instructions show (below), between two steps, as
+    // a test presses it on the Trials screen: the same trial, whichever front end runs it.
+    options.autoProceed = false;
+    options.skipRelaxation = m_options.skipRelaxation;
+    options.firstScenario = m_options.firstScenario;
+    const double startS = double(session.nowUs()) * 1e-6;
+    runtime::LiveStrainFeed strain(live.strainPct);
+    if (!m_service.start(session, strain, m_protocol, options, m_options.outDir, &error)) {
+        session.disconnectSuit();
+        fail(code, error);
+    }
+    while (m_service.isRunning()) {
+        if (m_options.stopRequested && m_options.stopRequested()) {
+            m_service.interrupt(QStringLiteral("stopped by a signal"));
+            break;
+        }
+        step();
+        if (composed.lockstep())
+            m_service.tick();
+        const trial::TrialRunner *runner = m_service.runner();
+        if (m_service.isRunning() && runner->phase() == trial::TrialPhase::Instructions && !runner->paused())
+            m_service.proceed();
+    }
+    out.record = m_service.runner()->record();
+    out.simulatedS = double(session.nowUs()) * 1e-6 - startS;
+    out.wallS = double(wall.nsecsElapsed()) * 1e-9;
+    QObject::disconnect(events);
+    QObject::disconnect(stopped);
+    m_service.sessionClosing(&session); // the service never outlives the session it ran on
+    session.disconnectSuit();
+    collectInputs(out);
+    return out;
+}
+
+void SimulatedTrial::collectInputs(SimulatedSubject &out) const
+{
+    for (SimulatedRunInfo &info : out.runs) {
+        const storage::Recording recording = storage::RecordingReader().read(info.path);
+        if (const storage::Channel *strain = recording.findChannel(QStringLiteral("Strain")))
+            info.simulatedS = strain->durationS();
+        for (const storage::Event &e : recording.events)
+            if (e.text.startsWith(QLatin1String("sim lift ")))
+                ++info.suitLifts;
+    }
+    const trial::TrialRecord &record = out.record;
+    for (const trial::TrialScenario s : record.order) {
+        const trial::ScenarioRun *run = record.resultRun(s);
+        if (!run)
+            continue;
+        report::ScenarioRunInput in;
+        in.scenario = s;
+        in.attempt = run->attempt;
+        in.recording = run->recordingName;
+        in.lifts = report::liftInputsOf(*run);
+        const QString path =
+            QDir(m_options.outDir).filePath(runtime::TrialService::fileNameFor(run->recordingName));
+        const storage::Recording recording = storage::RecordingReader().read(path);
+        const storage::Channel *emg = recording.findChannel(QStringLiteral("EMG 1"));
+        if (!emg)
+            throw std::runtime_error(path.toStdString() + ": no EMG 1 channel");
+        in.channel = emg->name;
+        in.emg = emg->samples;
+        in.emgRateHz = emg->sampleRateHz;
+        in.emgStartS = emg->startOffsetS;
+        out.input.runs.push_back(std::move(in));
+    }
 }
 
 } // namespace sare::cli

@@ -1,8 +1,9 @@
 // sare trial run (DESIGN §10): a protocol for N virtual subjects, headless,
-// through the trial runner and the simulated suit (SimulatedTrial), then the
+// through the trial service on the simulated suit (SimulatedTrial), then the
 // trial result (core/report) as results.json and results.csv beside one EDF+
-// per subject and scenario run; with --db registered as it happens
-// (TrialRegistration). list and resume: TrialDbCommands.cpp.
+// per subject and scenario run; with --db registered as it happens, by the
+// service's TrialDatabaseLink as on the Trials screen. list and resume:
+// TrialDbCommands.cpp.
 
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
@@ -11,12 +12,12 @@
 #include "app/cli/StopSignals.h"
 #include "app/cli/TrialDbCommands.h"
 #include "app/cli/TrialOutput.h"
-#include "core/trialdb/TrialRegistration.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
 #include "core/trial/TrialProtocol.h"
-#include "devices/sim/LiftTrajectory.h"
+#include "devices/sim/SubjectModel.h"
 #include "resources/ResourcePaths.h"
 
 #include <QDir>
@@ -44,11 +45,13 @@ const char *const kTrialUsage =
        sare trial attach-emg --db FILE --run ID --file PATH --channel NAME
                              (--offset S | --align-annotation LABEL) [--json]
 
-Runs a trial protocol for virtual subjects through the trial runner and the
-simulated suit (fast lockstep, no real time): per subject relaxation and
-baseline, then each scenario in the protocol's order with its lift cues, live
-lift counting from the strain and rest, assistance armed for the assisted
-scenarios. Writes DIR/<subject>-<scenario>-<run>.edf (and -baseline.edf),
+Runs a trial protocol for virtual subjects through the trial service that the
+Trials screen runs, on the simulated suit in fast lockstep (the suit, the link
+and the controller on the simulated clock; the same seeds give the same
+files): per subject relaxation and baseline, then each scenario in the
+protocol's order with its lift cues, which the virtual worker follows, live
+lift counting from the controller's strain, and rest; assistance armed for
+the assisted scenarios. Writes DIR/<subject>-<scenario>-<run>.edf (and -baseline.edf),
 DIR/results.json and DIR/results.csv (peak and iEMG per lift, scenario and
 subject, E by the paper's eq. 9, group mean, SD, 95 % CI, paired t-tests,
 exclusions), DIR/report.pdf (the efficiency report `sare report` prints) and
@@ -62,7 +65,7 @@ Options:
   --protocol FILE       protocol JSON (default: the paper's, :/protocols/paper.json;
                         "counterbalanced" names the compiled-in counterbalanced one)
   --seed S              virtual subjects' seed (default 1: subject n is `sare simulate --subject n`)
-  --skip-relaxation     do not pass the protocol's relaxation on the simulated clock
+  --skip-relaxation     leave out the protocol's relaxation
   --realtime            at the subject's pace (1x): the suit session runs in real time and
                         the relaxation, rests and countdowns last as long as the protocol
                         says; not bit-for-bit reproducible (threads and the wall clock)
@@ -111,7 +114,7 @@ QByteArray eventsCsv(const std::vector<SimulatedSubject> &subjects)
             QString text = e.text;
             text.replace(QLatin1String("\""), QLatin1String("\"\""));
             out += QStringLiteral("%1,%2,%3,%4,%5,%6,\"%7\"\n")
-                       .arg(s.input.subject)
+                       .arg(s.record.subject)
                        .arg(e.timeS, 0, 'f', 4)
                        .arg(trial::trialEventKindName(e.kind), trial::trialPhaseName(e.phase),
                             e.scenario ? trial::scenarioName(*e.scenario) : QString())
@@ -121,29 +124,6 @@ QByteArray eventsCsv(const std::vector<SimulatedSubject> &subjects)
         }
     return out;
 }
-
-} // namespace
-
-void abandonTrial(TrialRegistration &registration, const QString &why)
-{
-    QString error;
-    if (!registration.abandon(why, &error))
-        std::fprintf(stderr, "sare trial: cannot mark trial %lld interrupted: %s\n", registration.trialId(),
-                     qPrintable(error));
-}
-
-void registerRecordings(SimulatedTrialOptions &options, TrialRegistration &registration)
-{
-    options.recordingStarting = [&registration](const QString &path, std::optional<trial::TrialScenario> s,
-                                                int position, int attempt) {
-        registration.recordingStarting(path, s, position, attempt);
-    };
-    options.recordingFinished = [&registration](const QString &path, const trial::ScenarioRun *run) {
-        registration.recordingFinished(path, run, StopSignals::received() != 0);
-    };
-}
-
-namespace {
 
 int runTrialRun(const QStringList &args)
 {
@@ -198,8 +178,7 @@ int runTrialRun(const QStringList &args)
         return runtimeFailure(e.message());
     }
 
-    std::unique_ptr<storage::StudioDatabase> db;
-    std::optional<TrialRegistration> registration; // after db: destroyed before it
+    std::unique_ptr<storage::StudioDatabase> db; // outlives the trial's link to it
     try {
         const QDir dir(options.outDir);
         if (dir.exists() && !dir.isEmpty() && !force)
@@ -212,37 +191,48 @@ int runTrialRun(const QStringList &args)
         const int totalRuns = (subjects.last - subjects.first + 1) * int(protocol.scenarios.size());
         TrialProgress progress(totalRuns);
         options.progress = [&progress](const QString &line) { progress(line); };
+        SimulatedTrial simulated(protocol, options);
         if (!dbPath.isEmpty()) {
             QString error;
             db = storage::StudioDatabase::open(dbPath, &error);
             if (!db)
                 return runtimeFailure(error);
-            registration.emplace(*db);
+            auto link = std::make_unique<trialdb::TrialDatabaseLink>(*db);
+            link->setOperatorName(qEnvironmentVariable("USER"));
+            link->prepare(QStringLiteral("sim"), protocolBytes);
             storage::TrialSessionRecord session;
             session.operatorName = qEnvironmentVariable("USER");
+            session.kind = QStringLiteral("simulated");
             session.protocolName = protocol.name;
             session.protocolJson = protocolBytes;
             session.subjects = subjectsText;
             session.seed = qint64(options.seed);
             session.skipRelaxation = options.skipRelaxation;
             session.outDir = QFileInfo(options.outDir).absoluteFilePath();
-            registration->beginSession(session);
-            registerRecordings(options, *registration);
+            session.notes = QStringLiteral("sare trial run --simulate");
+            link->beginSession(session);
+            simulated.setDatabaseLink(std::move(link));
         }
-        if (std::fabs(protocol.cadenceS - sim::LiftProfile{}.periodS) > 1e-9)
+        QObject::connect(
+            &simulated.service(), &runtime::TrialService::databaseNote, [](const QString &text, bool bad) {
+                if (bad)
+                    std::fprintf(stderr, "sare trial: database ERROR: %s\n", qUtf8Printable(text));
+            });
+        const double ownPeriodS = sim::SubjectModel::builtIn().liftPeriodS;
+        if (protocol.cadenceS < ownPeriodS)
             std::fprintf(
                 stderr,
-                "sare trial: note: the virtual subjects lift every %.1f s, not at the protocol's %.1f s\n",
-                sim::LiftProfile{}.periodS, protocol.cadenceS);
+                "sare trial: note: the virtual subjects lift at most every %.1f s; the protocol cues "
+                "every %.1f s\n",
+                ownPeriodS, protocol.cadenceS);
         QElapsedTimer wall;
         wall.start();
         std::vector<SimulatedSubject> done;
         for (int n = subjects.first; n <= subjects.last && !StopSignals::received(); ++n) {
-            if (registration)
-                registration->beginTrial(subjectCode(n), n, protocol.orderFor(n));
-            done.push_back(runSimulatedSubject(protocol, n, options));
-            if (registration)
-                registration->endTrial(done.back().record, StopSignals::received() != 0);
+            done.push_back(simulated.run(n));
+            if (!done.back().stoppedReason.isEmpty())
+                std::fprintf(stderr, "sare trial: %s stopped: %s\n", qPrintable(subjectCode(n)),
+                             qPrintable(done.back().stoppedReason));
         }
         const double simulateWallS = double(wall.nsecsElapsed()) * 1e-9;
 
@@ -259,8 +249,7 @@ int runTrialRun(const QStringList &args)
         writeTrialFile(dir.filePath(QStringLiteral("trial-events.csv")), eventsCsv(done), force);
         const QString pdfPath =
             writeTrialReport(result, options.outDir, QFileInfo(jsonPath).absoluteFilePath(), force);
-        if (registration)
-            registration->addResult(result, resultJson);
+        // The database's result is the service's: stored as each subject's trial ended.
         const double totalWallS = double(wall.nsecsElapsed()) * 1e-9;
 
         double simulatedS = 0.0, suitS = 0.0;
@@ -279,24 +268,25 @@ int runTrialRun(const QStringList &args)
         }
         const bool interrupted = StopSignals::received() != 0;
         if (json) {
-            printJson(QJsonObject{
-                {"protocol", protocol.name},
-                {"subjects", int(done.size())},
-                {"out", options.outDir},
-                {"results_json", jsonPath},
-                {"results_csv", csvPath},
-                {"report_pdf", pdfPath.isEmpty() ? QJsonValue() : QJsonValue(pdfPath)},
-                {"runs", runs},
-                {"mode", options.realTime ? "realtime" : "fast"},
-                {"trial_simulated_s", simulatedS},
-                {"suit_simulated_s", suitS},
-                {"simulation_wall_s", simulateWallS},
-                {"wall_s", totalWallS},
-                {"suit_speedup", simulateWallS > 0 ? suitS / simulateWallS : 0.0},
-                {"interrupted", interrupted},
-                {"session", registration ? QJsonValue(double(registration->sessionId())) : QJsonValue()},
-                {"group", resultJson.value(QStringLiteral("group"))},
-                {"exclusions", resultJson.value(QStringLiteral("exclusions"))}});
+            printJson(QJsonObject{{"protocol", protocol.name},
+                                  {"subjects", int(done.size())},
+                                  {"out", options.outDir},
+                                  {"results_json", jsonPath},
+                                  {"results_csv", csvPath},
+                                  {"report_pdf", pdfPath.isEmpty() ? QJsonValue() : QJsonValue(pdfPath)},
+                                  {"runs", runs},
+                                  {"mode", options.realTime ? "realtime" : "fast"},
+                                  {"trial_simulated_s", simulatedS},
+                                  {"suit_simulated_s", suitS},
+                                  {"simulation_wall_s", simulateWallS},
+                                  {"wall_s", totalWallS},
+                                  {"suit_speedup", simulateWallS > 0 ? suitS / simulateWallS : 0.0},
+                                  {"interrupted", interrupted},
+                                  {"session", simulated.databaseLink()
+                                                  ? QJsonValue(double(simulated.databaseLink()->sessionId()))
+                                                  : QJsonValue()},
+                                  {"group", resultJson.value(QStringLiteral("group"))},
+                                  {"exclusions", resultJson.value(QStringLiteral("exclusions"))}});
         } else {
             printText(trialResultTable(result) +
                       QStringLiteral("%1 subjects, %2 suit runs: %3 s of suit simulated in %4 s (%5x), "
@@ -311,8 +301,6 @@ int runTrialRun(const QStringList &args)
         }
         return interrupted ? 128 + StopSignals::received() : ExitOk;
     } catch (const std::exception &e) {
-        if (registration)
-            abandonTrial(*registration, QString::fromUtf8(e.what()));
         return runtimeFailure(QString::fromUtf8(e.what()));
     }
 }

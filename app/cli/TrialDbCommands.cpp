@@ -13,6 +13,7 @@
 
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 #include "core/trialdb/TrialResume.h"
 
 #include <QDir>
@@ -214,20 +215,28 @@ int resumeTrial(const QStringList &args)
     options.stopRequested = [] { return StopSignals::received() != 0; };
     TrialProgress progress(int(t->order.size()) - next);
     options.progress = [&progress](const QString &line) { progress(line); };
-    registration.continueTrial(*t);
+    bool resultStored = false; // by the trial service, as the trial ended complete
     if (next < t->order.size()) {
         std::fprintf(stderr, "sare trial: resuming %s at %s (%d of %d)\n", qPrintable(t->subject),
                      qPrintable(t->order[next]), next + 1, int(t->order.size()));
         options.firstScenario = next;
-        registerRecordings(options, registration);
-        try {
-            const SimulatedSubject subject = runSimulatedSubject(protocol, t->subjectNumber, options);
-            registration.endTrial(subject.record, StopSignals::received() != 0);
-        } catch (const std::exception &e) {
-            abandonTrial(registration, QString::fromUtf8(e.what()));
-            throw;
-        }
+        // The trial service continues the stored trial in its own session, as the Trials screen's
+        // Resume does, and stores the session's result when it ends.
+        SimulatedTrial simulated(protocol, options);
+        auto link = std::make_unique<trialdb::TrialDatabaseLink>(*db);
+        link->setOperatorName(session->operatorName);
+        link->prepare(QStringLiteral("sim"), session->protocolJson);
+        storage::StoredTrial resumed = *t;
+        resumed.state = storage::TrialState::Interrupted; // marked above
+        link->resumeNext(resumed);
+        simulated.setDatabaseLink(std::move(link));
+        const SimulatedSubject subject = simulated.run(t->subjectNumber);
+        if (!subject.stoppedReason.isEmpty())
+            std::fprintf(stderr, "sare trial: %s stopped: %s\n", qPrintable(t->subject),
+                         qPrintable(subject.stoppedReason));
+        resultStored = true; // or, when it did not finish, as on the Trials screen, not at all
     } else {
+        registration.continueTrial(*t);
         trial::TrialRecord record;
         record.subject = t->subject;
         record.finished = true;
@@ -242,7 +251,8 @@ int resumeTrial(const QStringList &args)
     writeTrialFile(jsonPath, QJsonDocument(resultJson).toJson(), false);
     writeTrialFile(dir.filePath(QStringLiteral("results.csv")), report::toCsv(result), false);
     const QString pdfPath = writeTrialReport(result, outDir, QFileInfo(jsonPath).absoluteFilePath(), false);
-    registration.addResult(result, resultJson);
+    if (!resultStored)
+        registration.addResult(result, resultJson);
     const QString state = storage::trialStateName(store.trial(trialId)->state);
     if (cl.flag(QStringLiteral("json")))
         printJson(QJsonObject{{"trial", trialId},

@@ -32,6 +32,17 @@ void TrialDatabaseLink::prepare(const QString &connection, const QByteArray &pro
     m_protocolJson = protocolJson;
 }
 
+qint64 TrialDatabaseLink::beginSession(storage::TrialSessionRecord session)
+{
+    if (session.kind.isEmpty())
+        session.kind = m_kind;
+    if (session.protocolJson.isEmpty())
+        session.protocolJson = m_protocolJson;
+    m_fixedSession = true;
+    m_sittingKey.clear();
+    return m_registration.beginSession(session);
+}
+
 void TrialDatabaseLink::trialStarting(const trial::TrialProtocol &protocol, const trial::TrialRecord &record,
                                       const QString &outputDir)
 {
@@ -54,7 +65,7 @@ void TrialDatabaseLink::trialStarting(const trial::TrialProtocol &protocol, cons
             QString::fromLatin1(QCryptographicHash::hash(m_protocolJson, QCryptographicHash::Sha256).toHex()),
             dir, m_kind, m_operator}
             .join(QLatin1Char('\n'));
-    if (m_registration.sessionId() == 0 || key != m_sittingKey) {
+    if (!m_fixedSession && (m_registration.sessionId() == 0 || key != m_sittingKey)) {
         storage::TrialSessionRecord session;
         session.operatorName = m_operator;
         session.kind = m_kind;

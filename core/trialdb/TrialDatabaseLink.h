@@ -23,7 +23,8 @@
 
 namespace sare::storage {
 class StudioDatabase;
-}
+struct TrialSessionRecord;
+} // namespace sare::storage
 
 namespace sare::trialdb {
 
@@ -35,6 +36,10 @@ public:
     // Before each start: the connection string ("sim…" is the simulated suit) and the protocol
     // file as run.
     void prepare(const QString &connection, const QByteArray &protocolJson);
+
+    // Opens this session now (kind from prepare() when empty): every later trial joins it, a batch
+    // of subjects (`sare trial run --simulate`), whatever its sitting.
+    qint64 beginSession(storage::TrialSessionRecord session);
 
     // The next start continues this stored trial (its session, its rows) instead of a new one.
     void resumeNext(const storage::StoredTrial &trial) { m_resume = trial; }
@@ -73,6 +78,7 @@ private:
     std::optional<trial::TrialProtocol> m_protocol;
     std::map<QString, StoredRun> m_closedRuns; // by recording name, this trial's
     std::optional<storage::StoredTrial> m_resume;
+    bool m_fixedSession = false; // beginSession: no sitting opens another
 };
 
 } // namespace sare::trialdb

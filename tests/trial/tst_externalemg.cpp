@@ -1,8 +1,8 @@
 // External EMG per scenario run (docs/trials.md, "External EMG"): a simulated
 // trial recorded with `sare trial run --db`, its EMG written out again as the
 // lab's files would hold it — a CSV that started 7.25 s before the suit's
-// recording, an EDF+ that started 3 s before with the same "sim lift 1"
-// annotation — attached with `sare trial attach-emg` by offset and by
+// recording, an EDF+ that started 3 s before with the same "sim lift N"
+// annotation (the worker's first lift in that run) — attached with `sare trial attach-emg` by offset and by
 // annotation, then `sare report --db` analyses the session again: the same E
 // as from the suit's own EMG, the channel named after the file, and a run
 // whose attached EMG is halved changes only its own pair's E. Bad inputs are
@@ -195,16 +195,16 @@ private slots:
                      << "--offset"
                      << "-7.25";
             } else {
+                // The simulated worker's first lift of this run (numbered over the whole session).
                 const auto lift1 =
                     std::find_if(suit.events.begin(), suit.events.end(),
-                                 [](const storage::Event &e) { return e.text == "sim lift 1"; });
+                                 [](const storage::Event &e) { return e.text.startsWith("sim lift "); });
                 QVERIFY(lift1 != suit.events.end());
                 const QString edf = m_tmp.filePath(run.recording + "-lab.edf");
-                writeEdf(edf, emg, 3, lift1->timeS, "sim lift 1");
+                writeEdf(edf, emg, 3, lift1->timeS, lift1->text);
                 args << "--file" << edf << "--channel"
                      << "LES R"
-                     << "--align-annotation"
-                     << "sim lift 1";
+                     << "--align-annotation" << lift1->text;
             }
             const auto r = runSare(args);
             QVERIFY2(r.exitCode == 0, r.err.constData());

@@ -100,10 +100,10 @@ private slots:
         QStringList texts;
         for (const auto &e : rec.events)
             texts << e.text;
-        QVERIFY2(texts.contains("trial: start loaded-assisted run 1"), qPrintable(texts.join('|')));
-        QVERIFY(texts.contains("trial: lift 3"));
-        QVERIFY(texts.contains("trial: cue 1"));
-        QVERIFY(texts.contains("trial: end loaded-assisted run 1"));
+        QVERIFY2(texts.contains("start loaded-assisted run 1"), qPrintable(texts.join('|')));
+        QVERIFY(texts.contains("lift 3"));
+        QVERIFY(texts.contains("cue 1"));
+        QVERIFY(texts.contains("end loaded-assisted run 1"));
         QVERIFY(QDir(out).entryList({"*.annotated"}).isEmpty());
         QJsonObject la;
         for (const QJsonValue &v : subjects[0].toObject()["scenarios"].toArray())
