@@ -155,9 +155,9 @@ SimulatedSubject SimulatedTrial::run(int subjectNumber)
     trial::TrialRunnerOptions options;
     options.subject = code;
     options.subjectNumber = subjectNumber;
-    // The operator's Begin lifting as soon as the instructions show (below), between two steps, as
-    // a test presses it on the Trials screen: the same trial, whichever front end runs it.
-    options.autoProceed = false;
+    // Begin lifting as soon as the instructions show and the suit assists where it should, as the
+    // service does it for any headless front end (and a test presses it on the Trials screen).
+    options.autoProceed = true;
     options.skipRelaxation = m_options.skipRelaxation;
     options.firstScenario = m_options.firstScenario;
     const double startS = double(session.nowUs()) * 1e-6;
@@ -174,9 +174,6 @@ SimulatedSubject SimulatedTrial::run(int subjectNumber)
         step();
         if (composed.lockstep())
             m_service.tick();
-        const trial::TrialRunner *runner = m_service.runner();
-        if (m_service.isRunning() && runner->phase() == trial::TrialPhase::Instructions && !runner->paused())
-            m_service.proceed();
     }
     out.record = m_service.runner()->record();
     out.simulatedS = double(session.nowUs()) * 1e-6 - startS;

@@ -103,6 +103,7 @@ std::int64_t ComposedSuitSession::advance(double seconds)
         throw std::logic_error("ComposedSuitSession::advance: the session is not lockstep");
     sim::SimulatedSuit &suit = *m_suit;
     runtime::SuitSession &session = *m_session;
+    session.serviceNow(); // the commands since the last advance apply here, whatever the wall clock
     return suit
         .runFast(seconds,
                  [&] { return session.lockstepSettled(suit.sinkFramesSent(), suit.hostFramesReceived()); })

@@ -59,6 +59,15 @@ public:
 
     // Writer thread.
     bool start(const RecordingRequest &request, QString *error);
+    // Right after start: records the writer drained while idle that may belong to this file (those
+    // at or after its zero) or hold a channel's value at it; taken as if they came from the rings.
+    template <typename HostRange, typename AuxRange> void replay(const HostRange &host, const AuxRange &aux)
+    {
+        for (const HostRecord &r : host)
+            handleHost(r);
+        for (const AuxRecord &r : aux)
+            handleAux(r);
+    }
     // Writes what the rings hold; host data up to the newest record minus a settling lag,
     // or up to notBeforeUs when nothing arrives (a silent bus still advances the file).
     void drain(control::TimeUs notBeforeUs);

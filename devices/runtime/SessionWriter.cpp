@@ -6,7 +6,17 @@ namespace sare::runtime {
 
 namespace {
 constexpr control::TimeUs kSilentBusLagUs = 1'000'000; // a silent bus still advances the file after this
+// Idle records kept for the next recording: more than the rings' hand-over (a few ms, a lockstep
+// chunk) and a held value's period (the actuator status at 200 Hz).
+constexpr control::TimeUs kRecentUs = 100'000;
+
+template <typename Record> void keepRecent(std::deque<Record> &recent, const Record &r)
+{
+    recent.push_back(r);
+    while (recent.back().timeUs - recent.front().timeUs > kRecentUs)
+        recent.pop_front();
 }
+} // namespace
 
 SessionWriter::SessionWriter(SpscQueue<HostRecord> &host, SpscQueue<AuxRecord> *aux,
                              SpscQueue<FrameLogEntry> &frames, const TimeSource &time, int intervalMs)
@@ -37,16 +47,21 @@ void SessionWriter::drainNow()
         m_recorder.drain(m_clockAdvances ? m_time.nowUs() - kSilentBusLagUs
                                          : std::numeric_limits<control::TimeUs>::min());
     } else {
-        m_host.consume([](const HostRecord &) {});
+        m_host.consume([this](const HostRecord &r) { keepRecent(m_recentHost, r); });
         if (m_aux)
-            m_aux->consume([](const AuxRecord &) {});
+            m_aux->consume([this](const AuxRecord &r) { keepRecent(m_recentAux, r); });
     }
     m_frameLog.drain();
 }
 
 bool SessionWriter::startRecording(const RecordingRequest &request, QString *error)
 {
-    return m_recorder.start(request, error);
+    const bool ok = m_recorder.start(request, error);
+    if (ok)
+        m_recorder.replay(m_recentHost, m_recentAux);
+    m_recentHost.clear();
+    m_recentAux.clear();
+    return ok;
 }
 
 bool SessionWriter::stopRecording(QString *error)

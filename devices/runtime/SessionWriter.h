@@ -9,6 +9,7 @@
 
 #include <QObject>
 #include <QTimer>
+#include <deque>
 
 namespace sare::runtime {
 
@@ -43,6 +44,10 @@ private:
     const TimeSource &m_time;
     QTimer m_timer;
     bool m_clockAdvances = true;
+    // While idle, the newest records drained (kRecentUs of them): a recording that starts now
+    // begins with what was stamped at its zero, however the writer's timer fell.
+    std::deque<HostRecord> m_recentHost;
+    std::deque<AuxRecord> m_recentAux;
 };
 
 } // namespace sare::runtime

@@ -351,6 +351,12 @@ void SuitSession::drainWriterNow()
         QMetaObject::invokeMethod(m_writer, &SessionWriter::drainNow, Qt::BlockingQueuedConnection);
 }
 
+void SuitSession::serviceNow()
+{
+    if (m_loop && m_callerLink)
+        m_loop->service();
+}
+
 bool SuitSession::lockstepSettled(std::uint64_t peerFramesSent, std::uint64_t peerAnswersReceived) const
 {
     if (!m_loop)

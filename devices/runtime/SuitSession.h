@@ -126,6 +126,10 @@ public:
     // answer, and the writer has room; the peer's barrier polls it (SimulatedSuit::runFast).
     bool lockstepSettled(std::uint64_t peerFramesSent, std::uint64_t peerAnswersReceived) const;
     void drainWriterNow(); // lockstep: let the writer catch up (blocking)
+    // Lockstep with the link on the caller's thread: one service step of the control loop now, so
+    // the operator's commands since the last step apply at this point of the simulated timeline
+    // (the service timer, on the wall clock, would apply them wherever it happened to fire).
+    void serviceNow();
 
 public Q_SLOTS:
     void pollEvents(); // owner thread (a timer calls it; tests and the CLI may call it directly)

@@ -107,8 +107,12 @@ bool TrialService::start(SuitSession &session, StrainFeed &strain, const trial::
     if (!QDir().mkpath(outputDir))
         return fail(tr("cannot create the output directory %1").arg(outputDir));
     std::unique_ptr<trial::TrialRunner> runner;
+    // The service proceeds for a headless caller (below), so that it waits for the arming as the
+    // operator does; the runner's own auto-proceed would not.
+    trial::TrialRunnerOptions runnerOptions = options;
+    runnerOptions.autoProceed = false;
     try {
-        runner = std::make_unique<trial::TrialRunner>(protocol, options);
+        runner = std::make_unique<trial::TrialRunner>(protocol, runnerOptions);
     } catch (const std::exception &e) {
         return fail(QString::fromUtf8(e.what()));
     }
@@ -131,6 +135,7 @@ bool TrialService::start(SuitSession &session, StrainFeed &strain, const trial::
         }
     }
     m_linkBroken = false;
+    m_autoProceed = options.autoProceed;
     m_endKept = false;
     m_haltReason.clear();
     m_runner = std::move(runner);
@@ -146,7 +151,9 @@ bool TrialService::start(SuitSession &session, StrainFeed &strain, const trial::
             safeStop(tr("fault %1: %2").arg(f.code, f.description));
     });
     m_strain->samplesAfter(kInfinityS); // what is already in the feed was before the trial
-    m_fedUntilS = sessionNowS() - kSampleLagS;
+    // The trial starts now: a sample still on its way from before is not the trial's (the runner's
+    // clock would otherwise start the lag behind, and the baseline record the lag short of its length).
+    m_fedUntilS = sessionNowS();
     if (m_workerFollowsCues)
         m_workerFollowsCues(true);
     carryOut(m_runner->start(m_fedUntilS));
@@ -192,6 +199,9 @@ void TrialService::tick()
         m_fedUntilS = clockS;
         carryOut(m_runner->step(clockS, kNoStrain));
     }
+    if (m_autoProceed && isRunning() && m_runner->phase() == trial::TrialPhase::Instructions &&
+        !m_runner->paused() && !waitingForArm())
+        carryOut(m_runner->proceed());
     Q_EMIT changed();
 }
 
@@ -200,6 +210,12 @@ void TrialService::noteAbandonFailure(const QString &error)
     if (!error.isEmpty())
         Q_EMIT databaseNote(
             tr("the trial could not be marked interrupted in the studio database: %1").arg(error), true);
+}
+
+bool TrialService::waitingForArm() const
+{
+    return isRunning() && m_wantArmed && m_session &&
+           !control::isAssistActive(m_session->status().controllerState);
 }
 
 void TrialService::keepArmed(const SessionStatus &status)

@@ -112,6 +112,9 @@ public:
     // The runner wants assistance now; the controller arms only with the subject upright, so the
     // service asks again until it is armed.
     bool assistanceWanted() const { return m_wantArmed; }
+    // An assisted scenario's lifts begin only with the suit assisting: until it is, proceed() is
+    // refused (the front ends show why) and a headless trial (autoProceed) waits.
+    bool waitingForArm() const;
     void tick(); // the timer's step; tests and a lockstep caller may call it directly
 
 Q_SIGNALS:
@@ -149,6 +152,7 @@ private:
     std::function<void(bool)> m_workerFollowsCues;
     std::function<void()> m_workerCue;
     bool m_pacedByCaller = false;
+    bool m_autoProceed = false; // the options' autoProceed, done by the service
     std::unique_ptr<trialdb::TrialDatabaseLink> m_link;
     bool m_linkBroken = false; // this trial is no longer followed (the failure was recorded)
     bool m_endKept = false;    // the trial's end is registered

@@ -30,6 +30,11 @@ template <typename Command> bool TrialService::command(QString *error, Command &
 
 bool TrialService::proceed(QString *error)
 {
+    if (waitingForArm()) {
+        if (error)
+            *error = tr("the suit is not assisting yet: the subject stands upright and still while it arms");
+        return false;
+    }
     return command(error, [](trial::TrialRunner &r) { return r.proceed(); });
 }
 

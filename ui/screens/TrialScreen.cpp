@@ -1,13 +1,13 @@
 #include "ui/screens/TrialScreen.h"
 
 #include "core/storage/TrialStore.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 #include "core/trialdb/TrialResume.h"
 #include "devices/runtime/SuitSession.h"
 #include "ui/SuitConnection.h"
 #include "ui/trial/InterruptedTrialsPanel.h"
 #include "ui/trial/LiveTrialDriver.h"
 #include "ui/trial/TrialCuePanel.h"
-#include "core/trialdb/TrialDatabaseLink.h"
 #include "ui/trial/TrialLivePlot.h"
 #include "ui/trial/TrialRunTable.h"
 #include "ui/trial/TrialSetupPanel.h"
@@ -337,7 +337,7 @@ void TrialScreen::refresh()
     const P phase = r ? r->phase() : P::Prepare;
     const bool paused = r && r->paused();
     // Lifts of an assisted scenario are only begun with the suit armed.
-    const bool waitingForArm = running && m_driver->assistanceWanted() && !m_connection.isAssistActive();
+    const bool waitingForArm = m_driver->waitingForArm();
     QString extra;
     if (!connected && !running)
         extra = tr("Not connected: connect to a suit first.");

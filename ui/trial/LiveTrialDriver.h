@@ -55,7 +55,11 @@ public:
     bool abort(const QString &reason, QString *error = nullptr) { return m_service.abort(reason, error); }
 
     void setStepIntervalMs(int ms) { m_service.setStepIntervalMs(ms); }
+    // A lockstep session (a test) steps the service itself (TrialService::setPacedByCaller).
+    void setPacedByCaller(bool paced) { m_service.setPacedByCaller(paced); }
+    void tick() { m_service.tick(); }
     bool assistanceWanted() const { return m_service.assistanceWanted(); }
+    bool waitingForArm() const { return m_service.waitingForArm(); }
 
 Q_SIGNALS:
     void trialEvent(const sare::trial::TrialEvent &event);
