@@ -35,7 +35,8 @@ set(SARE_STORAGE_STUDIO_SOURCES
   AuditTrail.h AuditTrail.cpp
   StudioRecords.h StudioRecords.cpp
   StudioDatabase.h StudioDatabase.cpp
-  TrialStoreRecords.h TrialStoreRecords.cpp TrialStore.h TrialStore.cpp TrialStoreEmg.cpp)
+  TrialStoreRecords.h TrialStoreRecords.cpp TrialStore.h TrialStore.cpp TrialStoreEmg.cpp
+  TrialStoreSensor.h TrialStoreSensor.cpp)
 
 sare_core_library(sare_storage
   SOURCES ${SARE_STORAGE_IMPORT_SOURCES} ${SARE_STORAGE_RECORDER_SOURCES} ${SARE_STORAGE_STUDIO_SOURCES}

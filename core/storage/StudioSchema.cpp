@@ -156,6 +156,27 @@ QList<SchemaMigration> buildMigrations()
                         " operator_name TEXT NOT NULL,"
                         " attached_utc TEXT NOT NULL)"),
          QStringLiteral("CREATE INDEX emg_attachments_by_run ON emg_attachments(scenario_run_id, id)")}});
+    // What each suit recording was made with (issue 17, docs/trials.md), as its EDF+ header says:
+    // sensor height h and length L, who measured them, and the strain calibration. On the file's
+    // row, not the trial's: a recording is always made by one suit session, whose options fix
+    // all of these, while a trial resumed after a crash continues on another session (another
+    // process, maybe another fitting or none), so one trial can hold recordings made with two
+    // geometries. NULL is "not known" (the lab's files, rows from before v5), never 0.
+    list.append(SchemaMigration{
+        5,
+        QStringLiteral("sensor geometry and strain calibration of each recording"),
+        {QStringLiteral("ALTER TABLE files ADD COLUMN sensor_height_mm REAL"
+                        " CHECK (sensor_height_mm IS NULL OR sensor_height_mm > 0)"),
+         QStringLiteral("ALTER TABLE files ADD COLUMN sensor_length_mm REAL"
+                        " CHECK (sensor_length_mm IS NULL OR sensor_length_mm > 0)"),
+         QStringLiteral("ALTER TABLE files ADD COLUMN geometry_source TEXT"
+                        " CHECK (geometry_source IS NULL OR length(trim(geometry_source)) > 0)"),
+         QStringLiteral("ALTER TABLE files ADD COLUMN strain_model TEXT"
+                        " CHECK (strain_model IS NULL OR length(trim(strain_model)) > 0)"),
+         QStringLiteral("ALTER TABLE files ADD COLUMN strain_baseline_kpa REAL"),
+         QStringLiteral("ALTER TABLE files ADD COLUMN strain_sensitivity_kpa_per_pct REAL"
+                        " CHECK (strain_sensitivity_kpa_per_pct IS NULL OR"
+                        " strain_sensitivity_kpa_per_pct > 0)")}});
     return list;
 }
 

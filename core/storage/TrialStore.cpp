@@ -1,6 +1,7 @@
 #include "core/storage/TrialStore.h"
 
 #include "core/storage/SqlSupport.h"
+#include "core/storage/TrialStoreSensor.h"
 
 #include <QCoreApplication>
 #include <QSqlQuery>
@@ -228,9 +229,11 @@ std::optional<qint64> TrialStore::addFile(const StoredFile &f, bool complete, QS
     return write(
         m_db,
         QStringLiteral("INSERT INTO files (trial_id, scenario_run_id, path, kind, size_bytes, sha256, "
-                       "registered_utc) VALUES (?, ?, ?, ?, ?, ?, ?)"),
-        {f.trialId, optionalId(f.scenarioRunId), sql::notNull(f.path), trialFileKindName(f.kind), size, hash,
-         utcText(f.registeredUtc)},
+                       "registered_utc, %1) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+            .arg(sensorcolumns::names()),
+        QVariantList{f.trialId, optionalId(f.scenarioRunId), sql::notNull(f.path), trialFileKindName(f.kind),
+                     size, hash, utcText(f.registeredUtc)} +
+            sensorcolumns::values(f.sensor),
         error);
 }
 
@@ -342,7 +345,8 @@ QList<StoredFile> TrialStore::files(qint64 trialId) const
     QList<StoredFile> out;
     QSqlQuery q = read(m_db,
                        QStringLiteral("SELECT id, trial_id, scenario_run_id, path, kind, size_bytes, sha256, "
-                                      "registered_utc FROM files WHERE trial_id = ? ORDER BY id"),
+                                      "registered_utc, %1 FROM files WHERE trial_id = ? ORDER BY id")
+                           .arg(sensorcolumns::names()),
                        {trialId});
     while (q.next()) {
         StoredFile f;
@@ -356,6 +360,7 @@ QList<StoredFile> TrialStore::files(qint64 trialId) const
             f.sizeBytes = q.value(5).toLongLong();
         f.sha256 = q.value(6).toString();
         f.registeredUtc = utcOf(q.value(7));
+        f.sensor = sensorcolumns::read(q, 8);
         out.append(f);
     }
     return out;

@@ -1,11 +1,12 @@
 #pragma once
-// The trial tables of the studio database (schema v3, docs/trials.md): a
+// The trial tables of the studio database (schema v3-v5, docs/trials.md): a
 // trial is registered as it starts, each scenario run before its recording
-// starts and again when it ends, each file as it is opened and when it is
-// complete (size, SHA-256), and the session's result. Every call is one short
-// IMMEDIATE transaction on the WAL database, so a crash at any point leaves
-// the rows true up to the last call: a trial of a dead process stays
-// 'running' until someone marks it interrupted (markInterrupted).
+// starts and again when it ends, each file as it is opened (a suit recording
+// with what it was made with, v5) and when it is complete (size, SHA-256),
+// and the session's result. Every call is one short IMMEDIATE transaction
+// on the WAL database, so a crash at any point leaves the rows true up to
+// the last call: a trial of a dead process stays 'running' until someone
+// marks it interrupted (markInterrupted).
 
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStoreRecords.h"
@@ -29,7 +30,7 @@ public:
     bool finishScenarioRun(qint64 runId, ScenarioRunState state, const std::vector<StoredLift> &lifts,
                            const QString &note, QString *error);
 
-    // Registers a file; its size and hash when it exists and complete is set.
+    // Registers a file (and its sensor setup); its size and hash when it exists and complete is set.
     std::optional<qint64> addFile(const StoredFile &file, bool complete, QString *error);
     // Reads the file now: its size and SHA-256 into the row.
     bool completeFile(qint64 fileId, QString *error);

@@ -1,5 +1,5 @@
 #pragma once
-// Rows of the studio database's trial tables (schema v3, docs/trials.md):
+// Rows of the studio database's trial tables (schema v3-v5, docs/trials.md):
 // a session of subjects' trials, each trial's scenario runs with their counted
 // lifts, the files written for them, and the session's results. Plain values
 // with scenario names as text, so core/storage does not depend on core/trial.
@@ -79,6 +79,21 @@ struct StoredScenarioRun {
     QString note;
 };
 
+// What a suit recording was made with (schema v5), as its EDF+ header says: the sensor
+// geometry curvature and lumbar flexion were computed with, who measured it, and the
+// controller's strain(pressure). Each part is none (empty text) when not known (a file of the
+// lab's, a row from before v5) and is then stored as NULL, never as 0.
+struct StoredSensorSetup {
+    std::optional<double> sensorHeightMm; // h
+    std::optional<double> sensorLengthMm; // L
+    QString geometrySource;               // "fitting of W-017", "simulated subject model", ...
+    QString strainModel;                  // "linear"
+    std::optional<double> strainBaselineKpa;
+    std::optional<double> strainSensitivityKpaPerPct;
+    bool operator==(const StoredSensorSetup &) const = default;
+    bool isKnown() const { return *this != StoredSensorSetup{}; }
+};
+
 struct StoredFile {
     qint64 id = 0;
     qint64 trialId = 0;
@@ -88,6 +103,7 @@ struct StoredFile {
     std::optional<qint64> sizeBytes; // none while being written
     QString sha256;                  // hex; empty while being written
     QDateTime registeredUtc;
+    StoredSensorSetup sensor; // a suit recording's; unknown for the lab's files
 };
 
 struct StoredResult {
