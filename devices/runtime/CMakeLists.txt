@@ -5,6 +5,7 @@ add_library(sare_runtime STATIC
   ControlLoop.h ControlLoop.cpp
   CandumpLog.h CandumpLog.cpp
   FrameLogWriter.h FrameLogWriter.cpp
+  RecordingSetup.h RecordingSetup.cpp
   SessionRecorder.h SessionRecorder.cpp
   SessionWriter.h SessionWriter.cpp
   VirtualCanPortClaim.h VirtualCanPortClaim.cpp

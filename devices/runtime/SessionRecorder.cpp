@@ -19,10 +19,6 @@ constexpr const char *kFastLabels[] = {"SKS pressure", "Strain", "Curvature", "L
                                        "Controller state"};
 constexpr const char *kSlowLabels[] = {"Actuator stroke", "Thrust", "Line pressure"};
 
-// The controller's strain(pressure) on every session: the paper's linear SKS calibration (a
-// fitted cubic does not reach the controller yet, docs/architecture.md).
-const QString kStrainCalibration = QStringLiteral("strain: linear, 300 kPa, 4.50 kPa/%");
-
 } // namespace
 
 SessionRecorder::SessionRecorder(SpscQueue<HostRecord> &host, SpscQueue<AuxRecord> *aux)
@@ -89,6 +85,7 @@ bool SessionRecorder::start(const RecordingRequest &request, QString *error)
     m_truth = request.groundTruth;
     m_spine = request.spine;
     m_spineSource = request.spineSource;
+    m_strain = request.strain;
     storage::EdfRecorderOptions options;
     options.syncToDisk = request.syncToDisk;
     options.silentChannelLagS = request.silentChannelLagS;
@@ -136,7 +133,7 @@ bool SessionRecorder::start(const RecordingRequest &request, QString *error)
     annotate(m_originUs, 0,
              QStringLiteral("h from: %1")
                  .arg(m_spineSource.isEmpty() ? QStringLiteral("not given") : m_spineSource));
-    annotate(m_originUs, 0, kStrainCalibration);
+    annotate(m_originUs, 0, annotationText(m_strain));
     return true;
 }
 

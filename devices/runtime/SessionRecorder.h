@@ -10,6 +10,7 @@
 
 #include "core/model/SpineCurvature.h"
 #include "core/storage/EdfRecorder.h"
+#include "devices/runtime/RecordingSetup.h"
 #include "devices/runtime/SessionRecords.h"
 #include "devices/runtime/SpscQueue.h"
 
@@ -35,6 +36,7 @@ struct RecordingRequest {
     // transducer fields and the first annotation) so a reader knows which height was used.
     model::SpineCurvatureParameters spine;
     QString spineSource;
+    StrainCalibration strain; // the controller's, in the third annotation
 };
 
 struct RecordingStats {
@@ -103,6 +105,7 @@ private:
     bool m_truth = false;
     model::SpineCurvatureParameters m_spine;
     QString m_spineSource;
+    StrainCalibration m_strain;
     std::array<int, 5> m_truthChannels{-1, -1, -1, -1, -1};
     std::array<std::vector<double>, 5> m_truthPending;
     std::vector<control::TimeUs> m_liftStartUs;

@@ -254,8 +254,10 @@ bool SuitSession::startRecording(const RecordingRequest &request, QString *error
     r.startUs = m_time->nowUs();
     r.emgChannels = m_options.peer ? 1 : 0;
     r.groundTruth = m_options.peer != nullptr; // only a simulated suit knows its forces
-    r.spine = m_options.spine;
-    r.spineSource = m_options.spineSource;
+    const RecordingSetup setup = recordingSetup();
+    r.spine = setup.spine;
+    r.spineSource = setup.spineSource;
+    r.strain = setup.strain;
     if (m_options.clockIsSimulated) {
         // A lockstep suit's streams arrive in bursts: none is silent, however far behind it is in
         // wall time; and the run is reproducible from its seed, so nothing is synced per record.

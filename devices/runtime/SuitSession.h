@@ -120,6 +120,9 @@ public:
     const std::vector<control::StateTransition> &transitions() const { return m_transitions; }
     LatencyHistogram latency() const;
     const devices::LinkSettings &linkSettings() const { return m_linkSettings; }
+    // What each recording of this session states it was made with: the options' sensor geometry
+    // and its source, and the controller's strain calibration (the one there is).
+    RecordingSetup recordingSetup() const { return {m_options.spine, m_options.spineSource, {}}; }
     control::TimeUs nowUs() const { return m_time->nowUs(); }
 
     // Lockstep: true once the host has handled every frame the peer sent and the peer holds every
