@@ -44,6 +44,9 @@ public:
     // The next start continues this stored trial (its session, its rows) instead of a new one.
     void resumeNext(const storage::StoredTrial &trial) { m_resume = trial; }
     void cancelResume() { m_resume.reset(); }
+    // Before each start: what the suit session records with (sensor geometry, its source, the
+    // strain calibration), stored on every recording's file row as its EDF+ header states it.
+    void setSensorSetup(const storage::StoredSensorSetup &setup) { m_registration.setSensorSetup(setup); }
     void trialStarting(const trial::TrialProtocol &protocol, const trial::TrialRecord &record,
                        const QString &outputDir);
     void recordingStarting(const QString &path, std::optional<trial::TrialScenario> scenario, int position,

@@ -104,6 +104,7 @@ void TrialRegistration::recordingStarting(const QString &path, std::optional<tri
     if (m_runId)
         file.scenarioRunId = m_runId;
     file.path = QFileInfo(path).absoluteFilePath();
+    file.sensor = m_sensor;
     m_fileId = orThrow(m_store.addFile(file, false, &error), path, error);
 }
 

@@ -27,6 +27,9 @@ public:
                     const std::vector<trial::TrialScenario> &order);
     // Continue a stored trial (resume): this process owns it again.
     void continueTrial(const storage::StoredTrial &trial);
+    // What the recordings registered from now on are made with (the suit session's geometry and
+    // strain calibration), stored on each one's file row; never set: stored as not known.
+    void setSensorSetup(const storage::StoredSensorSetup &setup) { m_sensor = setup; }
     void recordingStarting(const QString &path, std::optional<trial::TrialScenario> scenario, int position,
                            int attempt);
     void recordingFinished(const QString &path, const trial::ScenarioRun *run, bool interrupted);
@@ -46,6 +49,7 @@ private:
     qint64 m_trialId = 0;
     qint64 m_runId = 0;  // the scenario run being recorded; 0 for the baseline
     qint64 m_fileId = 0; // its file
+    storage::StoredSensorSetup m_sensor;
 };
 
 // A run's counted lifts as the database stores them: times in the run's recording.

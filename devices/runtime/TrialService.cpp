@@ -123,6 +123,8 @@ bool TrialService::start(SuitSession &session, StrainFeed &strain, const trial::
     }
     if (m_link) {
         // Registered before anything is recorded; a database that cannot take it starts nothing.
+        // Each recording's row keeps the geometry and calibration its EDF+ header states.
+        m_link->setSensorSetup(storedSensorSetup(session.recordingSetup()));
         try {
             m_link->trialStarting(runner->protocol(), runner->record(), dir.absolutePath());
         } catch (const std::exception &e) {

@@ -128,6 +128,19 @@ private Q_SLOTS:
                  QStringLiteral("none"));
         QVERIFY(!o[QStringLiteral("session_id")].isNull());
         QVERIFY(trial.err.contains("result of session"));
+        // Each recording's row keeps what the session recorded it with: the simulated worker's h.
+        QString error;
+        const auto database = sare::storage::StudioDatabase::open(db, &error);
+        QVERIFY2(database, qPrintable(error));
+        const sare::storage::TrialStore store(*database);
+        const QList<sare::storage::StoredFile> files =
+            store.files(store.trials(std::nullopt).constFirst().id);
+        QCOMPARE(files.size(), 5); // the baseline and the four runs
+        for (const sare::storage::StoredFile &f : files) {
+            QCOMPARE(f.sensor.geometrySource, QStringLiteral("simulated subject model"));
+            QCOMPARE(f.sensor.sensorHeightMm, std::optional(90.0));
+            QCOMPARE(f.sensor.strainModel, QStringLiteral("linear"));
+        }
     }
 
     void testAbortKeyStopsTheTrialAndKeepsItsRecordings()
