@@ -17,8 +17,12 @@
 #include "core/trialdb/TrialResume.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QSet>
+
+#include <algorithm>
 
 namespace sare::cli {
 
@@ -57,17 +61,82 @@ QJsonValue externalEmgJson(const storage::TrialStore &store, qint64 runId)
                        {"attached_utc", attached->first.attachedUtc.toString(Qt::ISODateWithMs)}};
 }
 
+// A recording's sensor setup under its database column names; null for what is not known.
+QJsonObject sensorJson(const storage::StoredSensorSetup &s)
+{
+    const auto num = [](const std::optional<double> &v) { return v ? QJsonValue(*v) : QJsonValue(); };
+    const auto text = [](const QString &v) { return v.isEmpty() ? QJsonValue() : QJsonValue(v); };
+    return QJsonObject{{"sensor_height_mm", num(s.sensorHeightMm)},
+                       {"sensor_length_mm", num(s.sensorLengthMm)},
+                       {"geometry_source", text(s.geometrySource)},
+                       {"strain_model", text(s.strainModel)},
+                       {"strain_baseline_kpa", num(s.strainBaselineKpa)},
+                       {"strain_sensitivity_kpa_per_pct", num(s.strainSensitivityKpaPerPct)}};
+}
+
+// The trial's own recordings (its baseline, each run's first file; later ones are the lab's
+// attached EMG) grouped by what they were made with: one group unless a resumed trial
+// continued with another geometry, or a trial from before schema v5 was resumed after it.
+QJsonArray sensorSetupsJson(const QList<storage::StoredFile> &files,
+                            const QList<storage::StoredScenarioRun> &runs)
+{
+    std::vector<std::pair<storage::StoredSensorSetup, QStringList>> groups;
+    QSet<qint64> runsSeen;
+    for (const storage::StoredFile &f : files) {
+        QString recording = QFileInfo(f.path).completeBaseName();
+        if (f.scenarioRunId) {
+            if (runsSeen.contains(*f.scenarioRunId))
+                continue;
+            runsSeen.insert(*f.scenarioRunId);
+            for (const storage::StoredScenarioRun &r : runs)
+                if (r.id == *f.scenarioRunId)
+                    recording = r.recording;
+        }
+        const auto same =
+            std::find_if(groups.begin(), groups.end(), [&f](const auto &g) { return g.first == f.sensor; });
+        if (same == groups.end())
+            groups.emplace_back(f.sensor, QStringList{recording});
+        else
+            same->second << recording;
+    }
+    QJsonArray out;
+    for (const auto &[setup, recordings] : groups) {
+        QJsonObject o = sensorJson(setup);
+        o.insert(QStringLiteral("recordings"), QJsonArray::fromStringList(recordings));
+        out.append(o);
+    }
+    return out;
+}
+
+// "h 90.0 mm, L 300.0 mm (simulated subject model); strain linear, 300 kPa, 4.50 kPa/%".
+QString sensorText(const QJsonObject &s)
+{
+    const auto num = [&s](const char *key, int decimals) {
+        return s[key].isDouble() ? QString::number(s[key].toDouble(), 'f', decimals) : QStringLiteral("?");
+    };
+    const QStringList keys = sensorJson({}).keys();
+    if (std::all_of(keys.begin(), keys.end(), [&s](const QString &k) { return s[k].isNull(); }))
+        return QStringLiteral("sensor setup not recorded");
+    return QStringLiteral("sensor h %1 mm, L %2 mm (%3); strain %4, %5 kPa, %6 kPa/%")
+        .arg(num("sensor_height_mm", 1), num("sensor_length_mm", 1),
+             s["geometry_source"].isString() ? s["geometry_source"].toString() : QStringLiteral("source ?"),
+             s["strain_model"].isString() ? s["strain_model"].toString() : QStringLiteral("?"),
+             num("strain_baseline_kpa", 0), num("strain_sensitivity_kpa_per_pct", 2));
+}
+
 QJsonObject trialJson(const storage::TrialStore &store, const StoredTrial &t)
 {
     const QList<storage::StoredFile> files = store.files(t.id);
+    const QList<storage::StoredScenarioRun> storedRuns = store.scenarioRuns(t.id);
     const auto fileJson = [](const storage::StoredFile &f) {
         return QJsonObject{{"path", f.path},
                            {"kind", storage::trialFileKindName(f.kind)},
                            {"size", f.sizeBytes ? QJsonValue(double(*f.sizeBytes)) : QJsonValue()},
-                           {"sha256", f.sha256.isEmpty() ? QJsonValue() : QJsonValue(f.sha256)}};
+                           {"sha256", f.sha256.isEmpty() ? QJsonValue() : QJsonValue(f.sha256)},
+                           {"sensor", f.sensor.isKnown() ? QJsonValue(sensorJson(f.sensor)) : QJsonValue()}};
     };
     QJsonArray runs, trialFiles;
-    for (const storage::StoredScenarioRun &r : store.scenarioRuns(t.id)) {
+    for (const storage::StoredScenarioRun &r : storedRuns) {
         QJsonArray runFiles;
         for (const storage::StoredFile &f : files)
             if (f.scenarioRunId == r.id)
@@ -98,6 +167,7 @@ QJsonObject trialJson(const storage::TrialStore &store, const StoredTrial &t)
                        {"scenarios_done", done},
                        {"runs", runs},
                        {"files", trialFiles},
+                       {"sensor_setups", sensorSetupsJson(files, storedRuns)},
                        {"note", t.note}};
 }
 
@@ -113,6 +183,16 @@ QString trialText(const QJsonObject &t)
             .arg(done.size())
             .arg(t["order"].toArray().size())
             .arg(done.isEmpty() ? QString() : QStringLiteral(": ") + done.join(QStringLiteral(", ")));
+    const QJsonArray setups = t["sensor_setups"].toArray();
+    for (const QJsonValue &sv : setups) {
+        QStringList recordings;
+        for (const QJsonValue &r : sv["recordings"].toArray())
+            recordings << r.toString();
+        text += QStringLiteral("    %1%2\n")
+                    .arg(sensorText(sv.toObject()),
+                         setups.size() > 1 ? QStringLiteral(" for ") + recordings.join(QStringLiteral(", "))
+                                           : QString());
+    }
     for (const QJsonValue &rv : t["runs"].toArray()) {
         const QJsonObject r = rv.toObject();
         const QJsonArray files = r["files"].toArray();

@@ -9,3 +9,6 @@ if(SARE_BUILD_GUI)
 endif()
 sare_add_qtest(tst_externalemg SOURCES tst_externalemg.cpp ShortProtocol.h LIBS sare_trialdb LABEL app TIMEOUT 300)
 sare_add_qtest(tst_concurrenttrials SOURCES tst_concurrenttrials.cpp ShortProtocol.h LIBS sare_storage sare_trial LABEL app TIMEOUT 300)
+# What each recording was made with, in the database and `sare trial list` (issue 17, schema v5)
+sare_add_qtest(tst_trialsensorsetup SOURCES tst_trialsensorsetup.cpp ShortProtocol.h
+               LIBS sare_trialdb sare_runtime Qt6::Sql LABEL app TIMEOUT 300)
