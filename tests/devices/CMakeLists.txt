@@ -5,6 +5,7 @@ sare_add_qtest(tst_framecodec SOURCES tst_framecodec.cpp LIBS sare_devices LABEL
 sare_add_qtest(tst_dbcagreement SOURCES tst_dbcagreement.cpp LIBS sare_devices LABEL devices)
 sare_add_qtest(tst_syntheticemg SOURCES tst_syntheticemg.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_virtualsubject SOURCES tst_virtualsubject.cpp LIBS sare_sim LABEL devices)
+sare_add_qtest(tst_cuedlifts SOURCES tst_cuedlifts.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_simulatedsuit SOURCES tst_simulatedsuit.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_closedloop SOURCES tst_closedloop.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_suitlink SOURCES tst_suitlink.cpp LIBS sare_devices LABEL devices)
