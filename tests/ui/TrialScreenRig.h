@@ -130,11 +130,13 @@ struct Rig {
                     connection.session() ? connection.session()->status() : runtime::SessionStatus{};
                 const auto stroke = history.latest(ui::LiveChannel::StrokeMm);
                 qWarning(
-                    "timed out in phase %s of scenario %d, controller %s, last refusal: %s, stroke %.2f mm "
-                    "at %.2f s",
+                    "timed out in phase %s of scenario %d (%s), controller %s, fault %s, last refusal: %s, "
+                    "stroke %.2f mm at %.2f s",
                     qPrintable(trial::trialPhaseName(phase())), runner() ? runner()->scenarioPosition() : -1,
-                    control::toString(st.controllerState), control::toString(st.lastRefusal),
-                    stroke ? stroke->value : -1.0, stroke ? stroke->timeS : -1.0);
+                    runner() ? qPrintable(runner()->record().abortReason) : "",
+                    control::toString(st.controllerState), control::toString(st.latchedFault),
+                    control::toString(st.lastRefusal), stroke ? stroke->value : -1.0,
+                    stroke ? stroke->timeS : -1.0);
                 return false;
             }
             if (phase() == TrialPhase::Instructions && button("trialStartButton")->isEnabled())
