@@ -319,7 +319,11 @@ bool SessionRecorder::finish(TimeUs endUs, QString *error)
     if (m_aux)
         m_aux->consume([this](const AuxRecord &r) { handleAux(r); });
     drain(endUs);
-    writeGrid(endUs);
+    // Up to the first grid point at or after the stop, so that every sample received by then is
+    // in the file: a trial stops a run's recording right after the strain sample that ended its
+    // last lift and marks the lift on that sample, which may lie between the last grid point
+    // before the stop and the next one.
+    writeGrid(endUs + kFastPeriodUs - 1);
     bool ok = !m_failed;
     if (m_edf) {
         annotate(endUs, 0, QStringLiteral("recording end"));

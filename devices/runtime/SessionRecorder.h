@@ -73,7 +73,8 @@ public:
     // Writes what the rings hold; host data up to the newest record minus a settling lag,
     // or up to notBeforeUs when nothing arrives (a silent bus still advances the file).
     void drain(control::TimeUs notBeforeUs);
-    // Drains everything and closes the file; false with *error when any write failed.
+    // Drains everything and closes the file, its grid up to the first point at or after endUs
+    // (every sample received by then is in it); false with *error when any write failed.
     bool finish(control::TimeUs endUs, QString *error);
     bool isRecording() const { return bool(m_edf); }
     QString path() const { return m_path; }

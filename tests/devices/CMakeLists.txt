@@ -15,6 +15,7 @@ sare_add_qtest(tst_inprocesscanbus SOURCES tst_inprocesscanbus.cpp LIBS sare_dev
 sare_add_qtest(tst_candumplog SOURCES tst_candumplog.cpp LIBS sare_runtime LABEL devices)
 sare_add_qtest(tst_controlloop SOURCES tst_controlloop.cpp LIBS sare_runtime LABEL devices)
 sare_add_qtest(tst_suitsession SOURCES tst_suitsession.cpp LIBS sare_sim LABEL devices TIMEOUT 400)
+sare_add_qtest(tst_sessionrecorder SOURCES tst_sessionrecorder.cpp LIBS sare_runtime LABEL devices)
 # Physics over long simulated runs (issue 9, ~80 s in Release): label "physics", so the
 # sanitizer presets (core, devices) leave it to the release build; tst_closedloop runs the
 # same closed loop under ASan and TSan.
