@@ -1,4 +1,4 @@
-// Checks c, d and e of SocketCanVmTest.h: `sare emulate` and `sare record` on vcan0.
+// Checks c, d and f of SocketCanVmTest.h: `sare emulate` and `sare record` on vcan0.
 #include "SocketCanVmTest.h"
 
 #include "CandumpRates.h"

@@ -1,8 +1,9 @@
 #pragma once
 // The hardware path on the real Linux CAN stack (issue 17 item 4): runs inside the VM of
 // scripts/socketcan-vm/run-in-vm.sh, where vcan0 is a kernel vcan interface, and drives the
-// programs as an operator would: `sare emulate` as the suit's firmware, `sare record` and
-// `sare-studio` as the host, candump as the independent witness of what went over the bus.
+// programs as an operator would: `sare emulate` as the suit's firmware, `sare record`,
+// `sare trial run --connect` and `sare-studio` as the host, candump as the independent witness of
+// what went over the bus.
 // Outside the VM (no vcan0) every check is skipped. docs/hardware.md, "The hardware path on a
 // real kernel".
 #include "CandumpRates.h"
@@ -29,7 +30,8 @@ private slots:
     void studioOnVcan();         // b. sare-studio --connect socketcan:vcan0 beside the emulated suit
     void recordArmed();          // c. sare emulate + sare record --arm: nodes, frame rates, EDF+
     void linkLossDuringRecord(); // d. vcan0 down for 2 s during a recording
-    void fullTransmitQueue();    // e. a flood into a one-frame transmit queue
+    void trialConnected();       // e. sare trial run --connect: a whole trial, its files and database
+    void fullTransmitQueue();    // f. a flood into a one-frame transmit queue
     void cleanupTestCase();
 
 private:

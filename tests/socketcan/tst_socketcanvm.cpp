@@ -134,7 +134,7 @@ void TestSocketCanVm::initTestCase()
 
 void TestSocketCanVm::cleanupTestCase()
 {
-    // Whatever check e left behind, for any check run after it by name.
+    // Whatever check f left behind, for any check run after it by name.
     runTool(QStringLiteral("tc"), {"qdisc", "del", "dev", "vcan0", "root"});
 }
 
