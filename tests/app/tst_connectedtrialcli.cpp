@@ -1,7 +1,9 @@
 // sare trial run --connect: one subject's trial on a connected suit through the trial service
 // the Trials screen drives (devices/runtime/TrialService.h), here on the simulated suit at its own
 // pace: the cues on stderr, keys on stdin (abort, Esc as the E-stop), the studio database
-// following it. The same command on a suit over SocketCAN runs in the VM (tests/socketcan).
+// following it; and on the hardware path, a session with no simulator inside it, over a
+// virtualcan bus with `sare emulate` as the suit in its own process. The same command on a suit
+// over SocketCAN runs in the VM (tests/socketcan).
 
 #include "../trial/ShortProtocol.h"
 
@@ -18,6 +20,7 @@
 #include <QTcpServer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 #include <cmath>
 
 namespace {
@@ -140,6 +143,58 @@ private Q_SLOTS:
             QCOMPARE(f.sensor.geometrySource, QStringLiteral("simulated subject model"));
             QCOMPARE(f.sensor.sensorHeightMm, std::optional(90.0));
             QCOMPARE(f.sensor.strainModel, QStringLiteral("linear"));
+        }
+    }
+
+    // The hardware path: the trial's session has no peer and the host's clock; the suit is
+    // `sare emulate` on the same virtualcan bus. The emulated worker lifts every 4.5 s whatever
+    // the cues (a firmware node cannot hear them); with 1 s rests the next scenario is armed before
+    // the worker bends again (tests/socketcan/TrialChecks.cpp says why these numbers).
+    void testATrialOverVirtualCanWithTheEmulatorAsTheSuit()
+    {
+        QTemporaryDir dir;
+        sare::test::ShortProtocol shortened;
+        shortened.liftsPerScenario = 2;
+        shortened.restS = 1.0;
+        shortened.baselineS = 2.0;
+        const QString protocol = sare::test::writeShortProtocol(dir, shortened);
+        const QString out = dir.filePath(QStringLiteral("out"));
+        QTcpServer probe; // a port nobody serves now: the trial's device, opened first, serves it
+        QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
+        const QString bus = QStringLiteral("virtualcan:tcp://127.0.0.1:%1/can0").arg(probe.serverPort());
+        probe.close();
+        TrialProcess trial;
+        QVERIFY(trial.startTrial(
+            {QStringLiteral("--connect"), bus, QStringLiteral("--subject"), QStringLiteral("B01"),
+             QStringLiteral("--protocol"), protocol, QStringLiteral("--out"), out, QStringLiteral("--auto"),
+             QStringLiteral("--connect-timeout"), QStringLiteral("30"), QStringLiteral("--json")}));
+        trial.process.closeWriteChannel();
+        QThread::msleep(500); // the trial's device serves the bus before the emulator joins it
+        QProcess emulator;
+        emulator.start(QStringLiteral(SARE_CLI_PATH),
+                       {QStringLiteral("emulate"), QStringLiteral("--connect"), bus,
+                        QStringLiteral("--first-lift"), QStringLiteral("5"), QStringLiteral("--duration"),
+                        QStringLiteral("300")});
+        QVERIFY(emulator.waitForStarted(5000));
+        QVERIFY2(trial.waitFor("both nodes online", 30000), trial.err.constData());
+        const QJsonObject o = trial.finish(240000);
+        emulator.terminate();
+        emulator.waitForFinished(10000);
+        QVERIFY2(trial.process.exitCode() == 0, trial.err.constData());
+        const QJsonObject suit = o[QStringLiteral("suit")].toObject();
+        QCOMPARE(suit[QStringLiteral("latched_fault")].toString(), QStringLiteral("none"));
+        const QJsonArray runs = o[QStringLiteral("trial")][QStringLiteral("runs")].toArray();
+        QCOMPARE(runs.size(), 4);
+        for (const QJsonValue run : runs) {
+            QCOMPARE(run[QStringLiteral("outcome")].toString(), QStringLiteral("completed"));
+            QCOMPARE(run[QStringLiteral("valid_lifts")].toInt(), 2);
+            const QString file = run[QStringLiteral("file")].toString();
+            const sare::storage::Recording rec = sare::storage::RecordingReader().read(file);
+            checkLiftMarksLieOnTheStrain(rec, file);
+            // No simulator in this process: the recording has no EMG and no simulator's truth.
+            QVERIFY2(!rec.findChannel(QStringLiteral("EMG 1")) &&
+                         !rec.findChannel(QStringLiteral("MSAM force")),
+                     qPrintable(file));
         }
     }
 
