@@ -6,7 +6,7 @@ target_link_libraries(sare_cli_support PUBLIC Qt6::Core PRIVATE sare_build_flags
 # How a connection string becomes a suit session, for the GUI and the CLI alike.
 add_library(sare_session_composition STATIC session/ComposedSuitSession.h session/ComposedSuitSession.cpp)
 target_include_directories(sare_session_composition PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sare_session_composition PUBLIC sare_runtime sare_sim PRIVATE sare_build_flags)
+target_link_libraries(sare_session_composition PUBLIC sare_runtime sare_sim PRIVATE sare_trial_service sare_build_flags)
 
 add_executable(sare
   cli/main.cpp

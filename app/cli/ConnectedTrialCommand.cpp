@@ -290,10 +290,7 @@ int runConnectedTrial(const QStringList &args)
     composition::ComposedSuitSession composed(o.connection, control::ControllerSettings{}, &live, worker,
                                               o.wearer);
     runtime::SuitSession &session = composed.session();
-    service.setWorkerSetup(
-        [&composed](double loadKg, bool wearsMsam) { composed.setSimulatedScenario(loadKg, wearsMsam); });
-    service.setWorkerCues([&composed](bool on) { composed.setSimulatedWorkerFollowsCues(on); },
-                          [&composed] { composed.cueSimulatedLift(); });
+    composed.letTrialDriveWorker(service);
     QString error;
     if (!session.connectSuit(&error))
         return runtimeFailure(QStringLiteral("trial: cannot connect to %1: %2").arg(o.connection, error));

@@ -75,10 +75,7 @@ SimulatedSubject SimulatedTrial::run(int subjectNumber)
     composition::ComposedSuitSession composed(QStringLiteral("sim"), control::ControllerSettings{}, &live,
                                               worker);
     runtime::SuitSession &session = composed.session();
-    m_service.setWorkerSetup(
-        [&composed](double loadKg, bool wearsMsam) { composed.setSimulatedScenario(loadKg, wearsMsam); });
-    m_service.setWorkerCues([&composed](bool on) { composed.setSimulatedWorkerFollowsCues(on); },
-                            [&composed] { composed.cueSimulatedLift(); });
+    composed.letTrialDriveWorker(m_service);
 
     QString error;
     if (!session.connectSuit(&error))

@@ -1,5 +1,6 @@
 #include "app/session/ComposedSuitSession.h"
 
+#include "devices/runtime/TrialService.h"
 #include "devices/sim/ClosedLoopRun.h"
 #include "devices/sim/SimulatedRunMonitor.h"
 #include "devices/sim/SimulatedSuit.h"
@@ -95,6 +96,14 @@ bool ComposedSuitSession::cueSimulatedLift()
         return false;
     m_suit->cueLift();
     return true;
+}
+
+void ComposedSuitSession::letTrialDriveWorker(runtime::TrialService &service)
+{
+    service.setWorkerSetup(
+        [this](double loadKg, bool wearsMsam) { setSimulatedScenario(loadKg, wearsMsam); });
+    service.setWorkerCues([this](bool on) { setSimulatedWorkerFollowsCues(on); },
+                          [this] { cueSimulatedLift(); });
 }
 
 std::int64_t ComposedSuitSession::advance(double seconds)

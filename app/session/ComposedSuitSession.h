@@ -20,6 +20,10 @@ class SimulatedRunMonitor;
 class SimulatedSuit;
 } // namespace sare::sim
 
+namespace sare::runtime {
+class TrialService;
+}
+
 namespace sare::composition {
 
 // The simulated worker, when the connection is a simulated suit.
@@ -66,6 +70,9 @@ public:
     // one cue heard now. False, and nothing happens, on a real suit (the worker hears the operator).
     bool setSimulatedWorkerFollowsCues(bool on);
     bool cueSimulatedLift();
+    // A trial service running on this session sets up and cues its simulated worker (each
+    // scenario's load and MSAM, following the cues); on a real suit it changes nothing.
+    void letTrialDriveWorker(runtime::TrialService &service);
     // Lockstep only: runs the simulated suit this much further in simulated time, the host's link,
     // controller and recorder answering every step. Returns the lockstep barrier's stalls (frames
     // lost or the host stuck for a second of wall time); throws std::logic_error when not lockstep.

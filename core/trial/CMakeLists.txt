@@ -6,5 +6,5 @@ sare_core_library(sare_trial
     LiftCounter.h LiftCounter.cpp
     TrialRecord.h TrialRecord.cpp
     TrialEvent.h TrialEvent.cpp
-    TrialRunner.h TrialRunner.cpp
+    TrialRunner.h TrialRunner.cpp TrialRunnerCommands.cpp
   LIBS sare_emg sare_resources)
