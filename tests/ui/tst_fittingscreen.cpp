@@ -162,6 +162,28 @@ private Q_SLOTS:
                  qPrintable(rig.screen->refusalText()));
     }
 
+    // The worker of the GUI's default simulated suit lifts every 4.5 s from 1 s after connecting;
+    // told to stand from the baseline step on and to stoop while the stoops are captured, as an
+    // operator tells a worker, it lets the fitting complete (issue 18's first step).
+    void theDefaultSimulatedWorkerStandsAndStoopsWhenTold()
+    {
+        Rig rig(-1.0); // the simulation's default: lifting from 1 s
+        QVERIFY(rig.connect());
+        QTest::qWait(1500); // well into its own lifts
+        rig.addWorkerAndDon(QStringLiteral("W-102"));
+        QTest::qWait(3000); // a lift under way completes, then it stands
+        rig.click("fittingCaptureBaseline");
+        QTRY_VERIFY_WITH_TIMEOUT(rig.step() == FittingStep::Flexion, 10000);
+        QVERIFY(rig.screen->procedure()->baseline()->sdKpa < 1.5);
+        rig.click("fittingStartFlexion");
+        QTRY_VERIFY_WITH_TIMEOUT(
+            rig.step() != FittingStep::Flexion || !rig.screen->procedure()->capturingFlexion(), 25000);
+        QVERIFY2(rig.step() == FittingStep::Review, qPrintable(rig.screen->refusalText()));
+        QVERIFY(rig.screen->procedure()->stoops()->deepStoops() >= 3);
+        QVERIFY2(rig.screen->procedure()->calibration().rSquared() >= 0.98,
+                 qPrintable(QString::number(rig.screen->procedure()->calibration().rSquared())));
+    }
+
     void fitsTheSimulatedWorkerEndToEnd()
     {
         Rig rig(7.0); // upright for 7 s, then a stoop lift every 4.5 s

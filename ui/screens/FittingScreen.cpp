@@ -76,7 +76,10 @@ FittingScreen::FittingScreen(LiveHistory &history, SuitConnection &connection,
 
     connect(&m_history, &LiveHistory::appended, this, &FittingScreen::onAppended);
     connect(&m_connection, &SuitConnection::sessionClosing, this, &FittingScreen::onSessionClosing);
-    connect(&m_connection, &SuitConnection::sessionOpened, this, &FittingScreen::updateView);
+    connect(&m_connection, &SuitConnection::sessionOpened, this, [this] {
+        m_workerInstructed.reset(); // a new session's worker has been told nothing
+        updateView();
+    });
     connect(&m_connection, &SuitConnection::sessionClosed, this, &FittingScreen::updateView);
     updateView();
 }
@@ -201,6 +204,8 @@ void FittingScreen::onAppended()
     if (!m_procedure || !(m_procedure->capturingBaseline() || m_procedure->capturingFlexion()))
         return;
     const FittingStep before = m_procedure->step();
+    if (m_procedure->capturingFlexion())
+        m_connection.cueSimulatedLift(); // one stoop after another, at the worker's own pace
     feedNewSamples();
     if (isVisible() || m_procedure->step() != before)
         updateView();
@@ -257,8 +262,24 @@ void FittingScreen::feedNewSamples()
     }
 }
 
+// The simulated worker does what the operator tells a worker from the baseline on: stand still,
+// and stoop while the stoops are captured (onAppended cues them); before that, and once the
+// fitting is saved, it goes about at its own pace. A real worker hears the operator: on a real
+// suit these calls change nothing. Told only when it changes, so a trial that runs meanwhile on
+// the Trials screen keeps the worker following its cues.
+void FittingScreen::instructSimulatedWorker()
+{
+    const FittingStep step = m_procedure ? m_procedure->step() : FittingStep::ChooseWorker;
+    const bool instructed = m_procedure && step >= FittingStep::Baseline && step <= FittingStep::Review;
+    if (m_workerInstructed == instructed || !m_connection.session())
+        return;
+    m_workerInstructed = instructed;
+    m_connection.setSimulatedWorkerFollowsCues(instructed);
+}
+
 void FittingScreen::updateView()
 {
+    instructSimulatedWorker();
     const FittingStep step = m_procedure ? m_procedure->step() : FittingStep::ChooseWorker;
     const bool capturing =
         m_procedure && (m_procedure->capturingBaseline() || m_procedure->capturingFlexion());
