@@ -109,6 +109,7 @@ bool SessionRecorder::start(const RecordingRequest &request, QString *error)
     m_fastIndex = m_slowIndex = 0;
     m_emgChannel = -1;
     m_liftStartUs.clear();
+    m_openLift = -1;
     m_fastChannels.clear();
     m_slowChannels.clear();
     for (const char *label : kFastLabels)
@@ -209,8 +210,11 @@ void SessionRecorder::handleAux(const AuxRecord &r)
         if (std::size_t(r.index) >= m_liftStartUs.size())
             m_liftStartUs.resize(std::size_t(r.index) + 1, r.timeUs);
         m_liftStartUs[std::size_t(r.index)] = r.timeUs;
+        m_openLift = r.index;
         break;
     case AuxRecord::Kind::LiftEnd: {
+        if (r.index == m_openLift)
+            m_openLift = -1;
         const TimeUs start =
             std::size_t(r.index) < m_liftStartUs.size() ? m_liftStartUs[std::size_t(r.index)] : r.timeUs;
         // Simulation truth, named apart from a trial's "lift N" marks (a lift the runner counted),
@@ -326,6 +330,13 @@ bool SessionRecorder::finish(TimeUs endUs, QString *error)
     writeGrid(endUs + kFastPeriodUs - 1);
     bool ok = !m_failed;
     if (m_edf) {
+        // A trial stops a run's recording as the strain of its last lift falls under the lower
+        // threshold, before the simulated movement ends: that lift is still in the file.
+        if (m_openLift >= 0 && std::size_t(m_openLift) < m_liftStartUs.size()) {
+            const TimeUs start = m_liftStartUs[std::size_t(m_openLift)];
+            annotate(start, double(std::max<TimeUs>(0, endUs - start)) * 1e-6,
+                     QStringLiteral("sim lift %1 (recording ended first)").arg(m_openLift + 1));
+        }
         annotate(endUs, 0, QStringLiteral("recording end"));
         if (!m_edf->close() && ok) {
             ok = false;

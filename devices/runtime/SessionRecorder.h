@@ -119,6 +119,7 @@ private:
     std::array<int, 5> m_truthChannels{-1, -1, -1, -1, -1};
     std::array<std::vector<double>, 5> m_truthPending;
     std::vector<control::TimeUs> m_liftStartUs;
+    int m_openLift = -1; // the simulated lift begun in this file and not yet ended; -1: none
 
     std::uint64_t m_hostDroppedSeen = 0, m_auxDroppedSeen = 0;
     qint64 m_hostRecords = 0, m_auxRecords = 0;

@@ -1,5 +1,5 @@
-// runtime::SessionRecorder alone, fed through its host ring as the control loop feeds it: what the
-// file holds at the end of a recording.
+// runtime::SessionRecorder alone, fed through its host and aux rings as the control loop and the
+// simulated suit feed it: what the file holds at the end of a recording.
 #include "core/storage/EdfReader.h"
 #include "devices/runtime/SessionRecorder.h"
 
@@ -51,6 +51,44 @@ private Q_SLOTS:
         // The grid point at 1.002 s, after the stop, holds the last sample.
         QVERIFY2(std::abs(strain->samples[501] - 2.0) < 0.05,
                  qPrintable(QString::number(strain->samples[501])));
+    }
+
+    void testASimulatedLiftTheStopCutsIsStillAnnotated()
+    {
+        // A trial stops a run's recording as the strain of its last lift falls under the lower
+        // threshold, before the simulated movement ends: the simulator's truth of that lift is
+        // kept, marked as cut, beside the lifts that ended inside the file.
+        QTemporaryDir dir;
+        runtime::SpscQueue<runtime::HostRecord> host(1024);
+        runtime::SpscQueue<runtime::AuxRecord> aux(1024);
+        runtime::SessionRecorder recorder(host, &aux);
+        runtime::RecordingRequest request;
+        request.path = dir.filePath(QStringLiteral("cut.edf"));
+        request.syncToDisk = false;
+        request.silentChannelLagS = 3600;
+        QString error;
+        QVERIFY2(recorder.start(request, &error), qPrintable(error));
+        const auto lift = [&aux](runtime::AuxRecord::Kind kind, int index, control::TimeUs timeUs) {
+            runtime::AuxRecord r;
+            r.kind = kind;
+            r.index = index;
+            r.timeUs = timeUs;
+            QVERIFY(aux.tryPush(r));
+        };
+        lift(runtime::AuxRecord::Kind::LiftStart, 6, 100'000); // lift 7, inside the file
+        lift(runtime::AuxRecord::Kind::LiftEnd, 6, 2'600'000);
+        lift(runtime::AuxRecord::Kind::LiftStart, 7, 3'000'000); // lift 8, cut by the stop
+        QVERIFY2(recorder.finish(5'000'000, &error), qPrintable(error));
+
+        const storage::Recording r = storage::EdfReader().read(request.path);
+        QStringList texts;
+        for (const storage::Event &e : r.events)
+            texts
+                << QStringLiteral("%1@%2+%3").arg(e.text).arg(e.timeS, 0, 'f', 1).arg(e.durationS, 0, 'f', 1);
+        QVERIFY2(texts.contains(QStringLiteral("sim lift 7@0.1+2.5")),
+                 qPrintable(texts.join(QLatin1Char('|'))));
+        QVERIFY2(texts.contains(QStringLiteral("sim lift 8 (recording ended first)@3.0+2.0")),
+                 qPrintable(texts.join(QLatin1Char('|'))));
     }
 };
 
