@@ -119,35 +119,35 @@ SimulatedSubject SimulatedTrial::run(int subjectNumber)
     // What the command prints and reports, from the service's own events.
     QString recordingName;
     double recordingWallS = 0.0;
-    const QMetaObject::Connection events = QObject::connect(
-        &m_service, &runtime::TrialService::trialEvent, &m_service, [&](const TrialEvent &e) {
-            out.events.push_back(e);
-            if (e.kind == TrialEventKind::StartRecording) {
-                recordingName = e.text;
-                recordingWallS = double(wall.nsecsElapsed()) * 1e-9;
-            } else if (e.kind == TrialEventKind::StopRecording && !recordingName.isEmpty()) {
-                SimulatedRunInfo info;
-                info.recording = std::exchange(recordingName, QString());
-                info.path =
-                    QDir(m_service.outputDir()).filePath(runtime::TrialService::fileNameFor(info.recording));
-                info.wallS = double(wall.nsecsElapsed()) * 1e-9 - recordingWallS;
-                out.runs.push_back(info);
-                const trial::ScenarioRun *run = m_service.runner()->record().runs.empty()
-                                                    ? nullptr
-                                                    : &m_service.runner()->record().runs.back();
-                if (m_options.progress && run && run->recordingName == info.recording)
-                    m_options.progress(QStringLiteral("%1 %2: %3, %4 valid lifts")
-                                           .arg(code, trial::scenarioName(run->scenario),
-                                                trial::runOutcomeName(run->outcome))
-                                           .arg(run->validLifts()));
-            } else if (e.kind == TrialEventKind::LiftCounted && m_options.progress && e.scenario) {
+    // Connected for this subject only: the receiver goes with this scope, also when a failure throws.
+    QObject subjectScope;
+    QObject::connect(&m_service, &runtime::TrialService::trialEvent, &subjectScope, [&](const TrialEvent &e) {
+        out.events.push_back(e);
+        if (e.kind == TrialEventKind::StartRecording) {
+            recordingName = e.text;
+            recordingWallS = double(wall.nsecsElapsed()) * 1e-9;
+        } else if (e.kind == TrialEventKind::StopRecording && !recordingName.isEmpty()) {
+            SimulatedRunInfo info;
+            info.recording = std::exchange(recordingName, QString());
+            info.path =
+                QDir(m_service.outputDir()).filePath(runtime::TrialService::fileNameFor(info.recording));
+            info.wallS = double(wall.nsecsElapsed()) * 1e-9 - recordingWallS;
+            out.runs.push_back(info);
+            const trial::ScenarioRun *run = m_service.runner()->record().runs.empty()
+                                                ? nullptr
+                                                : &m_service.runner()->record().runs.back();
+            if (m_options.progress && run && run->recordingName == info.recording)
                 m_options.progress(
-                    QStringLiteral("%1 %2: lift %3").arg(code, trial::scenarioName(*e.scenario), e.text));
-            }
-        });
-    const QMetaObject::Connection stopped =
-        QObject::connect(&m_service, &runtime::TrialService::stoppedSafely, &m_service,
-                         [&out](const QString &reason) { out.stoppedReason = reason; });
+                    QStringLiteral("%1 %2: %3, %4 valid lifts")
+                        .arg(code, trial::scenarioName(run->scenario), trial::runOutcomeName(run->outcome))
+                        .arg(run->validLifts()));
+        } else if (e.kind == TrialEventKind::LiftCounted && m_options.progress && e.scenario) {
+            m_options.progress(
+                QStringLiteral("%1 %2: lift %3").arg(code, trial::scenarioName(*e.scenario), e.text));
+        }
+    });
+    QObject::connect(&m_service, &runtime::TrialService::stoppedSafely, &subjectScope,
+                     [&out](const QString &reason) { out.stoppedReason = reason; });
 
     trial::TrialRunnerOptions options;
     options.subject = code;
@@ -175,8 +175,6 @@ SimulatedSubject SimulatedTrial::run(int subjectNumber)
     out.record = m_service.runner()->record();
     out.simulatedS = double(session.nowUs()) * 1e-6 - startS;
     out.wallS = double(wall.nsecsElapsed()) * 1e-9;
-    QObject::disconnect(events);
-    QObject::disconnect(stopped);
     m_service.sessionClosing(&session); // the service never outlives the session it ran on
     session.disconnectSuit();
     collectInputs(out);

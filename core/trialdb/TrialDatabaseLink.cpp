@@ -34,8 +34,6 @@ void TrialDatabaseLink::prepare(const QString &connection, const QByteArray &pro
 
 qint64 TrialDatabaseLink::beginSession(storage::TrialSessionRecord session)
 {
-    if (session.kind.isEmpty())
-        session.kind = m_kind;
     if (session.protocolJson.isEmpty())
         session.protocolJson = m_protocolJson;
     m_fixedSession = true;

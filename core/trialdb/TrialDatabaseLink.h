@@ -37,8 +37,8 @@ public:
     // file as run.
     void prepare(const QString &connection, const QByteArray &protocolJson);
 
-    // Opens this session now (kind from prepare() when empty): every later trial joins it, a batch
-    // of subjects (`sare trial run --simulate`), whatever its sitting.
+    // Opens this session now (the protocol file from prepare() when it has none): every later trial joins it,
+    // a batch of subjects (`sare trial run --simulate`), whatever its sitting.
     qint64 beginSession(storage::TrialSessionRecord session);
 
     // The next start continues this stored trial (its session, its rows) instead of a new one.
