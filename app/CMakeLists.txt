@@ -32,9 +32,12 @@ add_executable(sare
   cli/RecordCommand.cpp
   cli/EmulateCommand.cpp
   cli/TerminalKeys.h cli/TerminalKeys.cpp
-  cli/ConnectedTrialCommand.cpp)
+  cli/ConnectedTrialCommand.cpp
+  cli/HeadlessFitting.h cli/HeadlessFitting.cpp
+  cli/FitOutput.h cli/FitOutput.cpp
+  cli/FitCommand.cpp)
 target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_trial_service sare_core sare_sim
-                           sare_build_flags)
+                           sare_fitting_run sare_build_flags)
 
 if(SARE_BUILD_GUI)
   # The GUI's composition, as a library so the UI tests connect the way the program does.

@@ -21,6 +21,7 @@ int runRecord(const QStringList &args);                          // RecordComman
 int runEmulate(const QStringList &args);                         // EmulateCommand.cpp: sare emulate
 int runRecover(const QStringList &args);                         // RecoverCommand.cpp: sare recover FILE.edf
 int runTrial(const QStringList &args);                           // TrialCommand.cpp: sare trial run
+int runFit(const QStringList &args);                             // FitCommand.cpp: sare fit
 int runReport(const QStringList &args); // ReportCommand.cpp: sare report (needs a QGuiApplication)
 int offscreenMain(int argc,
                   char **argv); // ReportCommand.cpp: `sare report|trial ...` in an offscreen QGuiApplication

@@ -24,6 +24,8 @@ Commands:
   emulate --connect URL   the simulated suit's SKS and actuator nodes alone on a bus, as its firmware
   recover FILE.edf        repair an EDF+ recording cut short by a crash
   trial run|list|resume   run a trial protocol for virtual subjects, write EDF+, results and report.pdf
+  fit --worker CODE       fit the suit to a worker (baseline, three stoops, SKS calibration,
+                          thresholds) on a suit or --simulate, stored in the studio database
   report                  print a trial's efficiency report (PDF, CSV) from its results.json
                           or from a session in the studio database (--db FILE --session ID)
   can dbc                 print the suit's CAN frame table
@@ -109,6 +111,8 @@ int main(int argc, char **argv)
             return runRecover(rest);
         if (command == QLatin1String("trial"))
             return runTrial(rest);
+        if (command == QLatin1String("fit"))
+            return runFit(rest);
         if (command == QLatin1String("report"))
             return runtimeFailure(
                 QStringLiteral("this sare was built without the report (SARE_BUILD_GUI=OFF)"));

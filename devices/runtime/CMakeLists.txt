@@ -16,3 +16,7 @@ target_link_libraries(sare_runtime PUBLIC sare_devices PRIVATE sare_build_flags)
 # The one trial service both front ends drive (the Trials screen, sare trial run --connect).
 add_library(sare_trial_service STATIC TrialService.h TrialService.cpp TrialServiceCommands.cpp)
 target_link_libraries(sare_trial_service PUBLIC sare_runtime sare_trialdb PRIVATE sare_build_flags)
+
+# A fitting fed from a suit's live pressure, for the headless `sare fit` (and any front end).
+add_library(sare_fitting_run STATIC FittingRun.h FittingRun.cpp)
+target_link_libraries(sare_fitting_run PUBLIC sare_devices sare_fitting PRIVATE sare_build_flags)
