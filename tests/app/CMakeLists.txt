@@ -47,3 +47,7 @@ if(SARE_BUILD_GUI)
 endif()
 # sare fit: the Fitting screen's procedure headless, on the lockstep simulated suit (issue 18)
 sare_add_qtest(tst_fitcli SOURCES tst_fitcli.cpp LIBS sare_storage Qt6::Network LABEL app TIMEOUT 120)
+# sare fit's captures (app/cli/HeadlessFitting, compiled in) on a lockstep simulated suit: its refusals
+sare_add_qtest(tst_headlessfitting
+  SOURCES tst_headlessfitting.cpp ${PROJECT_SOURCE_DIR}/app/cli/HeadlessFitting.cpp
+  LIBS sare_session_composition sare_fitting_run LABEL app TIMEOUT 120)

@@ -26,3 +26,5 @@ sare_add_qtest(tst_subjectmodel SOURCES tst_subjectmodel.cpp LIBS sare_sim LABEL
 sare_add_qtest(tst_controlpathallocations SOURCES tst_controlpathallocations.cpp CountingAllocator.h
                CountingAllocator.cpp LIBS sare_runtime LABEL devices)
 sare_add_qtest(tst_realtimescheduling SOURCES tst_realtimescheduling.cpp LIBS sare_runtime LABEL devices)
+# devices/runtime/FittingRun: live pressure into the fitting procedure (sare fit, issue 18)
+sare_add_qtest(tst_fittingrun SOURCES tst_fittingrun.cpp LIBS sare_fitting_run LABEL devices)
