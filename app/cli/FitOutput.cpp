@@ -158,8 +158,9 @@ QString fitReportText(const QJsonObject &r)
         << n(worker.value(QStringLiteral("height_m")), 2) << " m, "
         << n(worker.value(QStringLiteral("mass_kg")), 1) << " kg"
         << (worker.value(QStringLiteral("created")).toBool() ? ", new" : "") << ") on "
-        << r.value(QStringLiteral("connection")).toString() << ", operator "
-        << r.value(QStringLiteral("operator")).toString() << "\n";
+        << r.value(QStringLiteral("connection")).toString() << ", operator ";
+    const QString operatorName = r.value(QStringLiteral("operator")).toString();
+    out << (operatorName.isEmpty() ? QStringLiteral("not given") : operatorName) << "\n";
     out << "baseline:      " << n(baseline.value(QStringLiteral("mean_kpa")), 1) << " kPa, SD "
         << n(baseline.value(QStringLiteral("sd_kpa")), 2) << " kPa over "
         << n(baseline.value(QStringLiteral("duration_s")), 1) << " s\n";

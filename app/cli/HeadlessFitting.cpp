@@ -83,8 +83,7 @@ bool HeadlessFitting::connect(QString *why)
         return session.status().linkState == devices::SuitLink::State::Connected && sks && actuator;
     };
     while (!online()) {
-        if (const QString stop = m_options.stopRequested ? m_options.stopRequested() : QString();
-            !stop.isEmpty()) {
+        if (const QString stop = stopReason(); !stop.isEmpty()) {
             *why = QStringLiteral("%1 before the suit answered").arg(stop);
             return false;
         }
@@ -113,6 +112,11 @@ void HeadlessFitting::disconnect()
     m_connected = false;
     m_composed.session().pollEvents();
     m_composed.session().disconnectSuit();
+}
+
+QString HeadlessFitting::stopReason() const
+{
+    return m_options.stopRequested ? m_options.stopRequested() : QString();
 }
 
 QString HeadlessFitting::sessionProblem() const
@@ -178,10 +182,10 @@ bool HeadlessFitting::runCapture(bool flexion, double timeoutS, QString *why)
         return false;
     };
     while (m_run.capturing()) {
-        if (const QString stop = m_options.stopRequested ? m_options.stopRequested() : QString();
-            !stop.isEmpty())
-            return abandon(stop);
         step();
+        // The operator's stop first: an Esc during the step is an E-stop the session reports too.
+        if (const QString stop = stopReason(); !stop.isEmpty())
+            return abandon(stop);
         if (const QString problem = sessionProblem(); !problem.isEmpty())
             return abandon(problem);
         if (m_run.drain(m_live.pressureKpa) > 0)

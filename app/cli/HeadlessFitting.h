@@ -46,6 +46,7 @@ public:
 private:
     void step();
     double nowS() const;
+    QString stopReason() const;
     QString sessionProblem() const;
     bool runCapture(bool flexion, double timeoutS, QString *why);
     void reportProgress(bool flexion, double &nextReportS, int &stoopsSeen);
