@@ -177,6 +177,19 @@ QList<SchemaMigration> buildMigrations()
          QStringLiteral("ALTER TABLE files ADD COLUMN strain_sensitivity_kpa_per_pct REAL"
                         " CHECK (strain_sensitivity_kpa_per_pct IS NULL OR"
                         " strain_sensitivity_kpa_per_pct > 0)")}});
+    // One thread from worker to report (issue 18, docs/trials.md): which stored parameter set a
+    // trial ran with and the audit trail's head seq when it started, so the values the controller
+    // held are named by the hash chain (a row edited later breaks the chain before that seq), and
+    // who ran it. NULL: not known (an anonymous subject, rows from before v6).
+    list.append(SchemaMigration{
+        6,
+        QStringLiteral("the parameter set, audit trail head and operator of each trial"),
+        {QStringLiteral("ALTER TABLE trials ADD COLUMN parameter_set_id INTEGER"
+                        " REFERENCES parameter_sets(id) ON DELETE RESTRICT"),
+         QStringLiteral("ALTER TABLE trials ADD COLUMN audit_seq INTEGER"
+                        " CHECK (audit_seq IS NULL OR audit_seq >= 0)"),
+         QStringLiteral("ALTER TABLE trials ADD COLUMN operator_name TEXT"
+                        " CHECK (operator_name IS NULL OR length(trim(operator_name)) > 0)")}});
     return list;
 }
 

@@ -107,7 +107,7 @@ TrialSessionRecord sessionOf(const QSqlQuery &q)
 
 const QString kTrialColumns = QStringLiteral(
     "id, session_id, worker_id, subject, subject_number, scenario_order, state, owner_pid, owner_host, "
-    "started_utc, ended_utc, note");
+    "started_utc, ended_utc, note, parameter_set_id, audit_seq, operator_name");
 StoredTrial trialOf(const QSqlQuery &q)
 {
     StoredTrial t;
@@ -124,6 +124,11 @@ StoredTrial trialOf(const QSqlQuery &q)
     t.startedUtc = utcOf(q.value(9));
     t.endedUtc = optionalUtc(q.value(10));
     t.note = q.value(11).toString();
+    if (!q.value(12).isNull())
+        t.parameterSetId = q.value(12).toLongLong();
+    if (!q.value(13).isNull())
+        t.auditSeq = q.value(13).toLongLong();
+    t.operatorName = q.value(14).toString();
     return t;
 }
 
@@ -145,11 +150,15 @@ std::optional<qint64> TrialStore::addTrial(const StoredTrial &t, QString *error)
 {
     return write(m_db,
                  QStringLiteral("INSERT INTO trials (session_id, worker_id, subject, subject_number, "
-                                "scenario_order, state, owner_pid, owner_host, started_utc, note) "
-                                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                                "scenario_order, state, owner_pid, owner_host, started_utc, note, "
+                                "parameter_set_id, audit_seq, operator_name) "
+                                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
                  {t.sessionId, optionalId(t.workerId), sql::notNull(t.subject), t.subjectNumber,
                   t.order.join(QLatin1Char(',')), trialStateName(t.state), t.ownerPid,
-                  sql::notNull(t.ownerHost), utcText(t.startedUtc), sql::notNull(t.note)},
+                  sql::notNull(t.ownerHost), utcText(t.startedUtc), sql::notNull(t.note),
+                  optionalId(t.parameterSetId), optionalId(t.auditSeq),
+                  t.operatorName.trimmed().isEmpty() ? QVariant(QMetaType(QMetaType::QString))
+                                                     : QVariant(t.operatorName)},
                  error);
 }
 

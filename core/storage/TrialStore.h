@@ -1,5 +1,5 @@
 #pragma once
-// The trial tables of the studio database (schema v3-v5, docs/trials.md): a
+// The trial tables of the studio database (schema v3-v6, docs/trials.md): a
 // trial is registered as it starts, each scenario run before its recording
 // starts and again when it ends, each file as it is opened (a suit recording
 // with what it was made with, v5) and when it is complete (size, SHA-256),
@@ -50,6 +50,9 @@ public:
     QList<StoredScenarioRun> scenarioRuns(qint64 trialId) const; // in the order they started
     QList<StoredFile> files(qint64 trialId) const;
     QList<StoredResult> results(qint64 sessionId) const; // oldest first
+
+    // The audit trail's head seq now (0 for an empty trail): a trial stores it as it starts.
+    std::optional<qint64> auditHeadSeq(QString *error) const;
 
     // Size and SHA-256 (hex) of a file on disk; false with *error when it cannot be read.
     static bool digestFile(const QString &path, qint64 *size, QString *sha256, QString *error);

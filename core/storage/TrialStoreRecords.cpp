@@ -2,12 +2,15 @@
 
 #include "core/storage/TrialStore.h"
 
+#include "core/storage/SqlSupport.h"
+
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSqlQuery>
 
 namespace sare::storage {
 
@@ -80,6 +83,15 @@ std::vector<StoredLift> liftsFromJson(const QByteArray &json)
                        o["invalid_reason"].toString()});
     }
     return out;
+}
+
+// audit_head holds the chain's newest seq (AuditTrail.h); no row yet: nothing applied.
+std::optional<qint64> TrialStore::auditHeadSeq(QString *error) const
+{
+    QSqlQuery q(m_db);
+    if (!sql::exec(q, QStringLiteral("SELECT coalesce(max(last_seq), 0) FROM audit_head"), error))
+        return std::nullopt;
+    return q.next() ? q.value(0).toLongLong() : 0;
 }
 
 bool TrialStore::digestFile(const QString &path, qint64 *size, QString *sha256, QString *error)

@@ -1,5 +1,5 @@
 #pragma once
-// Rows of the studio database's trial tables (schema v3-v5, docs/trials.md):
+// Rows of the studio database's trial tables (schema v3-v6, docs/trials.md):
 // a session of subjects' trials, each trial's scenario runs with their counted
 // lifts, the files written for them, and the session's results. Plain values
 // with scenario names as text, so core/storage does not depend on core/trial.
@@ -53,6 +53,12 @@ struct StoredTrial {
     QDateTime startedUtc;
     std::optional<QDateTime> endedUtc;
     QString note;
+    // (v6) What the trial ran with: the stored parameter set the controller held, the audit
+    // trail's head seq at the start (the applied state, named by the hash chain) and who ran it.
+    // None / empty: not known (an anonymous subject, a row from before v6), stored as NULL.
+    std::optional<qint64> parameterSetId;
+    std::optional<qint64> auditSeq;
+    QString operatorName;
 };
 
 struct StoredLift {

@@ -75,7 +75,8 @@ void TrialDatabaseLink::trialStarting(const trial::TrialProtocol &protocol, cons
         m_registration.beginSession(session);
         m_sittingKey = key;
     }
-    m_registration.beginTrial(record.subject, record.subjectNumber, record.order);
+    m_registration.beginTrial(record.subject, record.subjectNumber, record.order,
+                              {m_workerId, m_parameterSetId, m_operator});
 }
 
 void TrialDatabaseLink::recordingStarting(const QString &path, std::optional<trial::TrialScenario> scenario,
@@ -147,7 +148,10 @@ QString TrialDatabaseLink::storeResult()
         return trLink("no result: %1").arg(QString::fromUtf8(e.what()));
     }
     m_registration.addResult(result, report::toJson(result));
-    return trLink("result of session %1 stored (%2 subjects)").arg(sessionId()).arg(result.subjects.size());
+    return (result.subjects.size() == 1 ? trLink("result of session %1 stored (1 subject)")
+                                        : trLink("result of session %1 stored (%2 subjects)"))
+        .arg(sessionId())
+        .arg(result.subjects.size());
 }
 
 QString TrialDatabaseLink::abandon(const QString &why)

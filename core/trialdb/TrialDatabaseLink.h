@@ -33,6 +33,13 @@ public:
     explicit TrialDatabaseLink(storage::StudioDatabase &database);
 
     void setOperatorName(const QString &name) { m_operator = name; }
+    // Every later new trial is of this stored worker with this parameter set (both none: an
+    // anonymous subject); stored on its trials row with the operator and the audit trail's head.
+    void setTrialSubject(std::optional<qint64> workerId, std::optional<qint64> parameterSetId)
+    {
+        m_workerId = workerId;
+        m_parameterSetId = parameterSetId;
+    }
     // Before each start: the connection string ("sim…" is the simulated suit) and the protocol
     // file as run.
     void prepare(const QString &connection, const QByteArray &protocolJson);
@@ -75,6 +82,8 @@ private:
     storage::StudioDatabase &m_database;
     trialdb::TrialRegistration m_registration;
     QString m_operator;
+    std::optional<qint64> m_workerId;
+    std::optional<qint64> m_parameterSetId;
     QString m_kind = QStringLiteral("hardware");
     QByteArray m_protocolJson;
     QString m_sittingKey; // the session's protocol, directory, kind and operator

@@ -62,9 +62,16 @@ qint64 TrialRegistration::beginSession(const storage::TrialSessionRecord &sessio
 }
 
 void TrialRegistration::beginTrial(const QString &subject, int subjectNumber,
-                                   const std::vector<trial::TrialScenario> &order)
+                                   const std::vector<trial::TrialScenario> &order,
+                                   const TrialProvenance &provenance)
 {
+    QString error;
     storage::StoredTrial t;
+    t.workerId = provenance.workerId;
+    t.parameterSetId = provenance.parameterSetId;
+    t.operatorName = provenance.operatorName;
+    // Read as the trial starts, so it names what the controller holds from now on.
+    t.auditSeq = orThrow(m_store.auditHeadSeq(&error), QStringLiteral("audit trail"), error);
     t.sessionId = m_sessionId;
     t.subject = subject;
     t.subjectNumber = subjectNumber;
@@ -72,7 +79,6 @@ void TrialRegistration::beginTrial(const QString &subject, int subjectNumber,
         t.order << trial::scenarioName(s);
     t.ownerPid = QCoreApplication::applicationPid();
     t.ownerHost = QSysInfo::machineHostName();
-    QString error;
     m_trialId = orThrow(m_store.addTrial(t, &error), QStringLiteral("trial %1").arg(subject), error);
 }
 

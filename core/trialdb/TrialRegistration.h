@@ -18,13 +18,21 @@
 
 namespace sare::trialdb {
 
+// Who and what a new trial runs with (schema v6): the stored worker and parameter set, none for
+// an anonymous subject, and the operator. The audit trail's head seq is read as the trial starts.
+struct TrialProvenance {
+    std::optional<qint64> workerId;
+    std::optional<qint64> parameterSetId;
+    QString operatorName;
+};
+
 class TrialRegistration {
 public:
     explicit TrialRegistration(storage::StudioDatabase &db) : m_store(db) {}
 
     qint64 beginSession(const storage::TrialSessionRecord &session);
-    void beginTrial(const QString &subject, int subjectNumber,
-                    const std::vector<trial::TrialScenario> &order);
+    void beginTrial(const QString &subject, int subjectNumber, const std::vector<trial::TrialScenario> &order,
+                    const TrialProvenance &provenance = {});
     // Continue a stored trial (resume): this process owns it again.
     void continueTrial(const storage::StoredTrial &trial);
     // What the recordings registered from now on are made with (the suit session's geometry and

@@ -68,7 +68,7 @@ private Q_SLOTS:
         QString error;
         auto db = StudioDatabase::open(dir.filePath("studio.sqlite"), &error);
         QVERIFY2(db, qPrintable(error));
-        QCOMPARE(db->schemaVersion(), 5);
+        QCOMPARE(db->schemaVersion(), StudioDatabase::latestSchemaVersion());
         TrialStore store(*db);
         const auto sessionId = store.addSession(sessionRecord(), &error);
         QVERIFY2(sessionId, qPrintable(error));
@@ -263,7 +263,7 @@ private Q_SLOTS:
 
         auto db = StudioDatabase::open(path, &error);
         QVERIFY2(db, qPrintable(error));
-        QCOMPARE(db->schemaVersion(), 5);
+        QCOMPARE(db->schemaVersion(), StudioDatabase::latestSchemaVersion());
         QCOMPARE(db->workers().size(), 1);
         const AuditChainCheck chain = db->verifyAuditChain();
         QVERIFY2(chain.intact, qPrintable(chain.message));
