@@ -81,7 +81,8 @@ private Q_SLOTS:
             QVERIFY2(q.value(i).isNull(), qPrintable(kColumns[i]));
         q.finish();
 
-        TrialStore store(*db);
+        std::optional<TrialStore> stored(std::in_place, *db);
+        TrialStore &store = *stored;
         const std::optional<StoredTrial> old = store.trial(1);
         QVERIFY(old);
         QCOMPARE(old->workerId, std::optional<qint64>(1));
@@ -120,7 +121,8 @@ private Q_SLOTS:
 
         QVERIFY(q.exec(QStringLiteral("PRAGMA integrity_check")) && q.next());
         QCOMPARE(q.value(0).toString(), QStringLiteral("ok"));
-        q = QSqlQuery(); // no query may outlive the connection
+        q = QSqlQuery(); // nothing may hold the connection when it closes
+        stored.reset();
         db.reset();
         db = StudioDatabase::open(path, &error); // opening again migrates nothing
         QVERIFY2(db, qPrintable(error));
