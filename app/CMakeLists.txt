@@ -32,7 +32,9 @@ add_executable(sare
   cli/RecordCommand.cpp
   cli/EmulateCommand.cpp
   cli/TerminalKeys.h cli/TerminalKeys.cpp
-  cli/ConnectedTrialCommand.cpp)
+  cli/ConnectedTrialCommand.cpp
+  cli/TrialWorker.h cli/TrialWorker.cpp
+  cli/TrialCuePrinter.h)
 target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_trial_service sare_core sare_sim
                            sare_build_flags)
 

@@ -11,6 +11,8 @@
 #include "app/cli/SessionReport.h"
 #include "app/cli/StopSignals.h"
 #include "app/cli/TerminalKeys.h"
+#include "app/cli/TrialCuePrinter.h"
+#include "app/cli/TrialWorker.h"
 #include "app/session/ComposedSuitSession.h"
 
 #include "core/storage/StudioDatabase.h"
@@ -35,6 +37,7 @@ namespace {
 
 const char *const kConnectedUsage =
     R"(usage: sare trial run --connect URL --subject CODE --out DIR [--protocol FILE] [--db FILE]
+                      [--worker CODE [--parameter-set ID]]
                       [--subject-number N] [--auto] [--skip-relaxation] [--operator NAME]
                       [--sensor-height-mm H] [--connect-timeout S] [--json]
 
@@ -45,6 +48,10 @@ const char *const kConnectedUsage =
   --out DIR           where the recordings go (DIR/<subject>-<scenario>-<run>.edf)
   --protocol FILE     protocol JSON (default: the paper's; "counterbalanced" for the other one)
   --db FILE           register the trial, its runs, files and result in the studio database
+  --worker CODE       the stored worker of --db (the subject, unless --subject names another
+                      code): the controller starts with their newest parameter set, each
+                      changed value audited; the trial names worker, set and audit seq
+  --parameter-set ID  that stored set of the worker's instead of the newest
   --auto              leave each scenario's instructions at once (a suit on a bench, nobody in it)
   --skip-relaxation   no relaxation period before the first scenario
   --operator NAME     who runs the trial (default: $USER)
@@ -59,7 +66,8 @@ Keys while it runs: Enter or Space  go on (leave the instructions, skip the rest
 Exit 0 when the protocol finished, 1 when it stopped (a fault, an abort, a database failure).)";
 
 struct ConnectedOptions {
-    QString connection, subject, outDir, protocolPath, dbPath, operatorName;
+    QString connection, subject, outDir, protocolPath, dbPath, operatorName, worker;
+    std::optional<qint64> setId;
     int subjectNumber = 1;
     bool autoProceed = false, skipRelaxation = false, json = false;
     double connectTimeoutS = 5.0;
@@ -76,7 +84,8 @@ ConnectedOptions parse(const QStringList &args, bool *help)
                          {QStringLiteral("connect"), QStringLiteral("subject"), QStringLiteral("out"),
                           QStringLiteral("protocol"), QStringLiteral("db"), QStringLiteral("subject-number"),
                           QStringLiteral("operator"), QStringLiteral("sensor-height-mm"),
-                          QStringLiteral("connect-timeout")},
+                          QStringLiteral("connect-timeout"), QStringLiteral("worker"),
+                          QStringLiteral("parameter-set")},
                          {QStringLiteral("auto"), QStringLiteral("skip-relaxation"), QStringLiteral("json"),
                           QStringLiteral("help")});
     *help = cl.flag(QStringLiteral("help"));
@@ -86,7 +95,17 @@ ConnectedOptions parse(const QStringList &args, bool *help)
     if (!cl.positional().isEmpty())
         throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
     o.connection = cl.requiredText(QStringLiteral("connect"));
-    o.subject = cl.requiredText(QStringLiteral("subject")).trimmed();
+    o.worker = cl.text(QStringLiteral("worker")).trimmed();
+    if (cl.has(QStringLiteral("worker")) && (o.worker.isEmpty() || !cl.has(QStringLiteral("db"))))
+        throw UsageError(QStringLiteral("--worker needs a worker's code and the --db that holds them"));
+    if (cl.has(QStringLiteral("parameter-set"))) {
+        if (o.worker.isEmpty())
+            throw UsageError(QStringLiteral("--parameter-set needs --worker"));
+        o.setId = cl.integer(QStringLiteral("parameter-set"), 1, 1, 2'000'000'000);
+    }
+    o.subject = (o.worker.isEmpty() ? cl.requiredText(QStringLiteral("subject"))
+                                    : cl.text(QStringLiteral("subject"), o.worker))
+                    .trimmed();
     if (o.subject.isEmpty() || o.subject.size() > 20 || o.subject.contains(QLatin1Char('/')))
         throw UsageError(QStringLiteral("--subject: a code of 1 to 20 characters without '/'"));
     o.outDir = cl.requiredText(QStringLiteral("out"));
@@ -98,7 +117,7 @@ ConnectedOptions parse(const QStringList &args, bool *help)
     if (cl.has(QStringLiteral("db")) && o.dbPath.trimmed().isEmpty())
         throw UsageError(QStringLiteral("--db needs a database file"));
     o.subjectNumber = cl.integer(QStringLiteral("subject-number"), 1, 1, 999);
-    o.operatorName = cl.text(QStringLiteral("operator"), qEnvironmentVariable("USER"));
+    o.operatorName = trialOperatorName(cl.text(QStringLiteral("operator")));
     o.autoProceed = cl.flag(QStringLiteral("auto"));
     o.skipRelaxation = cl.flag(QStringLiteral("skip-relaxation"));
     o.json = cl.flag(QStringLiteral("json"));
@@ -111,76 +130,6 @@ ConnectedOptions parse(const QStringList &args, bool *help)
     }
     return o;
 }
-
-// The operator's cues, one line each, as the Trials screen shows them.
-class CuePrinter {
-public:
-    CuePrinter(const trial::TrialProtocol &protocol, bool autoProceed)
-        : m_protocol(protocol), m_auto(autoProceed)
-    {
-    }
-    void operator()(const trial::TrialEvent &e) const
-    {
-        using K = trial::TrialEventKind;
-        const QString scenario = e.scenario ? trial::scenarioName(*e.scenario) : QString();
-        QString line;
-        switch (e.kind) {
-        case K::PhaseChanged: line = phaseLine(e, scenario); break;
-        case K::Cue: line = QStringLiteral("    >>> LIFT  (cue %1)").arg(e.lift); break;
-        case K::LiftCounted:
-            line = QStringLiteral("    lift %1 counted: %2 valid").arg(e.lift).arg(e.text);
-            break;
-        case K::LiftInvalidated:
-            line = QStringLiteral("    lift %1 INVALID: %2").arg(e.lift).arg(e.text);
-            break;
-        case K::Paused: line = QStringLiteral("  paused (p resumes)"); break;
-        case K::Resumed: line = QStringLiteral("  resumed"); break;
-        case K::StartRecording: line = QStringLiteral("  recording %1.edf").arg(e.text); break;
-        case K::ArmAssistance: line = QStringLiteral("  assistance: arming"); break;
-        case K::DisarmAssistance: line = QStringLiteral("  assistance: off"); break;
-        default: return;
-        }
-        std::fprintf(stderr, "%8.1f s  %s\n", e.timeS, qUtf8Printable(line));
-        std::fflush(stderr);
-    }
-
-private:
-    QString phaseLine(const trial::TrialEvent &e, const QString &scenario) const
-    {
-        using P = trial::TrialPhase;
-        switch (e.phase) {
-        case P::Relaxation:
-            return QStringLiteral("RELAXATION: the worker rests for %1 s").arg(m_protocol.relaxationS);
-        case P::Baseline:
-            return QStringLiteral("BASELINE: stand upright and still for %1 s").arg(m_protocol.baselineS);
-        case P::Instructions: {
-            const bool loaded = e.scenario && trial::isLoaded(*e.scenario);
-            const bool assisted = e.scenario && trial::isAssisted(*e.scenario);
-            return QStringLiteral("NEXT: %1 - %2, MSAM %3. %4")
-                .arg(scenario,
-                     loaded ? QStringLiteral("hand the worker the %1 kg box").arg(m_protocol.loadMassKg)
-                            : QStringLiteral("no box"),
-                     assisted ? QStringLiteral("worn") : QStringLiteral("taken off"),
-                     m_auto ? QStringLiteral("(--auto: going on)")
-                            : QStringLiteral("Press Enter when ready."));
-        }
-        case P::Countdown:
-            return QStringLiteral("COUNTDOWN %1 s: %2").arg(m_protocol.countdownS).arg(scenario);
-        case P::Lifting:
-            return QStringLiteral("LIFTING %1: stoop and lift at each cue, %2 lifts")
-                .arg(scenario)
-                .arg(m_protocol.liftsPerScenario);
-        case P::Rest: return QStringLiteral("REST %1 s (Enter skips)").arg(m_protocol.restS);
-        case P::Finished: return QStringLiteral("FINISHED: every scenario recorded");
-        case P::Aborted:
-            return QStringLiteral("STOPPED: %1").arg(e.text.isEmpty() ? QStringLiteral("aborted") : e.text);
-        default: return trial::trialPhaseName(e.phase);
-        }
-    }
-
-    const trial::TrialProtocol &m_protocol;
-    bool m_auto;
-};
 
 // One key from the operator, to the service.
 void onKey(char key, runtime::TrialService &service, runtime::SuitSession &session)
@@ -267,6 +216,14 @@ int runConnectedTrial(const QStringList &args)
         return runtimeFailure(e.message());
     }
 
+    // The worker and their set before anything is written: unknown ones are refused here.
+    std::optional<TrialWorkerPlan> plan;
+    if (!o.worker.isEmpty()) {
+        QString error;
+        plan = planTrialWorker(o.dbPath, o.worker, o.setId, control::ControllerSettings{}, &error);
+        if (!plan)
+            return runtimeFailure(error);
+    }
     std::unique_ptr<storage::StudioDatabase> db;
     runtime::TrialService service;
     if (!o.dbPath.isEmpty()) {
@@ -277,6 +234,13 @@ int runConnectedTrial(const QStringList &args)
         auto link = std::make_unique<trialdb::TrialDatabaseLink>(*db);
         link->setOperatorName(o.operatorName);
         link->prepare(o.connection, protocolJson);
+        if (plan) {
+            try {
+                applyTrialWorker(*db, *link, *plan, o.operatorName);
+            } catch (const std::exception &e) {
+                return runtimeFailure(QString::fromUtf8(e.what()));
+            }
+        }
         service.setDatabaseLink(std::move(link));
     }
 
@@ -287,8 +251,8 @@ int runConnectedTrial(const QStringList &args)
     // from the trial's start (TrialService::setWorkerCues), as the Trials screen's does.
     composition::SimulatedWorker worker;
     worker.subjectSeed = std::uint64_t(o.subjectNumber);
-    composition::ComposedSuitSession composed(o.connection, control::ControllerSettings{}, &live, worker,
-                                              o.wearer);
+    composition::ComposedSuitSession composed(
+        o.connection, plan ? plan->settings : control::ControllerSettings{}, &live, worker, o.wearer);
     runtime::SuitSession &session = composed.session();
     composed.letTrialDriveWorker(service);
     QString error;
@@ -354,6 +318,7 @@ int runConnectedTrial(const QStringList &args)
     session.pollEvents();
     service.sessionClosing(&session); // the service never outlives the session it ran on
     QJsonObject report = sessionReportJson(session, originUs);
+    const control::ControllerSettings used = session.activeSettings();
     session.disconnectSuit();
 
     const QJsonObject out{
@@ -363,7 +328,8 @@ int runConnectedTrial(const QStringList &args)
         {QStringLiteral("stopped"), stoppedReason},
         {QStringLiteral("session_id"),
          service.databaseLink() ? QJsonValue(double(service.databaseLink()->sessionId())) : QJsonValue()},
-        {QStringLiteral("suit"), report}};
+        {QStringLiteral("suit"), report},
+        {QStringLiteral("worker"), plan ? QJsonValue(trialWorkerJson(*plan, used)) : QJsonValue()}};
     if (o.json)
         printJson(out);
     else

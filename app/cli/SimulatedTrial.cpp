@@ -62,7 +62,7 @@ void SimulatedTrial::setDatabaseLink(std::unique_ptr<trialdb::TrialDatabaseLink>
 
 SimulatedSubject SimulatedTrial::run(int subjectNumber)
 {
-    const QString code = subjectCode(subjectNumber);
+    const QString code = m_options.subjectCode.isEmpty() ? subjectCode(subjectNumber) : m_options.subjectCode;
     SimulatedSubject out;
     out.input.subject = code;
     out.input.subjectNumber = subjectNumber;
@@ -72,8 +72,7 @@ SimulatedSubject SimulatedTrial::run(int subjectNumber)
     worker.subjectSeed = subjectSeed(m_options.seed, subjectNumber);
     worker.lockstep = !m_options.realTime;
     worker.followsCues = true;
-    composition::ComposedSuitSession composed(QStringLiteral("sim"), control::ControllerSettings{}, &live,
-                                              worker);
+    composition::ComposedSuitSession composed(QStringLiteral("sim"), m_options.settings, &live, worker);
     runtime::SuitSession &session = composed.session();
     composed.letTrialDriveWorker(m_service);
 
@@ -175,6 +174,7 @@ SimulatedSubject SimulatedTrial::run(int subjectNumber)
     out.record = m_service.runner()->record();
     out.simulatedS = double(session.nowUs()) * 1e-6 - startS;
     out.wallS = double(wall.nsecsElapsed()) * 1e-9;
+    out.controllerSettings = session.activeSettings();
     m_service.sessionClosing(&session); // the service never outlives the session it ran on
     session.disconnectSuit();
     collectInputs(out);

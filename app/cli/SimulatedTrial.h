@@ -10,6 +10,7 @@
 // What this adds is only what the command prints and reports: progress, the runner's events,
 // and each counting run's EMG for the trial result.
 
+#include "core/control/ControllerSettings.h"
 #include "core/report/TrialResultBuilder.h"
 #include "core/trial/TrialRunner.h"
 #include "core/trialdb/TrialDatabaseLink.h"
@@ -38,8 +39,9 @@ struct SimulatedSubject {
     std::vector<trial::TrialEvent> events; // everything the runner said, in order
     double simulatedS = 0.0;               // the trial, on the session's clock
     double wallS = 0.0;
-    std::int64_t stalls = 0; // lockstep barrier waits that timed out
-    QString stoppedReason;   // why the service stopped it safely; empty when it did not
+    control::ControllerSettings controllerSettings; // what the controller held as the trial ended
+    std::int64_t stalls = 0;                        // lockstep barrier waits that timed out
+    QString stoppedReason; // why the service stopped it safely; empty when it did not
 };
 
 struct SimulatedTrialOptions {
@@ -52,6 +54,10 @@ struct SimulatedTrialOptions {
     std::function<void(const QString &)> progress;
     std::function<bool()> stopRequested;
     int firstScenario = 0; // resume: start at this position of the subject's order (no baseline)
+    // What each subject's session starts with (a stored worker's parameter set: TrialWorker.h).
+    control::ControllerSettings settings;
+    // The subject's code instead of S01, S02, ... (a stored worker's own code).
+    QString subjectCode;
 };
 
 class SimulatedTrial {

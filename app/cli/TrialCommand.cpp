@@ -12,6 +12,7 @@
 #include "app/cli/StopSignals.h"
 #include "app/cli/TrialDbCommands.h"
 #include "app/cli/TrialOutput.h"
+#include "app/cli/TrialWorker.h"
 #include "core/trialdb/TrialDatabaseLink.h"
 
 #include "core/report/TrialResultCsv.h"
@@ -73,6 +74,11 @@ Options:
   --db FILE             register the session, each subject's trial, every scenario
                         run (before it records and when it ends), file (size, SHA-256)
                         and the result in the studio database FILE
+  --worker CODE         the stored worker of --db (one subject, recorded as CODE): the
+                        session starts with their newest parameter set's values, each
+                        changed value audited; the trial names worker, set and audit seq
+  --parameter-set ID    that stored set of the worker's instead of the newest
+  --operator NAME       who runs the trial (default: $USER)
   --json                one JSON object on stdout: runs, timing, group efficiency
 
 trial list: the database's sessions and trials with their state (running,
@@ -135,12 +141,14 @@ int runTrialRun(const QStringList &args)
     SubjectRange subjects;
     SimulatedTrialOptions options;
     bool json = false, force = false;
-    QString subjectsText, dbPath;
+    QString subjectsText, dbPath, workerCode, operatorName;
+    std::optional<qint64> setId;
     QByteArray protocolBytes;
     try {
         const CommandLine cl(args,
                              {QStringLiteral("subjects"), QStringLiteral("out"), QStringLiteral("protocol"),
-                              QStringLiteral("seed"), QStringLiteral("db")},
+                              QStringLiteral("seed"), QStringLiteral("db"), QStringLiteral("worker"),
+                              QStringLiteral("parameter-set"), QStringLiteral("operator")},
                              {QStringLiteral("simulate"), QStringLiteral("realtime"),
                               QStringLiteral("skip-relaxation"), QStringLiteral("force"),
                               QStringLiteral("json"), QStringLiteral("help")});
@@ -158,6 +166,17 @@ int runTrialRun(const QStringList &args)
         dbPath = cl.text(QStringLiteral("db"), {});
         if (cl.has(QStringLiteral("db")) && dbPath.trimmed().isEmpty())
             throw UsageError(QStringLiteral("--db needs a database file"));
+        workerCode = cl.text(QStringLiteral("worker")).trimmed();
+        if (cl.has(QStringLiteral("worker")) && (workerCode.isEmpty() || dbPath.isEmpty()))
+            throw UsageError(QStringLiteral("--worker needs a worker's code and the --db that holds them"));
+        if (!workerCode.isEmpty() && subjects.last != subjects.first)
+            throw UsageError(QStringLiteral("--worker is one subject: give --subjects N or N-N"));
+        if (cl.has(QStringLiteral("parameter-set"))) {
+            if (workerCode.isEmpty())
+                throw UsageError(QStringLiteral("--parameter-set needs --worker"));
+            setId = cl.integer(QStringLiteral("parameter-set"), 1, 1, 2'000'000'000);
+        }
+        operatorName = trialOperatorName(cl.text(QStringLiteral("operator")));
         options.outDir = cl.requiredText(QStringLiteral("out"));
         options.seed = std::uint64_t(cl.integer(QStringLiteral("seed"), 1, 1, 1'000'000));
         options.skipRelaxation = cl.flag(QStringLiteral("skip-relaxation"));
@@ -178,6 +197,16 @@ int runTrialRun(const QStringList &args)
         return runtimeFailure(e.message());
     }
 
+    // The worker and their set before anything is written: unknown ones are refused here.
+    std::optional<TrialWorkerPlan> plan;
+    if (!workerCode.isEmpty()) {
+        QString error;
+        plan = planTrialWorker(dbPath, workerCode, setId, options.settings, &error);
+        if (!plan)
+            return runtimeFailure(error);
+        options.settings = plan->settings;
+        options.subjectCode = plan->subject.worker.code;
+    }
     std::unique_ptr<storage::StudioDatabase> db; // outlives the trial's link to it
     try {
         const QDir dir(options.outDir);
@@ -198,10 +227,10 @@ int runTrialRun(const QStringList &args)
             if (!db)
                 return runtimeFailure(error);
             auto link = std::make_unique<trialdb::TrialDatabaseLink>(*db);
-            link->setOperatorName(qEnvironmentVariable("USER"));
+            link->setOperatorName(operatorName);
             link->prepare(QStringLiteral("sim"), protocolBytes);
             storage::TrialSessionRecord session;
-            session.operatorName = qEnvironmentVariable("USER");
+            session.operatorName = operatorName;
             session.kind = QStringLiteral("simulated");
             session.protocolName = protocol.name;
             session.protocolJson = protocolBytes;
@@ -211,6 +240,8 @@ int runTrialRun(const QStringList &args)
             session.outDir = QFileInfo(options.outDir).absoluteFilePath();
             session.notes = QStringLiteral("sare trial run --simulate");
             link->beginSession(session);
+            if (plan)
+                applyTrialWorker(*db, *link, *plan, operatorName);
             simulated.setDatabaseLink(std::move(link));
         }
         QObject::connect(
@@ -268,30 +299,37 @@ int runTrialRun(const QStringList &args)
         }
         const bool interrupted = StopSignals::received() != 0;
         if (json) {
-            printJson(QJsonObject{{"protocol", protocol.name},
-                                  {"subjects", int(done.size())},
-                                  {"out", options.outDir},
-                                  {"results_json", jsonPath},
-                                  {"results_csv", csvPath},
-                                  {"report_pdf", pdfPath.isEmpty() ? QJsonValue() : QJsonValue(pdfPath)},
-                                  {"runs", runs},
-                                  {"mode", options.realTime ? "realtime" : "fast"},
-                                  {"trial_simulated_s", simulatedS},
-                                  {"suit_simulated_s", suitS},
-                                  {"simulation_wall_s", simulateWallS},
-                                  {"wall_s", totalWallS},
-                                  {"suit_speedup", simulateWallS > 0 ? suitS / simulateWallS : 0.0},
-                                  {"interrupted", interrupted},
-                                  {"session", simulated.databaseLink()
-                                                  ? QJsonValue(double(simulated.databaseLink()->sessionId()))
-                                                  : QJsonValue()},
-                                  {"group", resultJson.value(QStringLiteral("group"))},
-                                  {"exclusions", resultJson.value(QStringLiteral("exclusions"))}});
+            printJson(QJsonObject{
+                {"protocol", protocol.name},
+                {"subjects", int(done.size())},
+                {"out", options.outDir},
+                {"results_json", jsonPath},
+                {"results_csv", csvPath},
+                {"report_pdf", pdfPath.isEmpty() ? QJsonValue() : QJsonValue(pdfPath)},
+                {"runs", runs},
+                {"mode", options.realTime ? "realtime" : "fast"},
+                {"trial_simulated_s", simulatedS},
+                {"suit_simulated_s", suitS},
+                {"simulation_wall_s", simulateWallS},
+                {"wall_s", totalWallS},
+                {"suit_speedup", simulateWallS > 0 ? suitS / simulateWallS : 0.0},
+                {"interrupted", interrupted},
+                {"session", simulated.databaseLink()
+                                ? QJsonValue(double(simulated.databaseLink()->sessionId()))
+                                : QJsonValue()},
+                {"group", resultJson.value(QStringLiteral("group"))},
+                {"exclusions", resultJson.value(QStringLiteral("exclusions"))},
+                {"worker", plan && !done.empty()
+                               ? QJsonValue(trialWorkerJson(*plan, done.back().controllerSettings))
+                               : QJsonValue()}});
         } else {
             printText(trialResultTable(result) +
-                      QStringLiteral("%1 subjects, %2 suit runs: %3 s of suit simulated in %4 s (%5x), "
-                                     "%6 s in all; results in %7")
-                          .arg(done.size())
+                      (done.size() == 1
+                           ? QStringLiteral("1 subject, %2 suit runs: %3 s of suit simulated in "
+                                            "%4 s (%5x), %6 s in all; results in %7")
+                           : QStringLiteral("%1 subjects, %2 suit runs: %3 s of suit simulated in "
+                                            "%4 s (%5x), %6 s in all; results in %7")
+                                 .arg(done.size()))
                           .arg(runs.size())
                           .arg(suitS, 0, 'f', 1)
                           .arg(simulateWallS, 0, 'f', 2)

@@ -124,6 +124,20 @@ QString sensorText(const QJsonObject &s)
              num("strain_baseline_kpa", 0), num("strain_sensitivity_kpa_per_pct", 2));
 }
 
+// The worker, parameter set, audit trail head and operator a trial ran with (schema v6); null
+// where not known (an anonymous subject, a row from before v6).
+QJsonObject withProvenance(QJsonObject j, const storage::StudioDatabase &db, const StoredTrial &t)
+{
+    const auto worker = t.workerId ? db.worker(*t.workerId) : std::nullopt;
+    const auto set = t.parameterSetId ? db.parameterSet(*t.parameterSetId) : std::nullopt;
+    j.insert("worker", worker ? QJsonValue(worker->code) : QJsonValue());
+    j.insert("parameter_set", t.parameterSetId ? QJsonValue(double(*t.parameterSetId)) : QJsonValue());
+    j.insert("parameter_set_name", set ? QJsonValue(set->name) : QJsonValue());
+    j.insert("audit_seq", t.auditSeq ? QJsonValue(double(*t.auditSeq)) : QJsonValue());
+    j.insert("operator", t.operatorName.isEmpty() ? QJsonValue() : QJsonValue(t.operatorName));
+    return j;
+}
+
 QJsonObject trialJson(const storage::TrialStore &store, const StoredTrial &t)
 {
     const QList<storage::StoredFile> files = store.files(t.id);
@@ -183,6 +197,16 @@ QString trialText(const QJsonObject &t)
             .arg(done.size())
             .arg(t["order"].toArray().size())
             .arg(done.isEmpty() ? QString() : QStringLiteral(": ") + done.join(QStringLiteral(", ")));
+    if (t["worker"].isString() || t["parameter_set"].isDouble() || t["operator"].isString())
+        text += QStringLiteral("    worker %1, parameter set %2, audit seq %3, operator %4\n")
+                    .arg(t["worker"].isString() ? t["worker"].toString() : QStringLiteral("none (anonymous)"),
+                         t["parameter_set"].isDouble() ? QStringLiteral("%1 \"%2\"")
+                                                             .arg(t["parameter_set"].toInteger())
+                                                             .arg(t["parameter_set_name"].toString())
+                                                       : QStringLiteral("none"),
+                         t["audit_seq"].isDouble() ? QString::number(t["audit_seq"].toInteger())
+                                                   : QStringLiteral("?"),
+                         t["operator"].isString() ? t["operator"].toString() : QStringLiteral("?"));
     const QJsonArray setups = t["sensor_setups"].toArray();
     for (const QJsonValue &sv : setups) {
         QStringList recordings;
@@ -227,7 +251,7 @@ int listTrials(const QStringList &args)
                     .arg(s.id)
                     .arg(s.startedUtc.toString(Qt::ISODate), s.protocolName, s.kind, s.subjects, s.outDir);
         for (const StoredTrial &t : store.trials(s.id)) {
-            const QJsonObject j = trialJson(store, t);
+            const QJsonObject j = withProvenance(trialJson(store, t), *db, t);
             trials.append(j);
             text += trialText(j);
         }

@@ -12,3 +12,7 @@ sare_add_qtest(tst_concurrenttrials SOURCES tst_concurrenttrials.cpp ShortProtoc
 # What each recording was made with, in the database and `sare trial list` (issue 17, schema v5)
 sare_add_qtest(tst_trialsensorsetup SOURCES tst_trialsensorsetup.cpp ShortProtocol.h
                LIBS sare_trialdb sare_runtime Qt6::Sql LABEL app TIMEOUT 300)
+# A stored worker's trial from the command line: their parameter set applied and audited, the
+# trial row naming worker, set, audit seq and operator (issue 18, schema v6)
+sare_add_qtest(tst_trialworkercli SOURCES tst_trialworkercli.cpp ShortProtocol.h
+               LIBS sare_storage sare_control LABEL app TIMEOUT 300)

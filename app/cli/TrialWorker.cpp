@@ -1,0 +1,94 @@
+#include "app/cli/TrialWorker.h"
+
+#include "core/storage/StudioDatabase.h"
+#include "core/trialdb/TrialDatabaseLink.h"
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <stdexcept>
+
+namespace sare::cli {
+
+std::optional<TrialWorkerPlan> planTrialWorker(const QString &dbPath, const QString &workerCode,
+                                               std::optional<qint64> setId,
+                                               const control::ControllerSettings &start, QString *error)
+{
+    // Opening creates a missing file: an unknown worker must leave nothing behind.
+    if (!QFileInfo::exists(dbPath)) {
+        *error = QStringLiteral("there is no worker %1 in %2 (no such database)").arg(workerCode, dbPath);
+        return std::nullopt;
+    }
+    const std::unique_ptr<storage::StudioDatabase> db = storage::StudioDatabase::open(dbPath, error);
+    if (!db)
+        return std::nullopt;
+    const control::ControllerParameters metadata = control::ControllerParameters::loadBuiltIn();
+    std::optional<trialdb::TrialSubject> subject =
+        trialdb::findTrialSubject(*db, workerCode, setId, metadata, error);
+    if (!subject)
+        return std::nullopt;
+    TrialWorkerPlan plan;
+    plan.subject = *subject;
+    plan.before = control::ControllerParameters::fromSettings(start);
+    plan.after = plan.before;
+    for (auto it = subject->set.values.cbegin(); it != subject->set.values.cend(); ++it)
+        plan.after.insert(it.key(), it.value());
+    // The set's values are checked as the Thresholds screen checks staged ones, against the
+    // worker's fitted baseline when there is one.
+    control::SubjectContext context;
+    if (const auto fitting = db->latestFitting(subject->worker.id))
+        context.baselinePressureKpa = fitting->baselineMeanKpa;
+    const QStringList problems = metadata.validate(plan.after, context);
+    if (!problems.isEmpty()) {
+        *error = QStringLiteral("%1 of worker %2 cannot be applied: %3")
+                     .arg(trialdb::describeSet(subject->setRecord), subject->worker.code,
+                          problems.join(QStringLiteral("; ")));
+        return std::nullopt;
+    }
+    plan.settings = control::ControllerParameters::toSettings(plan.after);
+    return plan;
+}
+
+int applyTrialWorker(storage::StudioDatabase &db, trialdb::TrialDatabaseLink &link,
+                     const TrialWorkerPlan &plan, const QString &operatorName)
+{
+    const control::ControllerParameters metadata = control::ControllerParameters::loadBuiltIn();
+    const QString context = QStringLiteral("sare trial run, parameter set %1, worker %2")
+                                .arg(plan.subject.setRecord.id)
+                                .arg(plan.subject.worker.code);
+    const QList<storage::AuditRecord> entries = trialdb::auditEntriesFor(
+        plan.before, plan.after, metadata, operatorName, control::ParameterRole::Operator, context);
+    for (const storage::AuditRecord &entry : entries) {
+        QString error;
+        if (!db.appendAudit(entry, &error))
+            throw std::runtime_error(
+                QStringLiteral("studio database: audit trail: %1: %2").arg(entry.key, error).toStdString());
+    }
+    link.setTrialSubject(plan.subject.worker.id, plan.subject.setRecord.id);
+    return int(entries.size());
+}
+
+QJsonObject trialWorkerJson(const TrialWorkerPlan &plan, const control::ControllerSettings &used)
+{
+    QJsonObject applied, controller;
+    for (auto it = plan.subject.set.values.cbegin(); it != plan.subject.set.values.cend(); ++it)
+        applied.insert(it.key(), it.value());
+    const control::ParameterValues held = control::ControllerParameters::fromSettings(used);
+    for (auto it = held.cbegin(); it != held.cend(); ++it)
+        controller.insert(it.key(), it.value());
+    return QJsonObject{{QStringLiteral("code"), plan.subject.worker.code},
+                       {QStringLiteral("worker_id"), double(plan.subject.worker.id)},
+                       {QStringLiteral("parameter_set"), double(plan.subject.setRecord.id)},
+                       {QStringLiteral("parameter_set_name"), plan.subject.setRecord.name},
+                       {QStringLiteral("values"), applied},
+                       {QStringLiteral("controller"), controller}};
+}
+
+QString trialOperatorName(const QString &given)
+{
+    QString name = given.trimmed();
+    if (name.isEmpty())
+        name = qEnvironmentVariable("USER").trimmed();
+    return name.isEmpty() ? QStringLiteral("unnamed operator") : name;
+}
+
+} // namespace sare::cli
