@@ -58,6 +58,7 @@ target_sources(sare_ui PRIVATE
 target_sources(sare_ui PRIVATE
   trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp
   trial/TrialSetupPanel.h trial/TrialSetupPanel.cpp
+  trial/TrialSubjectPicker.h trial/TrialSubjectPicker.cpp
   trial/TrialCuePanel.h trial/TrialCuePanel.cpp
   trial/TrialRunTable.h trial/TrialRunTable.cpp
   trial/InterruptedTrialsPanel.h trial/InterruptedTrialsPanel.cpp

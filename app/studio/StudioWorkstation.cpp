@@ -8,6 +8,7 @@
 #include "ui/screens/FittingScreen.h"
 #include "ui/screens/LiveScreen.h"
 #include "ui/screens/ParameterEditor.h"
+#include "ui/screens/ParameterSetBar.h"
 #include "ui/screens/ReportsScreen.h"
 #include "ui/screens/ThresholdsScreen.h"
 #include "ui/screens/TrialScreen.h"
@@ -68,6 +69,15 @@ void StudioWorkstation::addScreens(storage::StudioDatabase *database, const cont
     m_trialScreen = new ui::TrialScreen(m_connection, m_history, database);
     m_trialScreen->setOperatorName(actor.name);
     m_window.addScreen(ui::TrialScreen::screenId(), m_trialScreen, QObject::tr("Trials"));
+    // The controller did not hold the trial's parameter set: stage it on the Thresholds screen for
+    // the operator to review and apply (never applied by the Trials screen itself).
+    QObject::connect(m_trialScreen, &ui::TrialScreen::loadParameterSetRequested, m_thresholdsScreen,
+                     [this](std::optional<qint64> workerId, qint64 setId) {
+                         m_thresholdsScreen->setWorker(workerId);
+                         QString error;
+                         m_thresholdsScreen->parameterSets().loadFromDatabase(setId, &error);
+                         m_window.showScreen(QStringLiteral("thresholds"));
+                     });
 
     m_reportsScreen = new ui::ReportsScreen;
     m_reportsScreen->setDatabase(database, actor.name);

@@ -51,12 +51,15 @@ private Q_SLOTS:
             60000));
         rig.connection.disconnectSuit(); // safe stop in the second scenario
         QCOMPARE(rig.phase(), TrialPhase::Aborted);
+        // The setup steps on to the next subject once a trial ends.
+        QCOMPARE(rig.screen->setup().subject(), QStringLiteral("R02"));
+        QCOMPARE(rig.screen->setup().subjectNumber(), 2);
 
         storage::TrialStore store(*db);
         QCOMPARE(store.trials(std::nullopt).front().state, TrialState::Interrupted);
         QTRY_VERIFY_WITH_TIMEOUT(panel->isVisible() && panel->trialCount() == 1, kTimeoutMs);
         auto *combo = panel->findChild<QComboBox *>(QStringLiteral("trialInterruptedCombo"));
-        QVERIFY2(combo->currentText() == QStringLiteral("R01 · 1/4 done · next loaded-unassisted"),
+        QVERIFY2(combo->currentText() == QStringLiteral("R01 no. 1 · 1/4 done · next loaded-unassisted"),
                  qPrintable(combo->currentText()));
         QVERIFY(rig.capture(QStringLiteral("trials-interrupted")));
         auto *resume = rig.button("trialResumeButton");
@@ -70,6 +73,9 @@ private Q_SLOTS:
         QVERIFY2(message.contains(QStringLiteral("Resumed trial")), qPrintable(message));
         QVERIFY(!panel->isVisible()); // the trial goes on: nothing else to resume
         QCOMPARE(rig.runner()->record().subject, QStringLiteral("R01"));
+        // The setup shows the subject that runs, not the next one it had stepped on to.
+        QCOMPARE(rig.screen->setup().subject(), QStringLiteral("R01"));
+        QCOMPARE(rig.screen->setup().subjectNumber(), 1);
         QVERIFY(rig.screen->driver().outputDir().startsWith(out + QStringLiteral("/resume-trial-")));
         QVERIFY(rig.runUntil([&] { return rig.phase() == TrialPhase::Finished; }, 90000));
 

@@ -1,5 +1,6 @@
 #include "ui/screens/TrialScreen.h"
 
+#include "core/control/ControllerParameters.h"
 #include "core/storage/TrialStore.h"
 #include "core/trialdb/TrialDatabaseLink.h"
 #include "core/trialdb/TrialResume.h"
@@ -86,7 +87,10 @@ TrialScreen::TrialScreen(SuitConnection &connection, LiveHistory &history, stora
         connect(m_interrupted, &InterruptedTrialsPanel::resumeRequested, this, &TrialScreen::resumeTrial);
     }
     m_setup = new TrialSetupPanel(setupBox);
+    m_setup->setDatabase(database);
     setupLayout->addWidget(m_setup);
+    connect(&m_setup->subjectPicker(), &TrialSubjectPicker::loadOnThresholdsRequested, this,
+            &TrialScreen::loadParameterSetRequested);
     m_sound = new QCheckBox(tr("Sound on each cue (where the computer has audio)"), setupBox);
     m_sound->setObjectName(QStringLiteral("trialSoundCheck"));
     m_sound->setChecked(true);
@@ -185,11 +189,14 @@ void TrialScreen::startTrial()
         showMessage(tr("Check the subject code."), true);
         return;
     }
+    if (!controllerHoldsChosenSet())
+        return;
     trial::TrialRunnerOptions options;
     options.subject = m_setup->subject();
     options.subjectNumber = m_setup->subjectNumber();
     trialdb::TrialDatabaseLink *link = m_driver->databaseLink();
     if (link) {
+        link->setTrialSubject(m_setup->subjectPicker().workerId(), m_setup->subjectPicker().parameterSetId());
         // The protocol file as run, so the session can be run again the same way.
         QFile file(m_setup->protocolSource());
         link->prepare(m_connection.connectionString(),
@@ -209,6 +216,20 @@ void TrialScreen::startTrial()
                      : tr("Recording to %1 (no studio database: the trial is kept on disk only)")
                            .arg(m_driver->outputDir()),
                 false);
+}
+
+// A trial with a stored set runs only on a controller holding exactly its values, so the trial
+// row's set is what the suit did; otherwise the picker shows the difference and its button.
+bool TrialScreen::controllerHoldsChosenSet()
+{
+    const runtime::SuitSession *session = m_connection.session();
+    const control::ParameterValues held = control::ControllerParameters::fromSettings(
+        session ? session->activeSettings() : m_connection.settings());
+    QString why;
+    if (m_setup->subjectPicker().controllerHoldsSet(held, &why))
+        return true;
+    showMessage(why, true);
+    return false;
 }
 
 void TrialScreen::resumeTrial(qint64 trialId)
@@ -244,9 +265,12 @@ void TrialScreen::resumeTrial(qint64 trialId)
     if (!m_driver->isRunning())
         return;
     m_interrupted->reload();
-    showMessage(tr("Resumed trial %1 (%2) at %3, scenario %4 of %5; recording to %6")
+    m_setup->showResumed(point->trial); // the subject that runs, not the one set up before
+    showMessage(tr("Resumed trial %1 (%2, no. %3) at %4, scenario %5 of %6; recording to %7")
                     .arg(trialId)
-                    .arg(point->trial.subject, point->trial.order.value(point->nextScenario))
+                    .arg(point->trial.subject)
+                    .arg(point->trial.subjectNumber)
+                    .arg(point->trial.order.value(point->nextScenario))
                     .arg(point->nextScenario + 1)
                     .arg(point->trial.order.size())
                     .arg(m_driver->outputDir()),
@@ -257,6 +281,8 @@ void TrialScreen::showEvent(QShowEvent *event)
 {
     if (m_interrupted)
         m_interrupted->reload(); // a trial another program left interrupted
+    if (!m_driver->isRunning())
+        m_setup->subjectPicker().reload(); // workers and sets saved on the other screens
     QWidget::showEvent(event);
 }
 
@@ -345,6 +371,9 @@ void TrialScreen::refresh()
         extra = tr("Arming the suit: the subject stands upright and still…");
     m_cue->showRunner(r, extra);
     m_setup->setEnabled(!running);
+    if (m_wasRunning && !running)
+        m_setup->stepToNextSubject(); // ready for the next subject; Resume shows its own
+    m_wasRunning = running;
 
     QString primary;
     if (!running)

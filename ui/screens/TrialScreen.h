@@ -8,6 +8,7 @@
 // trial is registered there as it runs (TrialDatabaseLink).
 
 #include <QWidget>
+#include <optional>
 
 class QCheckBox;
 class QLabel;
@@ -47,6 +48,11 @@ public:
     void setOperatorName(const QString &name);
     InterruptedTrialsPanel *interruptedTrials() const { return m_interrupted; } // null without a database
 
+Q_SIGNALS:
+    // "Load on Thresholds…": the composition root stages this stored set on the Thresholds screen
+    // and shows it (the controller did not hold it when a trial with it was to start).
+    void loadParameterSetRequested(std::optional<qint64> workerId, qint64 setId);
+
 public Q_SLOTS:
     void primaryAction(); // Start trial, Begin lifting or Skip rest, as the phase wants
     void togglePause();
@@ -65,6 +71,7 @@ private:
     void onEvent(const trial::TrialEvent &event);
     void refresh();
     void showMessage(const QString &text, bool error);
+    bool controllerHoldsChosenSet();
 
     SuitConnection &m_connection;
     storage::StudioDatabase *m_database = nullptr;
@@ -81,6 +88,7 @@ private:
     QPushButton *m_abort = nullptr;
     QCheckBox *m_sound = nullptr;
     QLabel *m_message = nullptr;
+    bool m_wasRunning = false; // a trial ran at the last refresh: the next subject is set up after it
 };
 
 } // namespace sare::ui

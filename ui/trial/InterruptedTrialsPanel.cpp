@@ -41,8 +41,10 @@ void InterruptedTrialsPanel::reload()
     m_trials->clear();
     for (const trialdb::ResumePoint &p : trialdb::resumableTrials(storage::TrialStore(m_database))) {
         // Short enough for the combo at 1024 px; the session and the reason are in the tooltip.
-        const QString text = tr("%1 · %2/%3 done · next %4")
+        // The subject and number it goes on with, as the setup panel shows them on Resume.
+        const QString text = tr("%1 no. %2 · %3/%4 done · next %5")
                                  .arg(p.trial.subject)
+                                 .arg(p.trial.subjectNumber)
                                  .arg(p.nextScenario)
                                  .arg(p.trial.order.size())
                                  .arg(p.trial.order.value(p.nextScenario));

@@ -1,5 +1,7 @@
 #include "ui/trial/TrialSetupPanel.h"
 
+#include "core/storage/TrialStoreRecords.h"
+
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
@@ -8,6 +10,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QStandardPaths>
 
@@ -38,6 +41,9 @@ TrialSetupPanel::TrialSetupPanel(QWidget *parent) : QWidget(parent)
     fileRow->addWidget(m_file, 1);
     fileRow->addWidget(m_browseFile);
     form->addRow(QString(), fileRow);
+
+    m_picker = new TrialSubjectPicker(this);
+    form->addRow(m_picker);
 
     auto *subjectRow = new QHBoxLayout;
     m_subject = new QLineEdit(QStringLiteral("S01"), this);
@@ -90,6 +96,11 @@ TrialSetupPanel::TrialSetupPanel(QWidget *parent) : QWidget(parent)
     for (QLineEdit *e : {m_subject, m_outputDir})
         connect(e, &QLineEdit::textChanged, this, &TrialSetupPanel::changed);
     connect(m_number, &QSpinBox::valueChanged, this, &TrialSetupPanel::refreshSummary);
+    // The worker's own code names their recordings; the operator may still edit it.
+    connect(m_picker, &TrialSubjectPicker::workerChosen, this, [this](const QString &code) {
+        if (!code.isEmpty())
+            m_subject->setText(code);
+    });
     onProtocolChoice();
 }
 
@@ -174,6 +185,28 @@ void TrialSetupPanel::setSubject(const QString &code, int number)
 {
     m_subject->setText(code);
     m_number->setValue(number);
+}
+
+void TrialSetupPanel::stepToNextSubject()
+{
+    // A worker's code is theirs: the next subject is another worker (or anonymous), chosen anew.
+    if (!m_picker->workerId()) {
+        static const QRegularExpression trailing(QStringLiteral("^(.*?)(\\d+)$"));
+        const QRegularExpressionMatch m = trailing.match(subject());
+        if (m.hasMatch()) {
+            const QString digits = m.captured(2);
+            m_subject->setText(m.captured(1) + QStringLiteral("%1").arg(digits.toLongLong() + 1,
+                                                                        int(digits.size()), 10,
+                                                                        QLatin1Char('0')));
+        }
+    }
+    m_number->setValue(m_number->value() + 1);
+}
+
+void TrialSetupPanel::showResumed(const storage::StoredTrial &trial)
+{
+    m_picker->choose(trial.workerId, trial.parameterSetId);
+    setSubject(trial.subject, trial.subjectNumber);
 }
 
 void TrialSetupPanel::setOutputDir(const QString &dir)

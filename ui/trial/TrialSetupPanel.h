@@ -1,10 +1,14 @@
 #pragma once
 // What a trial needs before it starts (docs/trials.md): the protocol (the
 // paper's, the counterbalanced one, or a file — a bad file is refused with the
-// field named), the subject's pseudonymous code and number (the Latin-square
-// row) and the directory the recordings go to.
+// field named), with a studio database the stored worker and parameter set
+// (TrialSubjectPicker; choosing a worker makes their code the subject's), the
+// subject's pseudonymous code and number (the Latin-square row) and the
+// directory the recordings go to. After a trial the code and number step on to
+// the next subject's; a resumed trial shows its own.
 
 #include "core/trial/TrialProtocol.h"
+#include "ui/trial/TrialSubjectPicker.h"
 
 #include <QWidget>
 #include <optional>
@@ -14,6 +18,10 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
+
+namespace sare::storage {
+struct StoredTrial;
+}
 
 namespace sare::ui {
 
@@ -32,6 +40,13 @@ public:
 
     void setProtocolFile(const QString &path); // chooses "from a file" with this path
     void setSubject(const QString &code, int number);
+    // The stored workers and their sets (null: anonymous subjects only).
+    void setDatabase(storage::StudioDatabase *database) { m_picker->setDatabase(database); }
+    TrialSubjectPicker &subjectPicker() { return *m_picker; }
+    // The next subject: number + 1, and an anonymous code's trailing number + 1 (S01 -> S02).
+    void stepToNextSubject();
+    // A resumed trial's subject, number, worker and set, as it goes on.
+    void showResumed(const storage::StoredTrial &trial);
     void setOutputDir(const QString &dir);
     void showError(const QString &text); // empty hides it
 
@@ -42,6 +57,7 @@ private:
     void onProtocolChoice();
     void refreshSummary();
 
+    TrialSubjectPicker *m_picker = nullptr;
     QComboBox *m_choice = nullptr;
     QLineEdit *m_file = nullptr;
     QPushButton *m_browseFile = nullptr;
