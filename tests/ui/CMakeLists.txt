@@ -21,6 +21,8 @@ sare_add_qtest(tst_reportsscreen SOURCES tst_reportsscreen.cpp LIBS sare_ui LABE
 sare_add_qtest(tst_trialscreen SOURCES tst_trialscreen.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui LABEL ui TIMEOUT 120)
 # The Trials screen registers its trials in the studio database (trialsdb helper's lines)
 sare_add_qtest(tst_trialscreendb SOURCES tst_trialscreendb.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180)
+# A stored worker's trial on the Trials screen: their set must be applied first (issue 18)
+sare_add_qtest(tst_trialscreenworker SOURCES tst_trialscreenworker.cpp TrialScreenRig.h StoredWorkerFixture.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180)
 # An interrupted trial resumed from the Trials screen
 sare_add_qtest(tst_trialscreenresume SOURCES tst_trialscreenresume.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 240)
 # External EMG attach dialog

@@ -156,12 +156,12 @@ bool TrialSubjectPicker::controllerHoldsSet(const control::ParameterValues &cont
         clearMismatch();
         return true;
     }
-    const auto fail = [&](const QString &line, const QString &detail) {
+    const auto fail = [&](const QString &line, const QString &detail, const QString &shortLine = {}) {
         m_mismatch->setText(detail.isEmpty() ? line : line + QLatin1Char('\n') + detail);
         m_mismatch->show();
         m_load->show();
         if (why)
-            *why = line;
+            *why = shortLine.isEmpty() ? line : shortLine;
         return false;
     };
     QString error;
@@ -181,7 +181,11 @@ bool TrialSubjectPicker::controllerHoldsSet(const control::ParameterValues &cont
     return fail(tr("Not started: the controller does not hold %1 of %2 (%3). Load it on the Thresholds "
                    "screen and apply it first.")
                     .arg(trialdb::describeSet(*record), workerCode(), count),
-                differences.join(QLatin1Char('\n')));
+                differences.join(QLatin1Char('\n')),
+                // The screen's message line: the values are listed beside the set.
+                tr("Not started: the controller does not hold parameter set %1 (\"%2\") of %3.")
+                    .arg(*id)
+                    .arg(record->name, workerCode()));
 }
 
 void TrialSubjectPicker::clearMismatch()
