@@ -139,7 +139,9 @@ void paintEfficiencyBars(QPainter &p, const QRectF &rect, double unit, const std
         }
     }
     const QRectF chart = rect.adjusted(0, 16 * unit, 0, 0);
-    const Axes a = drawYAxis(p, chart, unit, low, high * 1.08, ReportText::tr("E (%)"), QString());
+    // Room above the highest bar, cap or circle for its value label (about 12 pt on a 200 pt chart).
+    const Axes a =
+        drawYAxis(p, chart, unit, low, high + (high - low) * 0.12, ReportText::tr("E (%)"), QString());
     p.save();
     p.setPen(QPen(QColor(60, 60, 60), 0.7 * unit));
     p.drawLine(QPointF(a.plot.left(), a.yOf(0)), QPointF(a.plot.right(), a.yOf(0)));
@@ -152,37 +154,45 @@ void paintEfficiencyBars(QPainter &p, const QRectF &rect, double unit, const std
         const double centre = a.plot.left() + slot * (double(i) + 0.5);
         const double xTrial = centre - barWidth * 0.55;
         const double xPaper = centre + barWidth * 0.55;
-        const auto bar = [&](double x, double mean, std::optional<double> sd, const QColor &color,
-                             const QString &value) {
+        const double radius = 1.8 * unit;
+        // The value goes above everything drawn for its bar (the bar, its SD cap, the subjects'
+        // circles, and the zero line of a negative E), on white, so nothing covers it.
+        const auto label = [&](double x, double topValue, const QString &value) {
+            p.setFont(valueFont);
+            const QFontMetricsF fm(valueFont, p.device());
+            const double w = fm.horizontalAdvance(value) + 2 * unit;
+            const double h = fm.height();
+            const QRectF box(x - w / 2, a.yOf(std::max(topValue, 0.0)) - radius - 1.5 * unit - h, w, h);
+            p.fillRect(box, Qt::white);
+            p.setPen(Qt::black);
+            p.drawText(box, Qt::AlignCenter, value);
+        };
+        const auto bar = [&](double x, double mean, std::optional<double> sd, const QColor &color) {
             const QRectF r(QPointF(x - barWidth / 2, a.yOf(std::max(mean, 0.0))),
                            QPointF(x + barWidth / 2, a.yOf(std::min(mean, 0.0))));
             p.fillRect(r, color);
-            double top = a.yOf(mean);
-            if (sd) {
+            if (sd)
                 drawErrorBar(p, x, a.yOf(mean - *sd), a.yOf(mean + *sd), barWidth * 0.22, unit);
-                top = std::min(top, a.yOf(mean + *sd));
-            }
-            p.setFont(valueFont);
-            p.setPen(Qt::black);
-            p.drawText(QRectF(x - slot / 4, top - 11 * unit, slot / 2, 10 * unit),
-                       Qt::AlignHCenter | Qt::AlignBottom, value);
+            return std::max(mean, mean + sd.value_or(0.0));
         };
         if (b.trial) {
             const auto sd = b.trial->sd ? std::optional(*b.trial->sd * 100.0) : std::nullopt;
-            bar(xTrial, b.trial->mean * 100.0, sd, kTrialBarColor, ReportText::percent(b.trial->mean));
+            double top = bar(xTrial, b.trial->mean * 100.0, sd, kTrialBarColor);
             p.setPen(QPen(Qt::black, 0.5 * unit));
             p.setBrush(Qt::white);
             for (std::size_t k = 0; k < b.subjects.size(); ++k) {
                 // Spread the subjects' points across the bar so equal values stay visible.
                 const double spread =
                     b.subjects.size() > 1 ? double(k) / double(b.subjects.size() - 1) - 0.5 : 0.0;
-                p.drawEllipse(QPointF(xTrial + spread * barWidth * 0.6, a.yOf(b.subjects[k] * 100.0)),
-                              1.8 * unit, 1.8 * unit);
+                p.drawEllipse(QPointF(xTrial + spread * barWidth * 0.6, a.yOf(b.subjects[k] * 100.0)), radius,
+                              radius);
+                top = std::max(top, b.subjects[k] * 100.0);
             }
             p.setBrush(Qt::NoBrush);
+            label(xTrial, top, ReportText::percent(b.trial->mean));
         }
-        bar(xPaper, b.paper.mean * 100.0, b.paper.sd * 100.0, kPaperBarColor,
-            QStringLiteral("%1 %").arg(b.paper.mean * 100.0));
+        label(xPaper, bar(xPaper, b.paper.mean * 100.0, b.paper.sd * 100.0, kPaperBarColor),
+              QStringLiteral("%1 %").arg(b.paper.mean * 100.0));
         p.setFont(labelFont);
         p.setPen(Qt::black);
         p.drawText(QRectF(centre - slot / 2, a.plot.bottom() + 3 * unit, slot, 22 * unit),
