@@ -16,6 +16,7 @@
 #include "core/report/TrialResultJson.h"
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
+#include "core/trialdb/SessionProvenance.h"
 #include "core/trialdb/SessionReanalysis.h"
 #include "ui/report/EfficiencyReportPdf.h"
 #include "ui/report/ReportTables.h"
@@ -218,6 +219,13 @@ int reportSession(const ReportOptions &o, QElapsedTimer &clock)
     const report::TrialResult result = readSessionResult(o.db, o.session, o.recompute, &context.source);
     context.softwareVersion = QStringLiteral(SARE_VERSION_FULL);
     context.pageSize = o.pageSize;
+    {
+        // The title block's trial date, operator, worker and parameter set, as the database holds them.
+        QString error;
+        const auto db = storage::StudioDatabase::open(o.db, &error);
+        if (db)
+            context.provenance = trialdb::sessionProvenance(*db, o.session);
+    }
     const report::RenderedReport pdf = report::renderEfficiencyReport(result, context);
     if (!QDir().mkpath(o.outDir))
         throw std::runtime_error(QStringLiteral("cannot create %1").arg(o.outDir).toStdString());

@@ -13,6 +13,7 @@
 #include "app/cli/TrialDbCommands.h"
 #include "app/cli/TrialOutput.h"
 #include "app/cli/TrialWorker.h"
+#include "core/trialdb/SessionProvenance.h"
 #include "core/trialdb/TrialDatabaseLink.h"
 
 #include "core/report/TrialResultCsv.h"
@@ -258,6 +259,7 @@ int runTrialRun(const QStringList &args)
                 ownPeriodS, protocol.cadenceS);
         QElapsedTimer wall;
         wall.start();
+        const QDateTime startedUtc = QDateTime::currentDateTimeUtc();
         std::vector<SimulatedSubject> done;
         for (int n = subjects.first; n <= subjects.last && !StopSignals::received(); ++n) {
             done.push_back(simulated.run(n));
@@ -278,8 +280,16 @@ int runTrialRun(const QStringList &args)
         writeTrialFile(jsonPath, QJsonDocument(resultJson).toJson(), force);
         writeTrialFile(csvPath, report::toCsv(result), force);
         writeTrialFile(dir.filePath(QStringLiteral("trial-events.csv")), eventsCsv(done), force);
-        const QString pdfPath =
-            writeTrialReport(result, options.outDir, QFileInfo(jsonPath).absoluteFilePath(), force);
+        // The title block names the trials' worker, set and operator as the database holds them.
+        std::vector<trial::TrialRecord> records;
+        for (const SimulatedSubject &s : done)
+            records.push_back(s.record);
+        const report::ReportProvenance provenance =
+            db && simulated.databaseLink()
+                ? trialdb::sessionProvenance(*db, simulated.databaseLink()->sessionId())
+                : provenanceOfRecords(records, operatorName, startedUtc);
+        const QString pdfPath = writeTrialReport(result, options.outDir,
+                                                 QFileInfo(jsonPath).absoluteFilePath(), force, provenance);
         // The database's result is the service's: stored as each subject's trial ended.
         const double totalWallS = double(wall.nsecsElapsed()) * 1e-9;
 

@@ -60,7 +60,9 @@ QString trialResultTable(const report::TrialResult &r)
                    {QStringLiteral("32 ± 15 %"), QStringLiteral("22 ± 8.2 %"),
                     QStringLiteral("24.2 ± 13.6 %"), QStringLiteral("23.6 ± 9 %")});
     if (!r.exclusions.empty())
-        t += QStringLiteral("%1 exclusions (see results.json)\n").arg(r.exclusions.size());
+        t += r.exclusions.size() == 1
+                 ? QStringLiteral("1 exclusion (see results.json)\n")
+                 : QStringLiteral("%1 exclusions (see results.json)\n").arg(r.exclusions.size());
     return t;
 }
 
@@ -71,13 +73,32 @@ void writeTrialFile(const QString &path, const QByteArray &bytes, bool force)
     file.commit();
 }
 
+report::ReportProvenance provenanceOfRecords(const std::vector<trial::TrialRecord> &records,
+                                             const QString &operatorName, const QDateTime &started)
+{
+    report::ReportProvenance out;
+    out.known = true;
+    for (const trial::TrialRecord &r : records) {
+        report::TrialProvenance t;
+        t.subject = r.subject;
+        t.operatorName = operatorName;
+        t.started = started;
+        out.trials.push_back(t);
+        for (const trial::ScenarioRun &run : r.runs)
+            if (run.outcome == trial::RunOutcome::Repeated)
+                out.repeated.push_back({r.subject, trial::scenarioName(run.scenario), run.attempt, run.note});
+    }
+    return out;
+}
+
 QString writeTrialReport(const report::TrialResult &result, const QString &dir, const QString &source,
-                         bool force)
+                         bool force, const report::ReportProvenance &provenance)
 {
 #ifdef SARE_HAS_REPORT_PDF
     report::ReportContext context;
     context.softwareVersion = QStringLiteral(SARE_VERSION_FULL);
     context.source = source;
+    context.provenance = provenance;
     const QString path = QDir(dir).filePath(QStringLiteral("report.pdf"));
     writeTrialFile(path, report::renderEfficiencyReport(result, context).pdf, force);
     return path;
@@ -86,6 +107,7 @@ QString writeTrialReport(const report::TrialResult &result, const QString &dir, 
     Q_UNUSED(dir);
     Q_UNUSED(source);
     Q_UNUSED(force);
+    Q_UNUSED(provenance);
     return {};
 #endif
 }

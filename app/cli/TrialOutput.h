@@ -2,7 +2,9 @@
 // What `sare trial run` and `sare trial resume` both print and write: the
 // efficiency table beside the paper's, the result files, the progress on stderr.
 
+#include "core/report/ReportProvenance.h"
 #include "core/report/TrialResult.h"
+#include "core/trial/TrialRecord.h"
 
 #include <QByteArray>
 #include <QString>
@@ -20,7 +22,12 @@ void writeTrialFile(const QString &path, const QByteArray &bytes, bool force);
 // page. Returns the path written, or an empty string when this sare was built
 // without the report (SARE_BUILD_GUI=OFF).
 QString writeTrialReport(const report::TrialResult &result, const QString &dir, const QString &source,
-                         bool force);
+                         bool force, const report::ReportProvenance &provenance = {});
+
+// The title block's provenance of trials run without a studio database: their subjects, the
+// operator, when the batch started and each repeated run with its reason.
+report::ReportProvenance provenanceOfRecords(const std::vector<trial::TrialRecord> &records,
+                                             const QString &operatorName, const QDateTime &started);
 
 // A bar redrawn in place on a terminal; plain lines, one per scenario run, otherwise.
 class TrialProgress {

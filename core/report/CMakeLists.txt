@@ -1,7 +1,7 @@
 # The trial result model and its JSON / CSV writers (DESIGN §9).
 sare_core_library(sare_report
   SOURCES
-    TrialResult.h
+    TrialResult.h ReportProvenance.h
     TrialResultBuilder.h TrialResultBuilder.cpp
     TrialResultJson.h TrialResultJson.cpp TrialResultJsonReader.cpp
     TrialResultCsv.h TrialResultCsv.cpp

@@ -8,4 +8,5 @@ sare_core_library(sare_trialdb
     TrialResume.h TrialResume.cpp
     TrialDatabaseLink.h TrialDatabaseLink.cpp
     TrialSubject.h TrialSubject.cpp
+    SessionProvenance.h SessionProvenance.cpp
   LIBS sare_report sare_storage sare_trial sare_control)

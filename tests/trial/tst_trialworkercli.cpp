@@ -15,6 +15,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -72,6 +73,20 @@ StoredWorker storeWorker(const QString &path)
                            now.addSecs(-3600));
     out.newerSet = saveSet(*db, out.workerId, QStringLiteral("fitted"), kFitted, now);
     return out;
+}
+
+// The PDF's text as pdftotext -layout prints it, whitespace collapsed, ligatures ("ﬁ") undone.
+QString pdfText(const QString &path)
+{
+    const QString tool = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+    if (tool.isEmpty())
+        return {};
+    QProcess p;
+    p.start(tool, {QStringLiteral("-layout"), path, QStringLiteral("-")}); // each key beside its value
+    p.waitForFinished(60000);
+    QString text = QString::fromUtf8(p.readAllStandardOutput()).simplified();
+    text.replace(QChar(0xfb01), QStringLiteral("fi")).replace(QChar(0xfb02), QStringLiteral("fl"));
+    return text;
 }
 
 QStringList runArgs(const QTemporaryDir &tmp, const QString &out, const QString &dbPath)
@@ -147,6 +162,27 @@ private slots:
         const QJsonObject listed = session["trials"].toArray()[0].toObject();
         QCOMPARE(listed["worker"].toString(), QStringLiteral("W-1"));
         QCOMPARE(listed["parameter_set_name"].toString(), QStringLiteral("fitted"));
+#ifdef SARE_HAS_REPORT_PDF
+        // The run's report and `sare report --db` name the worker, the set and the operator.
+        const QString reportDir = tmp.filePath("report");
+        const auto report = runSare({"report", "--db", dbPath, "--session",
+                                     QString::number(trials.first().sessionId), "--out", reportDir});
+        QVERIFY2(report.exitCode == 0, report.err.constData());
+        for (const QString &pdf :
+             {QDir(out).filePath("report.pdf"), QDir(reportDir).filePath("report.pdf")}) {
+            const QString text = pdfText(pdf);
+            if (text.isEmpty())
+                QSKIP("pdftotext (poppler-utils) is not installed");
+            for (const QString &wanted :
+                 {QStringLiteral("Worker W-1"), QStringLiteral("Operator A. Tester"),
+                  QStringLiteral("Parameter set \"fitted\" (id %1); values as applied at audit trail seq %2")
+                      .arg(stored.newerSet)
+                      .arg(audit.last().seq),
+                  QStringLiteral("Repeated runs none"), QStringLiteral("Subjects 1 (1 with both")})
+                QVERIFY2(text.contains(wanted),
+                         qPrintable(pdf + ": " + wanted + " not in " + text.left(600)));
+        }
+#endif
         const auto text = runSare({"trial", "list", "--db", dbPath});
         QVERIFY2(text.out.contains(QStringLiteral("worker W-1, parameter set %1 \"fitted\", audit seq %2, "
                                                   "operator A. Tester")

@@ -41,12 +41,14 @@ QString tool(const char *name)
 }
 
 // The PDF's text as pdftotext prints it, whitespace collapsed; empty without poppler.
-QString pdfText(const QString &path)
+QString pdfText(const QString &path, bool layout = false)
 {
     if (tool("pdftotext").isEmpty())
         return {};
     QProcess p;
-    p.start(tool("pdftotext"), {path, QStringLiteral("-")});
+    // -layout keeps each title-block key on the line of its value.
+    p.start(tool("pdftotext"), layout ? QStringList{QStringLiteral("-layout"), path, QStringLiteral("-")}
+                                      : QStringList{path, QStringLiteral("-")});
     p.waitForFinished(60000);
     return QString::fromUtf8(p.readAllStandardOutput()).simplified();
 }
@@ -209,6 +211,46 @@ private slots:
         QVERIFY(text.contains(QStringLiteral("there are no group statistics")));
         QVERIFY(text.contains(QStringLiteral("Peak EMG of every included lift")));
         QVERIFY(text.contains(pct(result.subjects[0].unloaded->peak)));
+    }
+
+    void testTheTitleBlockNamesTheTrialsWorkerSetOperatorAndRepeats()
+    {
+        ReportContext context;
+        context.provenance.known = true;
+        TrialProvenance worker;
+        worker.subject = QStringLiteral("W-7");
+        worker.workerCode = QStringLiteral("W-7");
+        worker.parameterSetId = 12;
+        worker.parameterSetName = QStringLiteral("after three stoops");
+        worker.auditSeq = 41;
+        worker.operatorName = QStringLiteral("A. Operator");
+        worker.started = QDateTime(QDate(2026, 12, 20), QTime(9, 30), Qt::UTC);
+        TrialProvenance anonymous;
+        anonymous.subject = QStringLiteral("S02");
+        anonymous.operatorName = QStringLiteral("A. Operator");
+        anonymous.started = worker.started.addSecs(3600);
+        context.provenance.trials = {worker, anonymous};
+        context.provenance.repeated = {
+            {QStringLiteral("W-7"), QStringLiteral("loaded-assisted"), 1, QStringLiteral("the box slipped")}};
+        QTemporaryDir dir;
+        const QString text = pdfText(writePdf(dir, QStringLiteral("provenance.pdf"),
+                                              renderEfficiencyReport(groupResult(2), context).pdf),
+                                     true);
+        if (text.isEmpty())
+            QSKIP("pdftotext not installed");
+        for (const QString &wanted :
+             {QStringLiteral("Trial date 2026-12-20 09:30"), QStringLiteral("Operator A. Operator"),
+              QStringLiteral("Workers W-7; S02 (anonymous subject)"),
+              QStringLiteral("W-7: \"after three stoops\" (id 12); values as applied at audit trail seq 41"),
+              QStringLiteral("S02: none (the controller's values as they were)"),
+              QStringLiteral("Repeated runs W-7 loaded-assisted run 1: the box slipped")})
+            QVERIFY2(text.contains(wanted),
+                     qPrintable(wanted + QStringLiteral(" not in: ") + text.left(900)));
+        // A results file alone knows none of it: the rows are left out, not filled with guesses.
+        const QString bare = pdfText(
+            writePdf(dir, QStringLiteral("bare.pdf"), renderEfficiencyReport(groupResult(2), {}).pdf));
+        QVERIFY(!bare.contains(QStringLiteral("Trial date")));
+        QVERIFY(!bare.contains(QStringLiteral("1 subjects")));
     }
 
     void testRoundTripThroughJsonPrintsTheSameNumbers()

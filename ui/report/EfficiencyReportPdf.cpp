@@ -20,6 +20,63 @@ int groupSize(const TrialResult &r)
     return r.group ? int(r.group->subjects.size()) : 0;
 }
 
+QString joinedDistinct(const QStringList &items)
+{
+    QStringList distinct;
+    for (const QString &i : items)
+        if (!i.isEmpty() && !distinct.contains(i))
+            distinct << i;
+    return distinct.isEmpty() ? ReportText::tr("not recorded") : distinct.join(QStringLiteral(", "));
+}
+
+// Which trials these are: when, who ran them, of which worker with which stored parameter set
+// (named by the audit trail's head at the start), and what was run again and why.
+QList<QStringList> provenanceRows(const ReportProvenance &p)
+{
+    if (!p.known || p.trials.empty())
+        return {};
+    QStringList days, operators, workers, sets;
+    QDateTime first, last;
+    const bool several = p.trials.size() > 1;
+    for (const TrialProvenance &t : p.trials) {
+        if (t.started.isValid()) {
+            first = first.isValid() ? std::min(first, t.started) : t.started;
+            last = last.isValid() ? std::max(last, t.started) : t.started;
+        }
+        operators << t.operatorName;
+        workers << (t.workerCode.isEmpty() ? ReportText::tr("%1 (anonymous subject)").arg(t.subject)
+                                           : t.workerCode);
+        const QString who =
+            several ? (t.workerCode.isEmpty() ? t.subject : t.workerCode) + QStringLiteral(": ") : QString();
+        if (t.parameterSetId)
+            sets << who + ReportText::tr("\"%1\" (id %2); values as applied at audit trail seq %3")
+                              .arg(t.parameterSetName.isEmpty() ? ReportText::tr("no longer stored")
+                                                                : t.parameterSetName)
+                              .arg(*t.parameterSetId)
+                              .arg(t.auditSeq ? QString::number(*t.auditSeq) : ReportText::dash());
+        else
+            sets << who + ReportText::tr("none (the controller's values as they were)");
+    }
+    const QString format = QStringLiteral("yyyy-MM-dd HH:mm t");
+    QString date = first.isValid() ? first.toLocalTime().toString(format) : ReportText::tr("not recorded");
+    if (first.isValid() && last.toLocalTime().date() != first.toLocalTime().date())
+        date += ReportText::tr(" to %1").arg(last.toLocalTime().toString(format));
+    QStringList repeated;
+    for (const RepeatedRun &r : p.repeated)
+        repeated << ReportText::tr("%1 %2 run %3: %4")
+                        .arg(r.subject, r.scenario)
+                        .arg(r.attempt)
+                        .arg(r.reason.isEmpty() ? ReportText::tr("no reason given") : r.reason);
+    return {
+        {ReportText::tr("Trial date"), date},
+        {ReportText::tr("Operator"), joinedDistinct(operators)},
+        {several ? ReportText::tr("Workers") : ReportText::tr("Worker"), workers.join(QStringLiteral("; "))},
+        {several ? ReportText::tr("Parameter sets") : ReportText::tr("Parameter set"),
+         sets.join(QStringLiteral("; "))},
+        {ReportText::tr("Repeated runs"),
+         repeated.isEmpty() ? ReportText::tr("none") : repeated.join(QLatin1Char('\n'))}};
+}
+
 void titleBlock(PdfPageFlow &flow, const TrialResult &result, const ReportContext &context)
 {
     flow.title(ReportText::tr("Assist efficiency report"));
@@ -31,7 +88,9 @@ void titleBlock(PdfPageFlow &flow, const TrialResult &result, const ReportContex
             included += r.includedLifts;
         }
     QList<QStringList> rows{
-        {ReportText::tr("Protocol"), result.protocol.isEmpty() ? ReportText::dash() : result.protocol},
+        {ReportText::tr("Protocol"), result.protocol.isEmpty() ? ReportText::dash() : result.protocol}};
+    rows += provenanceRows(context.provenance);
+    rows += QList<QStringList>{
         {ReportText::tr("Report generated"),
          context.generated.toString(QStringLiteral("yyyy-MM-dd HH:mm t"))},
         {ReportText::tr("Subjects"),

@@ -8,6 +8,7 @@
 // the analysis settings. Every number comes from the TrialResult through
 // ReportText, as on the Reports screen. Needs a QGuiApplication (fonts).
 
+#include "core/report/ReportProvenance.h"
 #include "core/report/TrialResult.h"
 
 #include <QByteArray>
@@ -22,6 +23,8 @@ struct ReportContext {
     QString source;          // where the result was read from (a path), may be empty
     QDateTime generated = QDateTime::currentDateTime();
     QPageSize::PageSizeId pageSize = QPageSize::A4;
+    // The trials' date, operator, worker, parameter set and repeated runs (title block).
+    ReportProvenance provenance;
 };
 
 struct RenderedReport {
