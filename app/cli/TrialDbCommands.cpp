@@ -10,6 +10,8 @@
 #include "app/cli/Output.h"
 #include "app/cli/StopSignals.h"
 #include "app/cli/TrialOutput.h"
+#include "app/cli/TrialWorker.h"
+#include "core/trialdb/SessionProvenance.h"
 
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
@@ -265,7 +267,8 @@ int listTrials(const QStringList &args)
                                        {"iemg_loaded", num(r.iemgLoaded)},
                                        {"iemg_unloaded", num(r.iemgUnloaded)}});
         }
-        text += QStringLiteral("  %1 results\n").arg(results.size());
+        text += results.size() == 1 ? QStringLiteral("  1 result\n")
+                                    : QStringLiteral("  %1 results\n").arg(results.size());
         sessions.append(QJsonObject{{"id", s.id},
                                     {"started_utc", s.startedUtc.toString(Qt::ISODateWithMs)},
                                     {"protocol", s.protocolName},
@@ -326,8 +329,17 @@ int resumeTrial(const QStringList &args)
         options.firstScenario = next;
         // The trial service continues the stored trial in its own session, as the Trials screen's
         // Resume does, and stores the session's result when it ends.
+        // The stored subject goes on as itself, with the parameter set it began with.
+        options.subjectCode = t->subject;
+        const std::optional<TrialWorkerPlan> plan = planResumedTrial(*db, *t, options.settings, &error);
+        if (!plan && !error.isEmpty())
+            return runtimeFailure(QStringLiteral("trial %1: %2").arg(trialId).arg(error));
+        if (plan)
+            options.settings = plan->settings;
         SimulatedTrial simulated(protocol, options);
         auto link = std::make_unique<trialdb::TrialDatabaseLink>(*db);
+        if (plan)
+            applyTrialWorker(*db, *link, *plan, session->operatorName, QStringLiteral("sare trial resume"));
         link->setOperatorName(session->operatorName);
         link->prepare(QStringLiteral("sim"), session->protocolJson);
         storage::StoredTrial resumed = *t;
@@ -354,7 +366,8 @@ int resumeTrial(const QStringList &args)
     const QString jsonPath = dir.filePath(QStringLiteral("results.json"));
     writeTrialFile(jsonPath, QJsonDocument(resultJson).toJson(), false);
     writeTrialFile(dir.filePath(QStringLiteral("results.csv")), report::toCsv(result), false);
-    const QString pdfPath = writeTrialReport(result, outDir, QFileInfo(jsonPath).absoluteFilePath(), false);
+    const QString pdfPath = writeTrialReport(result, outDir, QFileInfo(jsonPath).absoluteFilePath(), false,
+                                             trialdb::sessionProvenance(*db, t->sessionId));
     if (!resultStored)
         registration.addResult(result, resultJson);
     const QString state = storage::trialStateName(store.trial(trialId)->state);

@@ -9,6 +9,36 @@
 
 namespace sare::cli {
 
+namespace {
+
+// The set's values over the session's start, checked as the Thresholds screen checks staged
+// ones, against the worker's fitted baseline when there is one.
+std::optional<TrialWorkerPlan> completePlan(storage::StudioDatabase &db, const trialdb::TrialSubject &subject,
+                                            const control::ControllerParameters &metadata,
+                                            const control::ControllerSettings &start, QString *error)
+{
+    TrialWorkerPlan plan;
+    plan.subject = subject;
+    plan.before = control::ControllerParameters::fromSettings(start);
+    plan.after = plan.before;
+    for (auto it = subject.set.values.cbegin(); it != subject.set.values.cend(); ++it)
+        plan.after.insert(it.key(), it.value());
+    control::SubjectContext context;
+    if (const auto fitting = db.latestFitting(subject.worker.id))
+        context.baselinePressureKpa = fitting->baselineMeanKpa;
+    const QStringList problems = metadata.validate(plan.after, context);
+    if (!problems.isEmpty()) {
+        *error = QStringLiteral("%1 of worker %2 cannot be applied: %3")
+                     .arg(trialdb::describeSet(subject.setRecord), subject.worker.code,
+                          problems.join(QStringLiteral("; ")));
+        return std::nullopt;
+    }
+    plan.settings = control::ControllerParameters::toSettings(plan.after);
+    return plan;
+}
+
+} // namespace
+
 std::optional<TrialWorkerPlan> planTrialWorker(const QString &dbPath, const QString &workerCode,
                                                std::optional<qint64> setId,
                                                const control::ControllerSettings &start, QString *error)
@@ -22,37 +52,38 @@ std::optional<TrialWorkerPlan> planTrialWorker(const QString &dbPath, const QStr
     if (!db)
         return std::nullopt;
     const control::ControllerParameters metadata = control::ControllerParameters::loadBuiltIn();
-    std::optional<trialdb::TrialSubject> subject =
+    const std::optional<trialdb::TrialSubject> subject =
         trialdb::findTrialSubject(*db, workerCode, setId, metadata, error);
     if (!subject)
         return std::nullopt;
-    TrialWorkerPlan plan;
-    plan.subject = *subject;
-    plan.before = control::ControllerParameters::fromSettings(start);
-    plan.after = plan.before;
-    for (auto it = subject->set.values.cbegin(); it != subject->set.values.cend(); ++it)
-        plan.after.insert(it.key(), it.value());
-    // The set's values are checked as the Thresholds screen checks staged ones, against the
-    // worker's fitted baseline when there is one.
-    control::SubjectContext context;
-    if (const auto fitting = db->latestFitting(subject->worker.id))
-        context.baselinePressureKpa = fitting->baselineMeanKpa;
-    const QStringList problems = metadata.validate(plan.after, context);
-    if (!problems.isEmpty()) {
-        *error = QStringLiteral("%1 of worker %2 cannot be applied: %3")
-                     .arg(trialdb::describeSet(subject->setRecord), subject->worker.code,
-                          problems.join(QStringLiteral("; ")));
+    return completePlan(*db, *subject, metadata, start, error);
+}
+
+std::optional<TrialWorkerPlan> planResumedTrial(storage::StudioDatabase &db,
+                                                const storage::StoredTrial &trial,
+                                                const control::ControllerSettings &start, QString *error)
+{
+    const auto worker = trial.workerId ? db.worker(*trial.workerId) : std::nullopt;
+    const auto set = trial.parameterSetId ? db.parameterSet(*trial.parameterSetId) : std::nullopt;
+    if (!worker || !set)
         return std::nullopt;
-    }
-    plan.settings = control::ControllerParameters::toSettings(plan.after);
-    return plan;
+    const control::ControllerParameters metadata = control::ControllerParameters::loadBuiltIn();
+    trialdb::TrialSubject subject;
+    subject.worker = *worker;
+    subject.setRecord = *set;
+    const auto values = trialdb::parseStoredSet(*set, metadata, error);
+    if (!values)
+        return std::nullopt;
+    subject.set = *values;
+    return completePlan(db, subject, metadata, start, error);
 }
 
 int applyTrialWorker(storage::StudioDatabase &db, trialdb::TrialDatabaseLink &link,
-                     const TrialWorkerPlan &plan, const QString &operatorName)
+                     const TrialWorkerPlan &plan, const QString &operatorName, const QString &command)
 {
     const control::ControllerParameters metadata = control::ControllerParameters::loadBuiltIn();
-    const QString context = QStringLiteral("sare trial run, parameter set %1, worker %2")
+    const QString context = QStringLiteral("%1, parameter set %2, worker %3")
+                                .arg(command)
                                 .arg(plan.subject.setRecord.id)
                                 .arg(plan.subject.worker.code);
     const QList<storage::AuditRecord> entries = trialdb::auditEntriesFor(

@@ -7,6 +7,7 @@
 // operator. Both `--simulate` and `--connect` use it.
 
 #include "core/control/ControllerSettings.h"
+#include "core/storage/TrialStoreRecords.h"
 #include "core/trialdb/TrialSubject.h"
 
 #include <QJsonObject>
@@ -31,10 +32,18 @@ std::optional<TrialWorkerPlan> planTrialWorker(const QString &dbPath, const QStr
                                                std::optional<qint64> setId,
                                                const control::ControllerSettings &start, QString *error);
 
-// Appends the audit entries of the values the set changes and tells the link the trial's worker
-// and set. Returns the number of entries; throws std::runtime_error when the trail refuses one.
+// A resumed trial's own worker and set (`sare trial resume`): it goes on with the values it began
+// with. None without a set (nothing to apply), or with *error when the set no longer reads.
+std::optional<TrialWorkerPlan> planResumedTrial(storage::StudioDatabase &db,
+                                                const storage::StoredTrial &trial,
+                                                const control::ControllerSettings &start, QString *error);
+
+// Appends the audit entries of the values the set changes (context "<command>, parameter set N,
+// worker CODE") and tells the link the trial's worker and set. Returns the number of entries;
+// throws std::runtime_error when the trail refuses one.
 int applyTrialWorker(storage::StudioDatabase &db, trialdb::TrialDatabaseLink &link,
-                     const TrialWorkerPlan &plan, const QString &operatorName);
+                     const TrialWorkerPlan &plan, const QString &operatorName,
+                     const QString &command = QStringLiteral("sare trial run"));
 
 // --json's "worker": code, parameter set id and name, the values applied and the controller's own
 // settings at the trial's end (what the run used).
