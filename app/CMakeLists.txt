@@ -26,7 +26,7 @@ add_executable(sare
   cli/TrialCommand.cpp
   cli/LargeAllocations.cpp
   cli/TrialOutput.h cli/TrialOutput.cpp
-  cli/TrialDbCommands.h cli/TrialDbCommands.cpp
+  cli/TrialDbCommands.h cli/TrialDbCommands.cpp cli/TrialResumeCommand.cpp
   cli/TrialAttachCommand.cpp
   cli/SessionReport.h cli/SessionReport.cpp
   cli/RecordCommand.cpp

@@ -1,24 +1,14 @@
-// sare trial list / sare trial resume (docs/trials.md): the studio database's
-// trials with their state, and an interrupted trial continued at its next
-// scenario. A trial left 'running' by a process that is gone is shown as
-// interrupted; resume records it so before continuing.
+// sare trial list (docs/trials.md): the studio database's trials with their
+// state, who and what they ran with, their runs and files. A trial left
+// 'running' by a process that is gone is shown as interrupted. resume:
+// TrialResumeCommand.cpp.
 
 #include "app/cli/TrialDbCommands.h"
 
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
-#include "app/cli/StopSignals.h"
-#include "app/cli/TrialOutput.h"
-#include "app/cli/TrialWorker.h"
-#include "core/trialdb/SessionProvenance.h"
 
-#include "core/report/TrialResultCsv.h"
-#include "core/report/TrialResultJson.h"
-#include "core/trialdb/TrialDatabaseLink.h"
-#include "core/trialdb/TrialResume.h"
-
-#include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -36,18 +26,6 @@ using storage::StoredTrial;
 QString shownState(const StoredTrial &t)
 {
     return ownerIsGone(t) ? QStringLiteral("interrupted") : storage::trialStateName(t.state);
-}
-
-std::unique_ptr<storage::StudioDatabase> openDatabase(const CommandLine &cl)
-{
-    const QString path = cl.requiredText(QStringLiteral("db"));
-    if (!QFileInfo::exists(path))
-        throw std::runtime_error(QStringLiteral("%1: no such database").arg(path).toStdString());
-    QString error;
-    auto db = storage::StudioDatabase::open(path, &error);
-    if (!db)
-        throw std::runtime_error(error.toStdString());
-    return db;
 }
 
 QJsonValue externalEmgJson(const storage::TrialStore &store, qint64 runId)
@@ -199,16 +177,22 @@ QString trialText(const QJsonObject &t)
             .arg(done.size())
             .arg(t["order"].toArray().size())
             .arg(done.isEmpty() ? QString() : QStringLiteral(": ") + done.join(QStringLiteral(", ")));
-    if (t["worker"].isString() || t["parameter_set"].isDouble() || t["operator"].isString())
-        text += QStringLiteral("    worker %1, parameter set %2, audit seq %3, operator %4\n")
-                    .arg(t["worker"].isString() ? t["worker"].toString() : QStringLiteral("none (anonymous)"),
-                         t["parameter_set"].isDouble() ? QStringLiteral("%1 \"%2\"")
-                                                             .arg(t["parameter_set"].toInteger())
-                                                             .arg(t["parameter_set_name"].toString())
-                                                       : QStringLiteral("none"),
-                         t["audit_seq"].isDouble() ? QString::number(t["audit_seq"].toInteger())
-                                                   : QStringLiteral("?"),
-                         t["operator"].isString() ? t["operator"].toString() : QStringLiteral("?"));
+    // Who and what it ran with (v6); nothing for rows from before it.
+    QStringList with;
+    if (t["worker"].isString())
+        with << QStringLiteral("worker %1").arg(t["worker"].toString());
+    if (t["parameter_set"].isDouble())
+        with << QStringLiteral("parameter set %1 \"%2\"")
+                    .arg(t["parameter_set"].toInteger())
+                    .arg(t["parameter_set_name"].toString());
+    if (t["audit_seq"].isDouble())
+        with << QStringLiteral("audit seq %1").arg(t["audit_seq"].toInteger());
+    if (t["operator"].isString())
+        with << QStringLiteral("operator %1").arg(t["operator"].toString());
+    if (!with.isEmpty())
+        text += QStringLiteral("    %1%2\n")
+                    .arg(t["worker"].isString() ? QString() : QStringLiteral("anonymous subject, "),
+                         with.join(QStringLiteral(", ")));
     const QJsonArray setups = t["sensor_setups"].toArray();
     for (const QJsonValue &sv : setups) {
         QStringList recordings;
@@ -243,7 +227,7 @@ int listTrials(const QStringList &args)
     const CommandLine cl(args, {QStringLiteral("db")}, {QStringLiteral("json")});
     if (!cl.positional().isEmpty())
         throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
-    const auto db = openDatabase(cl);
+    const auto db = openTrialDatabase(cl);
     const storage::TrialStore store(*db);
     QJsonArray sessions;
     QString text;
@@ -285,108 +269,21 @@ int listTrials(const QStringList &args)
     return ExitOk;
 }
 
-int resumeTrial(const QStringList &args)
+} // namespace
+
+std::unique_ptr<storage::StudioDatabase> openTrialDatabase(const CommandLine &cl)
 {
-    const CommandLine cl(args, {QStringLiteral("db"), QStringLiteral("trial"), QStringLiteral("out")},
-                         {QStringLiteral("json")});
-    if (!cl.positional().isEmpty())
-        throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
-    const qint64 trialId = cl.integer(QStringLiteral("trial"), 0, 1, 1'000'000'000);
-    const QString outDir = cl.requiredText(QStringLiteral("out"));
-    const auto db = openDatabase(cl);
-    TrialRegistration registration(*db);
-    const storage::TrialStore &store = registration.store();
-    // The same rules as the Trials screen's Resume: only an interrupted trial (or one whose
-    // process is gone) continues, at the first scenario of its order without a counted run.
+    const QString path = cl.requiredText(QStringLiteral("db"));
+    if (!QFileInfo::exists(path))
+        throw std::runtime_error(QStringLiteral("%1: no such database").arg(path).toStdString());
     QString error;
-    const std::optional<trialdb::ResumePoint> point = trialdb::resumePointOf(store, trialId, &error);
-    if (!point)
-        return runtimeFailure(QStringLiteral("%1: %2").arg(db->path(), error));
-    const StoredTrial *const t = &point->trial;
-    const storage::TrialSessionRecord *const session = &point->session;
-    const trial::TrialProtocol &protocol = point->protocol;
-    const int next = point->nextScenario;
-    if (!storage::TrialStore(*db).markInterrupted(trialId, QStringLiteral("its process ended"), &error))
-        return runtimeFailure(error);
-    const QDir dir(outDir);
-    if (dir.exists() && !dir.isEmpty())
-        return runtimeFailure(QStringLiteral("%1 is not empty").arg(outDir));
-    if (!QDir().mkpath(outDir))
-        return runtimeFailure(QStringLiteral("cannot create %1").arg(outDir));
-
-    StopSignals::install();
-    SimulatedTrialOptions options;
-    options.outDir = outDir;
-    options.seed = std::uint64_t(session->seed);
-    options.skipRelaxation = session->skipRelaxation;
-    options.stopRequested = [] { return StopSignals::received() != 0; };
-    TrialProgress progress(int(t->order.size()) - next);
-    options.progress = [&progress](const QString &line) { progress(line); };
-    bool resultStored = false; // by the trial service, as the trial ended complete
-    if (next < t->order.size()) {
-        std::fprintf(stderr, "sare trial: resuming %s at %s (%d of %d)\n", qPrintable(t->subject),
-                     qPrintable(t->order[next]), next + 1, int(t->order.size()));
-        options.firstScenario = next;
-        // The trial service continues the stored trial in its own session, as the Trials screen's
-        // Resume does, and stores the session's result when it ends.
-        // The stored subject goes on as itself, with the parameter set it began with.
-        options.subjectCode = t->subject;
-        const std::optional<TrialWorkerPlan> plan = planResumedTrial(*db, *t, options.settings, &error);
-        if (!plan && !error.isEmpty())
-            return runtimeFailure(QStringLiteral("trial %1: %2").arg(trialId).arg(error));
-        if (plan)
-            options.settings = plan->settings;
-        SimulatedTrial simulated(protocol, options);
-        auto link = std::make_unique<trialdb::TrialDatabaseLink>(*db);
-        if (plan)
-            applyTrialWorker(*db, *link, *plan, session->operatorName, QStringLiteral("sare trial resume"));
-        link->setOperatorName(session->operatorName);
-        link->prepare(QStringLiteral("sim"), session->protocolJson);
-        storage::StoredTrial resumed = *t;
-        resumed.state = storage::TrialState::Interrupted; // marked above
-        link->resumeNext(resumed);
-        simulated.setDatabaseLink(std::move(link));
-        const SimulatedSubject subject = simulated.run(t->subjectNumber);
-        if (!subject.stoppedReason.isEmpty())
-            std::fprintf(stderr, "sare trial: %s stopped: %s\n", qPrintable(t->subject),
-                         qPrintable(subject.stoppedReason));
-        resultStored = true; // or, when it did not finish, as on the Trials screen, not at all
-    } else {
-        registration.continueTrial(*t);
-        trial::TrialRecord record;
-        record.subject = t->subject;
-        record.finished = true;
-        registration.endTrial(record, false);
-    }
-
-    const std::vector<report::SubjectInput> inputs = storedSubjectInputs(store, t->sessionId);
-    const report::TrialResult result =
-        report::TrialResultBuilder(protocol.name, protocol.normalisation).build(inputs);
-    const QJsonObject resultJson = report::toJson(result);
-    const QString jsonPath = dir.filePath(QStringLiteral("results.json"));
-    writeTrialFile(jsonPath, QJsonDocument(resultJson).toJson(), false);
-    writeTrialFile(dir.filePath(QStringLiteral("results.csv")), report::toCsv(result), false);
-    const QString pdfPath = writeTrialReport(result, outDir, QFileInfo(jsonPath).absoluteFilePath(), false,
-                                             trialdb::sessionProvenance(*db, t->sessionId));
-    if (!resultStored)
-        registration.addResult(result, resultJson);
-    const QString state = storage::trialStateName(store.trial(trialId)->state);
-    if (cl.flag(QStringLiteral("json")))
-        printJson(QJsonObject{{"trial", trialId},
-                              {"session", t->sessionId},
-                              {"resumed_at", next},
-                              {"state", state},
-                              {"subjects", int(inputs.size())},
-                              {"results_json", jsonPath},
-                              {"report_pdf", pdfPath.isEmpty() ? QJsonValue() : QJsonValue(pdfPath)},
-                              {"group", resultJson.value(QStringLiteral("group"))}});
-    else
-        printText(trialResultTable(result) +
-                  QStringLiteral("trial %1 %2; results in %3").arg(trialId).arg(state, outDir));
-    return StopSignals::received() ? 128 + StopSignals::received() : ExitOk;
+    auto db = storage::StudioDatabase::open(path, &error);
+    if (!db)
+        throw std::runtime_error(error.toStdString());
+    return db;
 }
 
-int guarded(int (*command)(const QStringList &), const QStringList &args)
+int guardedTrialCommand(int (*command)(const QStringList &), const QStringList &args)
 {
     quietVirtualCan();
     const QString usage = QStringLiteral("usage: sare trial list --db FILE [--json]\n"
@@ -406,16 +303,9 @@ int guarded(int (*command)(const QStringList &), const QStringList &args)
     }
 }
 
-} // namespace
-
 int runTrialList(const QStringList &args)
 {
-    return guarded(&listTrials, args);
-}
-
-int runTrialResume(const QStringList &args)
-{
-    return guarded(&resumeTrial, args);
+    return guardedTrialCommand(&listTrials, args);
 }
 
 } // namespace sare::cli

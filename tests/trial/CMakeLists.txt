@@ -15,7 +15,7 @@ sare_add_qtest(tst_trialsensorsetup SOURCES tst_trialsensorsetup.cpp ShortProtoc
 # A stored worker's trial from the command line: their parameter set applied and audited, the
 # trial row naming worker, set, audit seq and operator (issue 18, schema v6)
 sare_add_qtest(tst_trialworkercli SOURCES tst_trialworkercli.cpp ShortProtocol.h
-               LIBS sare_storage sare_control LABEL app TIMEOUT 300)
+               LIBS sare_storage sare_control Qt6::Sql LABEL app TIMEOUT 300)
 if(SARE_BUILD_GUI)
   target_compile_definitions(tst_trialworkercli PRIVATE SARE_HAS_REPORT_PDF)
 endif()

@@ -16,6 +16,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QSqlQuery>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -207,6 +208,38 @@ private slots:
         QString error;
         auto db = storage::StudioDatabase::open(dbPath, &error);
         QCOMPARE(db->auditTrail().size(), 1);
+    }
+
+    void testAResumedWorkersTrialGoesOnAsThemWithTheirSet()
+    {
+        QTemporaryDir tmp;
+        const QString dbPath = tmp.filePath("studio.sqlite");
+        const StoredWorker stored = storeWorker(dbPath);
+        const auto first = runSare(runArgs(tmp, tmp.filePath("run"), dbPath));
+        QVERIFY2(first.exitCode == 0, first.err.constData());
+        {
+            // As a crash in the last scenario leaves it: that run interrupted, the trial too.
+            QString error;
+            auto db = storage::StudioDatabase::open(dbPath, &error);
+            QSqlQuery q(db->connection());
+            QVERIFY(q.exec("UPDATE scenario_runs SET state = 'interrupted' WHERE id = (SELECT max(id) FROM "
+                           "scenario_runs)"));
+            QVERIFY(q.exec("UPDATE trials SET state = 'interrupted'"));
+        }
+        const QString again = tmp.filePath("again");
+        const auto r = runSare({"trial", "resume", "--db", dbPath, "--trial", "1", "--out", again});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY2(!QDir(again).entryList({"W-1-*.edf"}).isEmpty(),
+                 qPrintable(QDir(again).entryList().join(' ')));
+        QString error;
+        auto db = storage::StudioDatabase::open(dbPath, &error);
+        const QList<storage::AuditRecord> audit = db->auditTrail();
+        QCOMPARE(audit.size(), 2 * kFitted.size()); // the run's, then the resume's
+        QCOMPARE(audit.last().context,
+                 QStringLiteral("sare trial resume, parameter set %1, worker W-1").arg(stored.newerSet));
+        const storage::TrialStore store(*db);
+        QCOMPARE(store.trial(1)->state, storage::TrialState::Complete);
+        QCOMPARE(store.trial(1)->parameterSetId, std::optional<qint64>(stored.newerSet));
     }
 
     void testAnUnknownWorkerOrSetIsRefusedAndNothingIsWritten()
