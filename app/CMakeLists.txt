@@ -26,7 +26,7 @@ add_executable(sare
   cli/TrialCommand.cpp
   cli/LargeAllocations.cpp
   cli/TrialOutput.h cli/TrialOutput.cpp
-  cli/TrialDbCommands.h cli/TrialDbCommands.cpp
+  cli/TrialDbCommands.h cli/TrialDbCommands.cpp cli/TrialResumeCommand.cpp
   cli/TrialAttachCommand.cpp
   cli/SessionReport.h cli/SessionReport.cpp
   cli/RecordCommand.cpp
@@ -35,7 +35,9 @@ add_executable(sare
   cli/ConnectedTrialCommand.cpp
   cli/HeadlessFitting.h cli/HeadlessFitting.cpp
   cli/FitOutput.h cli/FitOutput.cpp
-  cli/FitCommand.cpp)
+  cli/FitCommand.cpp
+  cli/TrialWorker.h cli/TrialWorker.cpp
+  cli/TrialCuePrinter.h)
 target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_trial_service sare_core sare_sim
                            sare_fitting_run sare_build_flags)
 
