@@ -1,7 +1,7 @@
 # ui: Qt Widgets + QCustomPlot. Windows, plots, editors, report rendering.
 # Every plot lives behind ui/plot/ so the plotting library stays swappable.
 add_library(sare_ui STATIC
-  MainWindow.h MainWindow.cpp
+  MainWindow.h MainWindow.cpp MainWindowBusy.cpp
   AboutDialog.h AboutDialog.cpp
   BuildInfo.h BuildInfo.cpp
   WindowCapture.h WindowCapture.cpp
@@ -62,7 +62,7 @@ target_sources(sare_ui PRIVATE
   trial/TrialRunTable.h trial/TrialRunTable.cpp
   trial/InterruptedTrialsPanel.h trial/InterruptedTrialsPanel.cpp
   trial/TrialLivePlot.h trial/TrialLivePlot.cpp
-  screens/TrialScreen.h screens/TrialScreen.cpp)
+  screens/TrialScreen.h screens/TrialScreen.cpp screens/TrialDialogs.cpp)
 target_link_libraries(sare_ui PUBLIC sare_trial sare_trialdb sare_trial_service)
 # External EMG per scenario run: attach the lab amplifier's file and check its alignment.
 target_sources(sare_ui PRIVATE

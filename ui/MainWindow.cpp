@@ -10,6 +10,7 @@
 #include <QCloseEvent>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -155,10 +156,12 @@ void MainWindow::buildMenus()
     QAction *disconnectAction = file->addAction(tr("&Disconnect"), this, [this] {
         if (!m_suit)
             return;
-        if (m_guard)
-            m_guard->runSafely(this, tr("disconnect"), [this] { m_suit->disconnectSuit(); });
-        else
-            m_suit->disconnectSuit();
+        askToStopBusy(tr("disconnect"), [this] {
+            if (m_guard)
+                m_guard->runSafely(this, tr("disconnect"), [this] { m_suit->disconnectSuit(); });
+            else
+                m_suit->disconnectSuit();
+        });
     });
     disconnectAction->setObjectName(QStringLiteral("actionDisconnect"));
     file->addSeparator();
@@ -208,6 +211,12 @@ QString MainWindow::lastScreen()
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    // A running trial is asked about armed or not: quitting would cut its recording.
+    if (!m_closeApproved && (m_busyQuestion || (m_busy && !m_busy().isEmpty()))) {
+        event->ignore();
+        askToStopBusy(tr("quit"), [this] { QTimer::singleShot(0, this, &QWidget::close); });
+        return;
+    }
     if (m_guard && !m_closeApproved && (m_guard->isWaiting() || (m_suit && m_suit->isAssistActive()))) {
         event->ignore();
         if (!m_guard->isWaiting())

@@ -1,8 +1,11 @@
 #pragma once
 #include <QMainWindow>
+#include <QPointer>
 #include <QStringList>
+#include <functional>
 
 class QLabel;
+class QMessageBox;
 class QTabWidget;
 class QVBoxLayout;
 
@@ -31,6 +34,11 @@ public:
     // The status bar follows this connection; File ▸ Disconnect and closing ask the guard first.
     void watchConnection(SuitConnection &connection, AssistGuard *guard);
 
+    // Quitting, closing and File ▸ Disconnect ask first while this says what is busy ("A trial is
+    // running (scenario 2 of 4, lift 3 of 10)"; empty: nothing), whether the suit is armed or
+    // not; stop(why) is called when the operator answers yes (MainWindowBusy.cpp).
+    void setBusyQuestion(std::function<QString()> whatIsBusy, std::function<void(const QString &)> stop);
+
     // Window geometry and the last screen (QSettings).
     void restoreSettings();
     void saveSettings() const;
@@ -55,6 +63,11 @@ private:
     SuitConnection *m_suit = nullptr;
     AssistGuard *m_guard = nullptr;
     bool m_closeApproved = false;
+    // Runs then() at once when nothing is busy, else after the operator agreed to stop it.
+    void askToStopBusy(const QString &verb, std::function<void()> then);
+    std::function<QString()> m_busy;
+    std::function<void(const QString &)> m_stopBusy;
+    QPointer<QMessageBox> m_busyQuestion; // the one open, if any
 };
 
 } // namespace sare::ui

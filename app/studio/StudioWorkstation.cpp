@@ -68,6 +68,9 @@ void StudioWorkstation::addScreens(storage::StudioDatabase *database, const cont
     m_trialScreen = new ui::TrialScreen(m_connection, m_history, database);
     m_trialScreen->setOperatorName(actor.name);
     m_window.addScreen(ui::TrialScreen::screenId(), m_trialScreen, QObject::tr("Trials"));
+    // Quitting or disconnecting during a trial asks first, armed or not, and stops it resumable.
+    m_window.setBusyQuestion([s = m_trialScreen] { return s->busyDescription(); },
+                             [s = m_trialScreen](const QString &why) { s->interruptTrial(why); });
 
     m_reportsScreen = new ui::ReportsScreen;
     m_reportsScreen->setDatabase(database, actor.name);

@@ -44,6 +44,9 @@ public:
     bool running() const { return m_started && !m_result; }
     bool complete() const { return m_result.has_value(); }
     const std::optional<BaselineResult> &result() const { return m_result; }
+    // The samples so far judged as a complete capture would be (a caller whose own clock ends the
+    // capture, as the trial's baseline phase does, before the last sample reached durationS).
+    BaselineResult resultSoFar() const { return evaluate(); }
     double elapsedS() const;
     double progress() const; // 0 .. 1
     double remainingS() const;

@@ -32,6 +32,7 @@ QString trialEventKindName(TrialEventKind kind)
     case TrialEventKind::LiftInvalidated: return QStringLiteral("lift-invalidated");
     case TrialEventKind::Paused: return QStringLiteral("paused");
     case TrialEventKind::Resumed: return QStringLiteral("resumed");
+    case TrialEventKind::BaselineRefused: return QStringLiteral("baseline-refused");
     }
     return {};
 }

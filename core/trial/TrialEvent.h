@@ -39,6 +39,7 @@ enum class TrialEventKind {
     LiftInvalidated, // lift: index; text: reason
     Paused,
     Resumed,
+    BaselineRefused, // text: why (the Fitting screen's words); the baseline is recorded again
 };
 QString trialEventKindName(TrialEventKind kind);
 bool isAction(TrialEventKind kind);

@@ -1,8 +1,23 @@
 #include "core/trial/TrialRunner.h"
 
+#include "core/model/SksSensorModel.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace sare::trial {
+
+namespace {
+// The runner sees the controller's strain, the Fitting screen the SKS pressure: the strain is taken
+// back to kPa with the paper's average sensitivity, so one limit (BaselineLimits::maxSdKpa) and one
+// refusal text judge both baselines.
+fitting::FittingSample baselineSample(double nowS, double strainPct)
+{
+    static const model::SksSensorModel sks;
+    static const double kpaPerPct = sks.averageSensitivityKpaPerPct();
+    return {nowS, sks.parameters().initialPressureKpa - strainPct * kpaPerPct, strainPct};
+}
+} // namespace
 
 TrialRunner::TrialRunner(const TrialProtocol &protocol, const TrialRunnerOptions &options)
     : m_protocol(protocol), m_options(options), m_counter(protocol.liftDetection)
@@ -86,12 +101,23 @@ void TrialRunner::enter(Events &out, TrialPhase phase)
     emitEvent(out, TrialEventKind::PhaseChanged, trialPhaseName(phase));
     const auto scenario = currentScenario();
     switch (phase) {
-    case TrialPhase::Baseline:
-        m_record.baselineRecording = m_options.subject + QStringLiteral("-baseline");
-        emitEvent(out, TrialEventKind::StartRecording, m_record.baselineRecording);
-        emitEvent(out, TrialEventKind::Annotate, QStringLiteral("baseline start"));
-        m_recording = true;
+    case TrialPhase::Baseline: {
+        // A refused baseline is captured again into the same file: every attempt stays on record.
+        if (m_baselineAttempt == 0) {
+            m_record.baselineRecording = m_options.subject + QStringLiteral("-baseline");
+            emitEvent(out, TrialEventKind::StartRecording, m_record.baselineRecording);
+            m_recording = true;
+        }
+        ++m_baselineAttempt;
+        fitting::BaselineLimits limits;
+        limits.durationS = m_protocol.baselineS;
+        m_baseline = fitting::BaselineCapture(limits);
+        emitEvent(out, TrialEventKind::Annotate,
+                  m_baselineAttempt == 1
+                      ? QStringLiteral("baseline start")
+                      : QStringLiteral("baseline start, attempt %1").arg(m_baselineAttempt));
         break;
+    }
     case TrialPhase::Instructions:
         // The suit is put into the scenario's state before the subject is told to begin.
         emitEvent(out,
@@ -188,14 +214,7 @@ std::vector<TrialEvent> TrialRunner::step(double nowS, double strainPct)
                 enterScenarioOrEnd(out);
         }
         break;
-    case TrialPhase::Baseline:
-        if (elapsed >= m_protocol.baselineS) {
-            emitEvent(out, TrialEventKind::Annotate, QStringLiteral("baseline end"));
-            emitEvent(out, TrialEventKind::StopRecording, m_record.baselineRecording);
-            m_recording = false;
-            enterScenarioOrEnd(out);
-        }
-        break;
+    case TrialPhase::Baseline: stepBaseline(out, strainPct); break;
     case TrialPhase::Instructions:
         if (m_options.autoProceed)
             enter(out, TrialPhase::Countdown);
@@ -232,6 +251,28 @@ bool TrialRunner::suitMismatchedDuring(double fromS, double toS) const
 {
     return std::any_of(m_assistMismatches.begin(), m_assistMismatches.end(),
                        [&](const auto &span) { return span.first <= toS && span.second >= fromS; });
+}
+
+void TrialRunner::stepBaseline(Events &out, double strainPct)
+{
+    if (std::isfinite(strainPct))
+        m_baseline.add(baselineSample(m_nowS, strainPct));
+    if (m_nowS - m_phaseStartS < m_protocol.baselineS)
+        return;
+    // The phase's clock decides when it ends; samples lag it, so the capture may be a sample short.
+    const fitting::BaselineResult r = m_baseline.complete() ? *m_baseline.result() : m_baseline.resultSoFar();
+    if (!r.accepted) {
+        // Never recorded silently: said to the operator, marked in the file, and captured again.
+        emitEvent(out, TrialEventKind::Annotate,
+                  QStringLiteral("baseline refused, SD %1 kPa").arg(r.sdKpa, 0, 'f', 2));
+        emitEvent(out, TrialEventKind::BaselineRefused, r.refusal);
+        enter(out, TrialPhase::Baseline);
+        return;
+    }
+    emitEvent(out, TrialEventKind::Annotate, QStringLiteral("baseline end"));
+    emitEvent(out, TrialEventKind::StopRecording, m_record.baselineRecording);
+    m_recording = false;
+    enterScenarioOrEnd(out);
 }
 
 void TrialRunner::stepLifting(Events &out, double strainPct)

@@ -12,6 +12,7 @@
 // Operator commands act at the time of the last step and return their events;
 // one asked for in a phase where it means nothing throws TrialCommandError.
 
+#include "core/fitting/BaselineCapture.h"
 #include "core/trial/LiftCounter.h"
 #include "core/trial/TrialEvent.h"
 #include "core/trial/TrialProtocol.h"
@@ -56,7 +57,14 @@ public:
     std::vector<TrialEvent> proceed();                             // Instructions -> Countdown
     std::vector<TrialEvent> skip();                                // end Relaxation or Rest now
     std::vector<TrialEvent> repeatScenario(const QString &reason); // Countdown, Lifting or Rest
-    std::vector<TrialEvent> markLiftInvalid(int liftIndex, const QString &reason);
+    // The repeat the operator asked for while run runIndex (of record().runs) was the latest: refused
+    // (TrialCommandError) when the trial has moved on to another run since, so an answer given late
+    // never repeats a scenario the operator did not name.
+    std::vector<TrialEvent> repeatRun(int runIndex, const QString &reason);
+    std::vector<TrialEvent> markLiftInvalid(int liftIndex, const QString &reason); // of the latest run
+    // Lift liftIndex of run runIndex, in any phase of a trial under way or finished: the lift the
+    // operator named, however far the trial went on while the question was open.
+    std::vector<TrialEvent> markLiftInvalid(int runIndex, int liftIndex, const QString &reason);
     std::vector<TrialEvent> pause();
     std::vector<TrialEvent> resume();
     std::vector<TrialEvent> abort(const QString &reason);
@@ -68,6 +76,7 @@ public:
     int scenarioPosition() const { return m_position; } // in the subject's order
     int validLifts() const;                             // of the current run
     double remainingS() const; // of a timed phase (relaxation, baseline, countdown, rest); 0 otherwise
+    int baselineAttempt() const { return m_baselineAttempt; } // 1 for the first, 2 after a refusal, ...
     const TrialProtocol &protocol() const { return m_protocol; }
     const TrialRecord &record() const { return m_record; }
 
@@ -78,6 +87,7 @@ private:
     void enterScenarioOrEnd(Events &out);
     void endRun(Events &out, RunOutcome outcome, const QString &note);
     void stepLifting(Events &out, double strainPct);
+    void stepBaseline(Events &out, double strainPct);
     double phaseDurationS() const;
     ScenarioRun *currentRun();
     ScenarioRun *lastRun();
@@ -102,6 +112,9 @@ private:
     // spans of the reports (noteAssistance); a lift overlapping one is invalid.
     std::vector<std::pair<double, double>> m_assistMismatches;
     bool m_lastNoteMismatched = false;
+    // The baseline's stillness, judged as the Fitting screen judges its upright baseline.
+    fitting::BaselineCapture m_baseline;
+    int m_baselineAttempt = 0;
 };
 
 } // namespace sare::trial

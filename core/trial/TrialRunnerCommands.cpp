@@ -53,10 +53,29 @@ std::vector<TrialEvent> TrialRunner::repeatScenario(const QString &reason)
     return out;
 }
 
+std::vector<TrialEvent> TrialRunner::repeatRun(int runIndex, const QString &reason)
+{
+    if (runIndex < 0 || runIndex != int(m_record.runs.size()) - 1 ||
+        (m_phase != TrialPhase::Rest && !currentRun()))
+        throw TrialCommandError(
+            QStringLiteral("the trial has moved on from that scenario run: nothing was repeated"));
+    return repeatScenario(reason);
+}
+
 std::vector<TrialEvent> TrialRunner::markLiftInvalid(int liftIndex, const QString &reason)
 {
     requirePhase({TrialPhase::Lifting, TrialPhase::Rest, TrialPhase::Finished}, "mark a lift invalid");
-    ScenarioRun *run = lastRun();
+    return markLiftInvalid(int(m_record.runs.size()) - 1, liftIndex, reason);
+}
+
+std::vector<TrialEvent> TrialRunner::markLiftInvalid(int runIndex, int liftIndex, const QString &reason)
+{
+    if (m_phase == TrialPhase::Prepare || m_phase == TrialPhase::Aborted)
+        throw TrialCommandError(
+            QStringLiteral("mark a lift invalid is not possible in phase %1").arg(trialPhaseName(m_phase)));
+    ScenarioRun *run = runIndex >= 0 && runIndex < int(m_record.runs.size())
+                           ? &m_record.runs[std::size_t(runIndex)]
+                           : nullptr;
     if (!run || liftIndex < 1 || liftIndex > int(run->lifts.size()))
         throw TrialCommandError(QStringLiteral("there is no lift %1 in this scenario run").arg(liftIndex));
     if (reason.trimmed().isEmpty())
@@ -67,8 +86,12 @@ std::vector<TrialEvent> TrialRunner::markLiftInvalid(int liftIndex, const QStrin
     lift.valid = false;
     lift.invalidReason = reason;
     Events out;
+    // A lift of an earlier run is marked in the file being written now: it says whose lift it was.
+    const QString which =
+        run == lastRun() ? QString()
+                         : QStringLiteral("%1 run %2 ").arg(scenarioName(run->scenario)).arg(run->attempt);
     emitEvent(out, TrialEventKind::Annotate,
-              QStringLiteral("lift %1 invalid: %2").arg(liftIndex).arg(reason));
+              QStringLiteral("%1lift %2 invalid: %3").arg(which).arg(liftIndex).arg(reason));
     emitEvent(out, TrialEventKind::LiftInvalidated, reason, liftIndex);
     return out;
 }
@@ -99,6 +122,11 @@ std::vector<TrialEvent> TrialRunner::resume()
     Events out;
     const double pausedFor = m_nowS - m_pausedAtS;
     m_phaseStartS += pausedFor; // timers stand still while paused
+    if (m_phase == TrialPhase::Baseline) {
+        // The subject was told to stop: the stillness is judged on a baseline captured whole again.
+        m_phaseStartS = m_nowS;
+        m_baseline.restart();
+    }
     m_nextCueS += pausedFor;
     m_paused = false;
     emitEvent(out, TrialEventKind::Annotate, QStringLiteral("resumed"));

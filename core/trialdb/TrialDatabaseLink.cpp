@@ -4,6 +4,7 @@
 #include "core/report/TrialResultJson.h"
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
+#include "core/trialdb/SessionReanalysis.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -131,23 +132,65 @@ void TrialDatabaseLink::trialEnded(const trial::TrialRecord &record, bool interr
     m_registration.endTrial(record, interrupted);
 }
 
+BuiltSessionResult buildSessionResult(const storage::TrialStore &store, const SessionResultJob &job)
+{
+    BuiltSessionResult out;
+    out.sessionId = job.sessionId;
+    try {
+        const std::vector<report::SubjectInput> inputs = trialdb::storedSubjectInputs(store, job.sessionId);
+        if (inputs.empty()) {
+            out.note = trLink("no result: no scenario run counts");
+            return out;
+        }
+        out.result = report::TrialResultBuilder(job.protocol.name, job.protocol.normalisation).build(inputs);
+    } catch (const std::exception &e) {
+        // A suit recording without EMG has nothing to report: the trial itself is kept.
+        out.note = trLink("no result: %1").arg(QString::fromUtf8(e.what()));
+    }
+    return out;
+}
+
+BuiltSessionResult buildSessionResult(const SessionResultJob &job)
+{
+    QString error;
+    const auto db = storage::StudioDatabase::open(job.databasePath, &error);
+    if (!db) {
+        BuiltSessionResult out;
+        out.sessionId = job.sessionId;
+        out.note = trLink("no result: %1").arg(error);
+        return out;
+    }
+    return buildSessionResult(storage::TrialStore(*db), job);
+}
+
+std::optional<SessionResultJob> TrialDatabaseLink::resultJob() const
+{
+    const QString path = m_database.path();
+    if (!m_protocol || path.isEmpty() || path == QLatin1String(":memory:"))
+        return std::nullopt;
+    return SessionResultJob{path, sessionId(), *m_protocol};
+}
+
+QString TrialDatabaseLink::storeBuiltResult(const BuiltSessionResult &built)
+{
+    if (!built.result)
+        return built.note;
+    QString error;
+    // The job's session, not the link's: the next subject may have opened another since.
+    if (!storage::TrialStore(m_database)
+             .addResult(storedResultOf(built.sessionId, *built.result, report::toJson(*built.result)),
+                        &error))
+        throw std::runtime_error(QStringLiteral("studio database: result: %1").arg(error).toStdString());
+    return trLink("result of session %1 stored (%2 subjects)")
+        .arg(built.sessionId)
+        .arg(built.result->subjects.size());
+}
+
 QString TrialDatabaseLink::storeResult()
 {
     if (!m_protocol)
         return {};
-    std::vector<report::SubjectInput> inputs;
-    report::TrialResult result;
-    try {
-        inputs = trialdb::storedSubjectInputs(m_registration.store(), sessionId());
-        if (inputs.empty())
-            return trLink("no result: no scenario run counts");
-        result = report::TrialResultBuilder(m_protocol->name, m_protocol->normalisation).build(inputs);
-    } catch (const std::exception &e) {
-        // A suit recording without EMG has nothing to report: the trial itself is kept.
-        return trLink("no result: %1").arg(QString::fromUtf8(e.what()));
-    }
-    m_registration.addResult(result, report::toJson(result));
-    return trLink("result of session %1 stored (%2 subjects)").arg(sessionId()).arg(result.subjects.size());
+    return storeBuiltResult(buildSessionResult(m_registration.store(), {{}, sessionId(), *m_protocol}));
 }
 
 QString TrialDatabaseLink::abandon(const QString &why)

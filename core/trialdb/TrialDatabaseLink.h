@@ -12,6 +12,7 @@
 // Trials of one sitting with the same protocol, output directory, suit kind
 // and operator share a session, so the session's result covers its subjects.
 
+#include "core/report/TrialResult.h"
 #include "core/trial/TrialProtocol.h"
 #include "core/trial/TrialRecord.h"
 #include "core/trialdb/TrialRegistration.h"
@@ -24,9 +25,28 @@
 namespace sare::storage {
 class StudioDatabase;
 struct TrialSessionRecord;
+class TrialStore;
 } // namespace sare::storage
 
 namespace sare::trialdb {
+
+// What building a session's result needs, copied out of the link so that it can run on a worker
+// thread with a connection of its own (StudioDatabase connections are per thread): the analysis
+// of every recording's EMG takes seconds, and the GUI thread also serves the E-stop.
+struct SessionResultJob {
+    QString databasePath;
+    qint64 sessionId = 0;
+    trial::TrialProtocol protocol;
+};
+struct BuiltSessionResult {
+    qint64 sessionId = 0;
+    std::optional<report::TrialResult> result; // none: `note` says why
+    QString note;
+};
+// Reads the session's runs and recordings through `store` and builds its result; never throws.
+BuiltSessionResult buildSessionResult(const storage::TrialStore &store, const SessionResultJob &job);
+// The same on the calling thread through a connection of its own to job.databasePath.
+BuiltSessionResult buildSessionResult(const SessionResultJob &job);
 
 class TrialDatabaseLink {
 public:
@@ -58,6 +78,11 @@ public:
     // The session's result from what the database holds (each trial's counting runs and the EMG
     // of their files). Returns what became of it; throws only when the row cannot be written.
     QString storeResult();
+    // storeResult() in two halves, for a caller that builds off its thread: what to build (none
+    // before a trial, or for a database without a file of its own), and storing what was built
+    // (throws only when the row cannot be written).
+    std::optional<SessionResultJob> resultJob() const;
+    QString storeBuiltResult(const BuiltSessionResult &built);
     // After a failure: the trial and its run in progress become interrupted (never throws).
     // Returns why that could not be written; empty when it was.
     QString abandon(const QString &why);

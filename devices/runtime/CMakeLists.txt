@@ -14,5 +14,6 @@ add_library(sare_runtime STATIC
 target_link_libraries(sare_runtime PUBLIC sare_devices PRIVATE sare_build_flags)
 
 # The one trial service both front ends drive (the Trials screen, sare trial run --connect).
-add_library(sare_trial_service STATIC TrialService.h TrialService.cpp TrialServiceCommands.cpp)
+add_library(sare_trial_service STATIC TrialService.h TrialService.cpp TrialServiceCommands.cpp
+                                      TrialServiceResult.cpp)
 target_link_libraries(sare_trial_service PUBLIC sare_runtime sare_trialdb PRIVATE sare_build_flags)

@@ -42,10 +42,13 @@ TrialService::TrialService(QObject *parent) : QObject(parent)
 {
     m_timer.setInterval(20); // cues within 20 ms of their time
     connect(&m_timer, &QTimer::timeout, this, &TrialService::tick);
+    connect(&m_resultWatcher, &QFutureWatcher<trialdb::BuiltSessionResult>::finished, this,
+            &TrialService::resultBuilt);
 }
 
 TrialService::~TrialService()
 {
+    waitForResult(); // a window closed at once after a trial still keeps its result
     if (isRunning() && m_session)
         safeStop(tr("the trial service closed"));
 }
@@ -310,6 +313,8 @@ void TrialService::noteChanges()
     m_endKept = true;
     keep([this](trialdb::TrialDatabaseLink &l) { l.trialEnded(m_runner->record(), m_stoppingSafely); });
     if (!m_runner->record().finished || m_linkBroken)
+        return;
+    if (startResultJob())
         return;
     QString note;
     keep([&note](trialdb::TrialDatabaseLink &l) { note = l.storeResult(); });

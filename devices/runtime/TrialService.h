@@ -14,6 +14,7 @@
 #include "core/trialdb/TrialDatabaseLink.h"
 #include "devices/LiveSignalBuffer.h"
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -98,12 +99,31 @@ public:
     bool pause(QString *error = nullptr);
     bool resume(QString *error = nullptr);
     bool repeatScenario(const QString &reason, QString *error = nullptr);
+    // The repeat of run runIndex (of the record's runs) the operator asked for: refused when the
+    // trial has moved on to another run since (TrialRunner::repeatRun).
+    bool repeatRun(int runIndex, const QString &reason, QString *error = nullptr);
     int lastValidLift() const; // the newest valid lift of the latest run; 0 when there is none
+    // A lift as the operator names it: its run (index into the record's runs) and number.
+    struct LiftRef {
+        int run = -1;
+        int lift = 0;
+    };
+    LiftRef lastValidLiftRef() const; // lift 0 when there is none
     bool markLastLiftInvalid(const QString &reason, QString *error = nullptr);
+    // Exactly that lift, while the trial runs; refused once it has ended (a finished trial is
+    // changed on the Reports screen, where the result is built again).
+    bool markLiftInvalid(LiftRef lift, const QString &reason, QString *error = nullptr);
     bool abort(const QString &reason, QString *error = nullptr);
     // The program is stopping (a signal), not the operator: the trial stops safely as when the
     // session closes, and is kept as interrupted (resumable), not aborted.
     void interrupt(const QString &reason) { safeStop(reason); }
+
+    // The session's result is built on a worker thread (its own database connection) and stored
+    // when it is ready, instead of on the caller's thread at the trial's end: the GUI's thread
+    // serves the E-stop. databaseNote() says what became of it; the destructor waits for it.
+    void setResultOffThread(bool off) { m_resultOffThread = off; }
+    bool buildingResult() const { return m_resultPending; }
+    void waitForResult(); // stores a result being built now, on this thread
 
     void setStepIntervalMs(int ms) { m_timer.setInterval(ms); }
     // A lockstep caller (the simulated suit on the simulated clock) calls tick() itself after each
@@ -136,6 +156,8 @@ private:
     void setUpWorker(const trial::TrialEvent &phaseChange);
     double sessionNowS() const;
     template <typename Command> bool command(QString *error, Command &&c);
+    bool startResultJob(); // false: the result is to be built on this thread
+    void resultBuilt();
 
     QTimer m_timer;
     std::unique_ptr<trial::TrialRunner> m_runner;
@@ -158,6 +180,9 @@ private:
     bool m_endKept = false;    // the trial's end is registered
     bool m_stoppingSafely = false;
     QString m_haltReason; // a database failure: stop after the current action
+    bool m_resultOffThread = false;
+    QFutureWatcher<trialdb::BuiltSessionResult> m_resultWatcher;
+    bool m_resultPending = false; // a result is being built, not yet stored
 };
 
 } // namespace sare::runtime

@@ -69,15 +69,38 @@ int TrialService::lastValidLift() const
     return 0;
 }
 
+TrialService::LiftRef TrialService::lastValidLiftRef() const
+{
+    if (!m_runner || m_runner->record().runs.empty())
+        return {};
+    return {int(m_runner->record().runs.size()) - 1, lastValidLift()};
+}
+
 bool TrialService::markLastLiftInvalid(const QString &reason, QString *error)
 {
-    const int lift = lastValidLift();
-    if (lift == 0) {
+    const LiftRef lift = lastValidLiftRef();
+    if (lift.lift == 0) {
         if (error)
             *error = tr("no valid lift to mark in this scenario run");
         return false;
     }
-    return command(error, [&](trial::TrialRunner &r) { return r.markLiftInvalid(lift, reason); });
+    return markLiftInvalid(lift, reason, error);
+}
+
+bool TrialService::markLiftInvalid(LiftRef lift, const QString &reason, QString *error)
+{
+    if (m_runner && !isRunning()) {
+        if (error)
+            *error = tr("the trial has ended: exclude a lift of a finished trial on the Reports screen");
+        return false;
+    }
+    return command(error,
+                   [&](trial::TrialRunner &r) { return r.markLiftInvalid(lift.run, lift.lift, reason); });
+}
+
+bool TrialService::repeatRun(int runIndex, const QString &reason, QString *error)
+{
+    return command(error, [&](trial::TrialRunner &r) { return r.repeatRun(runIndex, reason); });
 }
 
 bool TrialService::abort(const QString &reason, QString *error)

@@ -167,7 +167,8 @@ private Q_SLOTS:
                                [](const storage::StoredFile &f) { return !f.scenarioRunId; }),
                  1); // the baseline belongs to no scenario run
 
-        // The simulated suit records EMG: the screen stores the session's result.
+        // The simulated suit records EMG: the screen stores the session's result, built off the GUI thread.
+        QTRY_COMPARE_WITH_TIMEOUT(store.results(session.id).size(), 1, 20000);
         const QList<storage::StoredResult> results = store.results(session.id);
         QCOMPARE(results.size(), 1);
         QCOMPARE(results.front().subjects, 1);

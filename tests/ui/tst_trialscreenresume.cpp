@@ -85,7 +85,8 @@ private Q_SLOTS:
         scenarios.sort();
         QCOMPARE(scenarios, (QStringList{"loaded-assisted", "loaded-unassisted", "unloaded-assisted",
                                          "unloaded-unassisted"}));
-        QCOMPARE(store.results(trials.front().sessionId).size(), 1);
+        // Built off the GUI thread, stored when it is ready.
+        QTRY_COMPARE_WITH_TIMEOUT(store.results(trials.front().sessionId).size(), 1, 20000);
         QVERIFY(!panel->isVisible());
     }
 };

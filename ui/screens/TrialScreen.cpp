@@ -19,9 +19,7 @@
 #include <QFile>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QInputDialog>
 #include <QLabel>
-#include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QShortcut>
@@ -66,7 +64,8 @@ TrialScreen::TrialScreen(SuitConnection &connection, LiveHistory &history, stora
     m_pause->setToolTip(tr("Pause or resume the trial (Space). The recording goes on."));
     m_repeat = button(this, "trialRepeatButton", tr("Repeat scenario…"));
     m_invalid = button(this, "trialInvalidButton", tr("Mark lift invalid…  [I]"));
-    m_invalid->setToolTip(tr("Exclude the last counted lift, with a reason (I)."));
+    m_invalid->setToolTip(tr("Exclude the last counted lift, with a reason (I). After the trial, lifts "
+                             "are excluded on the Reports screen."));
     m_abort = button(this, "trialAbortButton", tr("Abort…"));
     for (QPushButton *b : {m_primary, m_pause, m_repeat, m_invalid, m_abort})
         buttons->addWidget(b);
@@ -268,57 +267,12 @@ void TrialScreen::togglePause()
         showMessage(error, true);
 }
 
-void TrialScreen::repeatScenario()
-{
-    bool ok = false;
-    const QString reason =
-        QInputDialog::getText(this, tr("Repeat scenario"), tr("Why is this scenario run again?"),
-                              QLineEdit::Normal, tr("repeated by the operator"), &ok);
-    QString error;
-    if (ok && !m_driver->repeatScenario(reason.trimmed(), &error))
-        showMessage(error, true);
-}
-
-void TrialScreen::markLastLiftInvalid()
-{
-    const int lift = m_driver->lastValidLift();
-    if (lift == 0)
-        return;
-    bool ok = false;
-    const QString reason = QInputDialog::getText(this, tr("Mark lift %1 invalid").arg(lift),
-                                                 tr("Why is lift %1 not to be counted?").arg(lift),
-                                                 QLineEdit::Normal, QString(), &ok);
-    if (!ok)
-        return;
-    QString error;
-    if (reason.trimmed().isEmpty())
-        showMessage(tr("A lift is marked invalid only with a reason."), true);
-    else if (!m_driver->markLastLiftInvalid(reason.trimmed(), &error))
-        showMessage(error, true);
-    else
-        showMessage(tr("Lift %1 marked invalid: %2").arg(lift).arg(reason.trimmed()), false);
-}
-
-void TrialScreen::abortTrial()
-{
-    if (!m_driver->isRunning())
-        return;
-    const auto answer = QMessageBox::question(
-        this, tr("Abort the trial"),
-        tr("Abort the trial now? Assistance is switched off; the recordings made so far are kept."),
-        QMessageBox::Abort | QMessageBox::Cancel, QMessageBox::Cancel);
-    QString error;
-    if (answer != QMessageBox::Abort)
-        return;
-    if (!m_driver->abort(tr("aborted by the operator"), &error))
-        showMessage(error, true);
-    else
-        showMessage(tr("Trial aborted. The recordings made so far are in %1").arg(m_driver->outputDir()),
-                    false);
-}
-
 void TrialScreen::onEvent(const trial::TrialEvent &event)
 {
+    if (event.kind == trial::TrialEventKind::BaselineRefused) {
+        showMessage(tr("Baseline refused, recording it again: %1").arg(event.text), true);
+        return;
+    }
     if (event.kind != trial::TrialEventKind::Cue)
         return;
     m_cue->pulse();
@@ -362,9 +316,21 @@ void TrialScreen::refresh()
                                   : connected);
     m_pause->setText(paused ? tr("Resume  [Space]") : tr("Pause  [Space]"));
     m_pause->setEnabled(running);
-    m_repeat->setEnabled(running && (phase == P::Countdown || phase == P::Lifting || phase == P::Rest));
-    m_invalid->setEnabled(m_driver->lastValidLift() > 0 &&
-                          (phase == P::Lifting || phase == P::Rest || phase == P::Finished));
+    // A finished trial is read-only here: its lifts are excluded on the Reports screen, where the
+    // result is built again. One held question at a time.
+    const bool asking = m_question != nullptr;
+    m_repeat->setEnabled(running && !asking &&
+                         (phase == P::Countdown || phase == P::Lifting || phase == P::Rest));
+    m_invalid->setEnabled(running && !asking && m_driver->lastValidLift() > 0 &&
+                          (phase == P::Lifting || phase == P::Rest));
+    if (asking && !running) {
+        // The trial ended while the question was open: nothing it names is changed any more.
+        m_question->reject();
+        showMessage(tr("The trial ended before the answer: %1 was not changed. Exclude lifts of a finished "
+                       "trial on the Reports screen.")
+                        .arg(m_questionSubject),
+                    true);
+    }
     m_abort->setEnabled(running);
     m_runs->showTrial(*m_driver);
 }

@@ -7,9 +7,13 @@
 // scenario runs and their files listed beside. With a studio database every
 // trial is registered there as it runs (TrialDatabaseLink).
 
+#include <QDialog>
+#include <QPointer>
 #include <QWidget>
+#include <functional>
 
 class QCheckBox;
+
 class QLabel;
 class QPushButton;
 
@@ -46,13 +50,21 @@ public:
     // Who runs the trials, as the database's sessions name them.
     void setOperatorName(const QString &name);
     InterruptedTrialsPanel *interruptedTrials() const { return m_interrupted; } // null without a database
+    // "A trial is running (scenario 2 of 4, lift 3 of 10)"; empty when none is (MainWindow's
+    // question before quitting or disconnecting).
+    QString busyDescription() const;
+    // Stops the running trial as a quitting program does: kept interrupted, resumable.
+    void interruptTrial(const QString &reason);
+    QDialog *openQuestion() const { return m_question; } // the held dialog open now, if any
 
 public Q_SLOTS:
     void primaryAction(); // Start trial, Begin lifting or Skip rest, as the phase wants
     void togglePause();
-    void repeatScenario();      // asks for the reason
-    void markLastLiftInvalid(); // asks for the reason
-    void abortTrial();          // asks first
+    // Each asks for the reason in a dialog that names the run or lift as it was when it opened and
+    // leaves the trial running behind it (TrialDialogs.cpp): OK acts on what the dialog names.
+    void repeatScenario();
+    void markLastLiftInvalid();
+    void abortTrial(); // asks first
     // An interrupted trial of the database, at its next scenario (no relaxation, no baseline), with
     // its stored protocol and subject, into resume-trial-<id>-<time>/ beside its recordings.
     void resumeTrial(qint64 trialId);
@@ -65,6 +77,10 @@ private:
     void onEvent(const trial::TrialEvent &event);
     void refresh();
     void showMessage(const QString &text, bool error);
+    // Opens a reason dialog that holds what it names; act(reason) runs on OK with a reason.
+    void askReason(const QString &title, const QString &question, const QString &preset,
+                   const QString &okText, std::function<void(const QString &)> act);
+    QString liftDescription(int run, int lift) const;
 
     SuitConnection &m_connection;
     storage::StudioDatabase *m_database = nullptr;
@@ -81,6 +97,8 @@ private:
     QPushButton *m_abort = nullptr;
     QCheckBox *m_sound = nullptr;
     QLabel *m_message = nullptr;
+    QPointer<QDialog> m_question; // one held question at a time
+    QString m_questionSubject;    // what it names, for the message when the trial ends first
 };
 
 } // namespace sare::ui

@@ -30,6 +30,8 @@ private:
 LiveTrialDriver::LiveTrialDriver(SuitConnection &connection, LiveHistory &history, QObject *parent)
     : QObject(parent), m_connection(connection), m_strain(std::make_unique<HistoryStrain>(history))
 {
+    // The result's EMG analysis takes seconds; this thread serves the E-stop meanwhile.
+    m_service.setResultOffThread(true);
     m_service.setWorkerSetup(
         [this](double loadKg, bool wearsMsam) { m_connection.setSimulatedScenario(loadKg, wearsMsam); });
     m_service.setWorkerCues([this](bool on) { m_connection.setSimulatedWorkerFollowsCues(on); },

@@ -47,11 +47,21 @@ public:
     {
         return m_service.repeatScenario(reason, error);
     }
-    int lastValidLift() const { return m_service.lastValidLift(); }
-    bool markLastLiftInvalid(const QString &reason, QString *error = nullptr)
+    bool repeatRun(int runIndex, const QString &reason, QString *error = nullptr)
     {
-        return m_service.markLastLiftInvalid(reason, error);
+        return m_service.repeatRun(runIndex, reason, error);
     }
+    int lastValidLift() const { return m_service.lastValidLift(); }
+    runtime::TrialService::LiftRef lastValidLiftRef() const { return m_service.lastValidLiftRef(); }
+    bool markLiftInvalid(runtime::TrialService::LiftRef lift, const QString &reason, QString *error = nullptr)
+    {
+        return m_service.markLiftInvalid(lift, reason, error);
+    }
+    // Stops a running trial as the program does when it quits (kept interrupted, resumable).
+    void interrupt(const QString &reason) { m_service.interrupt(reason); }
+    // The session's result is built on a pool thread (TrialService::setResultOffThread).
+    bool buildingResult() const { return m_service.buildingResult(); }
+    void waitForResult() { m_service.waitForResult(); }
     bool abort(const QString &reason, QString *error = nullptr) { return m_service.abort(reason, error); }
 
     void setStepIntervalMs(int ms) { m_service.setStepIntervalMs(ms); }

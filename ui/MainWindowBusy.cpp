@@ -1,0 +1,52 @@
+// MainWindow's question before quitting, closing or disconnecting while something is busy (a trial
+// running): asked whether or not the suit is armed, because stopping the program would cut the
+// trial's recording and leave it running in the database. Non-blocking, so the trial and the
+// E-stop go on while the operator reads it.
+
+#include "ui/MainWindow.h"
+
+#include <QMessageBox>
+#include <QPushButton>
+
+namespace sare::ui {
+
+void MainWindow::setBusyQuestion(std::function<QString()> whatIsBusy,
+                                 std::function<void(const QString &)> stop)
+{
+    m_busy = std::move(whatIsBusy);
+    m_stopBusy = std::move(stop);
+}
+
+void MainWindow::askToStopBusy(const QString &verb, std::function<void()> then)
+{
+    if (m_busyQuestion) {
+        m_busyQuestion->raise(); // asked already; one answer is enough
+        return;
+    }
+    const QString busy = m_busy ? m_busy() : QString();
+    if (busy.isEmpty()) {
+        then();
+        return;
+    }
+    auto *box = new QMessageBox(QMessageBox::Warning, tr("A trial is running"),
+                                tr("%1 — stop it and %2?").arg(busy, verb),
+                                QMessageBox::Ok | QMessageBox::Cancel, this);
+    box->setObjectName(QStringLiteral("busyQuestion"));
+    box->setInformativeText(tr("The trial is stopped safely and kept as interrupted: it can be resumed "
+                               "on the Trials screen.\nEsc is the E-stop; cancel with Cancel (Alt+C)."));
+    box->button(QMessageBox::Ok)->setText(tr("&Stop the trial and %1").arg(verb));
+    box->button(QMessageBox::Cancel)->setText(tr("&Cancel"));
+    box->setDefaultButton(QMessageBox::Cancel);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    m_busyQuestion = box;
+    connect(box, &QMessageBox::finished, this, [this, box, verb, then = std::move(then)] {
+        if (box->clickedButton() != box->button(QMessageBox::Ok))
+            return;
+        if (m_stopBusy && m_busy && !m_busy().isEmpty())
+            m_stopBusy(tr("the operator chose to %1").arg(verb));
+        then();
+    });
+    box->open();
+}
+
+} // namespace sare::ui
