@@ -53,7 +53,8 @@ target_sources(sare_ui PRIVATE
   report/EfficiencyBarPlot.h report/EfficiencyBarPlot.cpp
   report/StoredSessionPicker.h report/StoredSessionPicker.cpp
   report/StoredRunEmgPanel.h report/StoredRunEmgPanel.cpp
-  screens/ReportsScreen.h screens/ReportsScreen.cpp)
+  report/StoredLiftExclusionPanel.h report/StoredLiftExclusionPanel.cpp
+  screens/ReportsScreen.h screens/ReportsScreen.cpp screens/ReportsScreenAnalysis.cpp)
 # Trials screen (issue 11): the live trial driver and its screen.
 target_sources(sare_ui PRIVATE
   trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp

@@ -7,4 +7,5 @@ sare_core_library(sare_trialdb
     SessionReanalysis.h SessionReanalysis.cpp
     TrialResume.h TrialResume.cpp
     TrialDatabaseLink.h TrialDatabaseLink.cpp
+    LiftExclusion.h LiftExclusion.cpp
   LIBS sare_report sare_storage sare_trial)

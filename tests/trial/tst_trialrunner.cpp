@@ -148,10 +148,43 @@ private slots:
         QVERIFY(runner.remainingS() < 1.6 && runner.remainingS() > 1.4);
     }
 
+    void testABaselineThatMovesIsRefusedWithTheFittingWordsAndRecordedAgain()
+    {
+        TrialProtocol p = smallProtocol();
+        p.relaxationS = 0.0;
+        TrialRunner runner(p, autoOptions());
+        TrialDriver d(runner);
+        d.subject.followsCues = false;
+        d.subject.jitterPct = 2.5; // swaying: SD ~1.2 % strain, ~5 kPa, over the Fitting screen's 1.5 kPa
+        d.start();
+        QCOMPARE(runner.phase(), TrialPhase::Baseline);
+        d.runUntil(p.baselineS + 0.5, [&] { return d.count(TrialEventKind::BaselineRefused) > 0; });
+        QCOMPARE(runner.phase(), TrialPhase::Baseline); // not recorded silently: captured again
+        QCOMPARE(runner.baselineAttempt(), 2);
+        QCOMPARE(d.count(TrialEventKind::BaselineRefused), 1);
+        const auto refused = std::find_if(d.events.begin(), d.events.end(), [](const TrialEvent &e) {
+            return e.kind == TrialEventKind::BaselineRefused;
+        });
+        QVERIFY2(refused->text.startsWith(QStringLiteral("The worker was not still")),
+                 qPrintable(refused->text));
+        // The same words the Fitting screen uses for the same samples.
+        sare::fitting::BaselineLimits limits;
+        limits.durationS = p.baselineS;
+        QVERIFY(refused->text.contains(QStringLiteral("%1 kPa allowed").arg(limits.maxSdKpa, 0, 'f', 2)));
+        // Standing still, the next attempt is accepted into the same file, and the scenarios begin.
+        d.subject.jitterPct = 0.1;
+        d.runUntil(3 * p.baselineS, [&] { return runner.phase() != TrialPhase::Baseline; });
+        QCOMPARE(runner.phase(), TrialPhase::Instructions);
+        QCOMPARE(d.count(TrialEventKind::BaselineRefused), 1);
+        QCOMPARE(d.count(TrialEventKind::StartRecording), 1);
+        QCOMPARE(d.count(TrialEventKind::StopRecording), 1);
+    }
+
     void testJitterWithoutStoopsCountsNothingAndTimesOut()
     {
         TrialProtocol p = smallProtocol();
         p.relaxationS = 0.0;
+        p.baselineS = 0.0; // a subject this restless never gives a still baseline (see the baseline test)
         p.scenarios = {TrialScenario::UnloadedUnassisted};
         TrialRunner runner(p, autoOptions());
         TrialDriver d(runner);

@@ -11,12 +11,12 @@
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
 #include "core/trialdb/ExternalEmg.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 #include "ui/plot/TimePlotStack.h"
 #include "ui/report/StoredRunEmgPanel.h"
 #include "ui/report/StoredSessionPicker.h"
 #include "ui/screens/ReportsScreen.h"
 #include "ui/trial/EmgAttachDialog.h"
-#include "core/trialdb/TrialDatabaseLink.h"
 #include "ui/trial/TrialLivePlot.h"
 
 #include <QCryptographicHash>
@@ -69,6 +69,17 @@ QString screenshotPath(const QString &name)
     const QString dir = QCoreApplication::applicationDirPath() + QStringLiteral("/screenshots");
     QDir().mkpath(dir);
     return dir + QLatin1Char('/') + name + QStringLiteral(".png");
+}
+
+// The Reports screen builds a stored session's result off the GUI thread: waits for its answer.
+bool openStored(ui::ReportsScreen &reports, qint64 sessionId)
+{
+    QSignalSpy opened(&reports, &ui::ReportsScreen::storedSessionOpened);
+    if (!reports.openStoredSession(sessionId))
+        return false;
+    if (opened.isEmpty() && !opened.wait(20000))
+        return false;
+    return opened.last().at(1).toBool();
 }
 
 QString messageText(Rig &rig)
@@ -186,7 +197,7 @@ private Q_SLOTS:
         ui::ReportsScreen reports;
         reports.setDatabase(&db);
         QCOMPARE(reports.sessionPicker()->sessionCount(), 1);
-        QVERIFY2(reports.openStoredSession(session.id), qPrintable(reports.lastError()));
+        QVERIFY2(openStored(reports, session.id), qPrintable(reports.lastError()));
         QCOMPARE(int(reports.result()->subjects.size()), 1);
         QCOMPARE(reports.result()->subjects.front().subject, QStringLiteral("D01"));
         reports.resize(1280, 800);
@@ -230,7 +241,7 @@ private Q_SLOTS:
                      store, run, {lab, QStringLiteral("LES"), emg1.startOffsetS, QStringLiteral("offset")},
                      QStringLiteral("Operator A"), &why),
                  qPrintable(why));
-        QVERIFY2(reports.openStoredSession(session.id), qPrintable(reports.lastError()));
+        QVERIFY2(openStored(reports, session.id), qPrintable(reports.lastError()));
         emg->setCurrentRun(run.id);
         QVERIFY2(source->text().startsWith(QStringLiteral("EMG: lab.csv, channel LES")),
                  qPrintable(source->text()));
@@ -240,7 +251,7 @@ private Q_SLOTS:
         }));
         // A recording gone from disk: the result stored at the trial's end is shown, and said so.
         QVERIFY(QFile::remove(store.files(trial.id).back().path));
-        QVERIFY2(reports.openStoredSession(session.id), qPrintable(reports.lastError()));
+        QVERIFY2(openStored(reports, session.id), qPrintable(reports.lastError()));
         QVERIFY(reports.findChild<QLabel *>(QStringLiteral("reportsSourceLabel"))
                     ->text()
                     .contains(QStringLiteral("as stored")));

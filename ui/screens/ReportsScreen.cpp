@@ -5,6 +5,7 @@
 #include "ui/report/EfficiencyBarPlot.h"
 #include "ui/report/EfficiencyReportPdf.h"
 #include "ui/report/ReportTableModel.h"
+#include "ui/report/StoredLiftExclusionPanel.h"
 #include "ui/report/StoredRunEmgPanel.h"
 #include "ui/report/StoredSessionPicker.h"
 
@@ -20,6 +21,7 @@
 #include <QHeaderView>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QTabWidget>
@@ -32,6 +34,7 @@ namespace sare::ui {
 
 ReportsScreen::ReportsScreen(QWidget *parent) : QWidget(parent)
 {
+    m_pool.setMaxThreadCount(1);
     setObjectName(QStringLiteral("reportsScreen"));
     auto *layout = new QVBoxLayout(this);
     auto *top = new QHBoxLayout;
@@ -60,6 +63,22 @@ ReportsScreen::ReportsScreen(QWidget *parent) : QWidget(parent)
     m_status->setObjectName(QStringLiteral("reportsStatus"));
     m_status->setWordWrap(true);
     layout->addWidget(m_status);
+    m_busy = new QWidget(this);
+    m_busy->setObjectName(QStringLiteral("reportsBusy"));
+    auto *busyRow = new QHBoxLayout(m_busy);
+    busyRow->setContentsMargins(0, 0, 0, 0);
+    m_busyText = new QLabel(m_busy);
+    m_progress = new QProgressBar(m_busy);
+    m_progress->setObjectName(QStringLiteral("reportsProgress"));
+    m_progress->setRange(0, 0); // the analysis says nothing of how far it is: a busy bar
+    auto *cancel = new QPushButton(tr("&Cancel"), m_busy);
+    cancel->setObjectName(QStringLiteral("reportsCancelButton"));
+    connect(cancel, &QPushButton::clicked, this, &ReportsScreen::cancelAnalysis);
+    busyRow->addWidget(m_busyText);
+    busyRow->addWidget(m_progress, 1);
+    busyRow->addWidget(cancel);
+    m_busy->setVisible(false);
+    layout->addWidget(m_busy);
 
     m_group = new ReportTableModel(this);
     m_subjects = new ReportTableModel(this);
@@ -138,54 +157,22 @@ void ReportsScreen::setDatabase(storage::StudioDatabase *database, const QString
     m_runEmg = nullptr;
     if (!database)
         return;
+    delete m_liftExclusion;
+    m_liftExclusion = nullptr;
     m_picker = new StoredSessionPicker(*database, this);
     m_runEmg = new StoredRunEmgPanel(*database, operatorName, this);
+    m_liftExclusion = new StoredLiftExclusionPanel(*database, operatorName, this);
     static_cast<QVBoxLayout *>(layout())->insertWidget(1, m_picker);
     static_cast<QVBoxLayout *>(layout())->insertWidget(2, m_runEmg);
+    static_cast<QVBoxLayout *>(layout())->insertWidget(3, m_liftExclusion);
+    // The exclusion is stored; the result is built and stored again from the recordings.
+    connect(m_liftExclusion, &StoredLiftExclusionPanel::excluded, this,
+            [this](qint64 session) { startAnalysis(session, true); });
+    connect(m_liftExclusion, &StoredLiftExclusionPanel::failed, this, &ReportsScreen::fail);
     connect(m_picker, &StoredSessionPicker::openRequested, this, &ReportsScreen::openStoredSession);
     // The report measures what was just attached.
     connect(m_runEmg, &StoredRunEmgPanel::attached, this,
             [this](qint64 session) { openStoredSession(session); });
-}
-
-bool ReportsScreen::openStoredSession(qint64 sessionId)
-{
-    if (!m_database)
-        return false;
-    const storage::TrialStore store(*m_database);
-    const std::optional<storage::TrialSessionRecord> session = store.session(sessionId);
-    if (!session) {
-        fail(tr("The studio database has no session %1.").arg(sessionId));
-        return false;
-    }
-    if (m_runEmg)
-        m_runEmg->setSession(sessionId); // even when the result fails: an attachment may be the fix
-    QString why;
-    std::optional<report::TrialResult> result = buildStoredResult(*m_database, sessionId, &why);
-    QString source = tr("studio database, session %1 (%2)").arg(sessionId).arg(session->outDir);
-    const QList<storage::StoredResult> stored = store.results(sessionId);
-    if (!result && !stored.isEmpty()) {
-        // The recordings moved or lack EMG: the result stored when the trial ended still stands.
-        try {
-            result = report::trialResultFromJson(QJsonDocument::fromJson(stored.last().json).object());
-            source = tr("studio database, session %1, result %2 as stored (%3)")
-                         .arg(sessionId)
-                         .arg(stored.last().id)
-                         .arg(why);
-        } catch (const std::invalid_argument &e) {
-            why += QStringLiteral("; ") + QString::fromUtf8(e.what());
-        }
-    }
-    if (!result) {
-        fail(tr("Session %1: %2").arg(sessionId).arg(why));
-        return false;
-    }
-    m_source = source;
-    m_exportDir = session->outDir;
-    showResult(*result);
-    if (m_picker)
-        m_picker->setCurrentSession(sessionId);
-    return true;
 }
 
 bool ReportsScreen::openResults(const QString &path)

@@ -4,15 +4,22 @@
 // prints) and the E bar chart, and exports the report as PDF, CSV or JSON.
 // Exports are atomic (QSaveFile) and never replace the results file shown.
 // With the studio database it lists the stored trial sessions and opens one,
-// its result built from the recordings the database lists.
+// its result built from the recordings the database lists, on a worker thread
+// (ReportsScreenAnalysis.cpp) with progress and Cancel: the GUI thread serves the
+// E-stop. A stored run's lift is excluded here after the trial, with who, why and
+// when, and the session's result is built and stored again.
 
 #include "core/report/TrialResult.h"
 
+#include <QThreadPool>
 #include <QWidget>
 
+#include <atomic>
+#include <memory>
 #include <optional>
 
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QTabWidget;
 class QTableView;
@@ -25,7 +32,9 @@ namespace sare::ui {
 
 class EfficiencyBarPlot;
 class ReportTableModel;
+class StoredLiftExclusionPanel;
 class StoredRunEmgPanel;
+struct StoredSessionBuild;
 class StoredSessionPicker;
 
 class ReportsScreen : public QWidget {
@@ -41,11 +50,15 @@ public:
     // Lists the database's trial sessions (null: none, as before), and under them the opened
     // session's runs with Attach EMG… (operatorName is recorded with an attachment).
     void setDatabase(storage::StudioDatabase *database, const QString &operatorName = {});
-    // A stored session's result, built from its recordings; the stored result when they cannot be
-    // read (said so). False with the reason when neither can be had.
+    // Starts building a stored session's result from its recordings off the GUI thread; the stored
+    // result is shown when they cannot be read (said so). storedSessionOpened() says how it went.
+    // False (with the reason) only when it cannot start: no database, no such session.
     bool openStoredSession(qint64 sessionId);
+    bool isAnalysing() const { return m_job != 0; }
+    void cancelAnalysis(); // the result being built is dropped; the shown one stays
     StoredSessionPicker *sessionPicker() const { return m_picker; }
     StoredRunEmgPanel *runEmgPanel() const { return m_runEmg; }
+    StoredLiftExclusionPanel *liftExclusionPanel() const { return m_liftExclusion; }
     // Each returns an error text, empty on success.
     QString exportPdf(const QString &path);
     QString exportCsv(const QString &path);
@@ -60,7 +73,14 @@ public:
     EfficiencyBarPlot *barPlot() const { return m_plot; }
     QTabWidget *tabs() const { return m_tabs; }
 
+Q_SIGNALS:
+    // A stored session's result is shown (ok), or could not be had (lastError() says why).
+    void storedSessionOpened(qint64 sessionId, bool ok);
+
 private:
+    // storeResult: analyse again and store the result as a new row (after an exclusion).
+    void startAnalysis(qint64 sessionId, bool storeResult);
+    void analysisDone(qint64 sessionId, const StoredSessionBuild &built);
     QWidget *tablePage(ReportTableModel *model, const QString &name, QLabel **note, QWidget *below = nullptr);
     QString writeAtomically(const QString &path, const QByteArray &bytes);
     void showResult(const report::TrialResult &result);
@@ -74,6 +94,16 @@ private:
     storage::StudioDatabase *m_database = nullptr;
     StoredSessionPicker *m_picker = nullptr;
     StoredRunEmgPanel *m_runEmg = nullptr;
+    StoredLiftExclusionPanel *m_liftExclusion = nullptr;
+    QWidget *m_busy = nullptr; // progress and Cancel while a result is built
+    QProgressBar *m_progress = nullptr;
+    QLabel *m_busyText = nullptr;
+    // One build at a time: EDFlib refuses a file that is open already, so a cancelled build still
+    // reading must finish before the next one opens the same recordings.
+    QThreadPool m_pool;
+    std::shared_ptr<std::atomic_bool> m_cancelled; // the current build's; a queued one then never starts
+    quint64 m_job = 0;                             // the build whose answer is awaited; 0 when none
+    quint64 m_lastJob = 0; // numbers each build, so a cancelled one's answer is dropped
     QString m_lastError;
     QLabel *m_sourceLabel = nullptr;
     QLabel *m_status = nullptr;
