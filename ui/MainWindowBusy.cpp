@@ -40,6 +40,7 @@ void MainWindow::askToStopBusy(const QString &verb, std::function<void()> then)
     box->setAttribute(Qt::WA_DeleteOnClose);
     m_busyQuestion = box;
     connect(box, &QMessageBox::finished, this, [this, box, verb, then = std::move(then)] {
+        m_busyQuestion = nullptr; // answered: the close that follows must not see it as still asking
         if (box->clickedButton() != box->button(QMessageBox::Ok))
             return;
         if (m_stopBusy && m_busy && !m_busy().isEmpty())

@@ -30,3 +30,4 @@ sare_add_qtest(tst_trialfrontends SOURCES tst_trialfrontends.cpp TrialScreenRig.
 # Issue 18: what a trial records is what the operator meant, and nothing slow on the GUI thread
 sare_add_qtest(tst_reportsscreenanalysis SOURCES tst_reportsscreenanalysis.cpp StoredSessionFixture.h StudioTestRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 120)
 sare_add_qtest(tst_trialdialogs SOURCES tst_trialdialogs.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180)
+sare_add_qtest(tst_mainwindowbusyquestion SOURCES tst_mainwindowbusyquestion.cpp StudioTestRig.h TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 120)
