@@ -11,11 +11,13 @@
 #include "ui/screens/ReportsScreen.h"
 #include "ui/screens/ThresholdsScreen.h"
 #include "ui/screens/TrialScreen.h"
+#include "ui/trial/LiveTrialDriver.h"
 
 namespace sare::studio {
 
 StudioWorkstation::StudioWorkstation(storage::StudioDatabase *database, const control::Actor &actor)
 {
+    m_analysisPool.setMaxThreadCount(1);
     m_history.start();
     // A new session starts its own time base: the charts and captures must not mix two.
     QObject::connect(&m_connection, &ui::SuitConnection::sessionOpened, &m_history,
@@ -67,6 +69,7 @@ void StudioWorkstation::addScreens(storage::StudioDatabase *database, const cont
 
     m_trialScreen = new ui::TrialScreen(m_connection, m_history, database);
     m_trialScreen->setOperatorName(actor.name);
+    m_trialScreen->driver().setAnalysisPool(&m_analysisPool);
     m_window.addScreen(ui::TrialScreen::screenId(), m_trialScreen, QObject::tr("Trials"));
     // Quitting or disconnecting during a trial asks first, armed or not, and stops it resumable.
     m_window.setBusyQuestion([s = m_trialScreen] { return s->busyDescription(); },
@@ -74,6 +77,7 @@ void StudioWorkstation::addScreens(storage::StudioDatabase *database, const cont
 
     m_reportsScreen = new ui::ReportsScreen;
     m_reportsScreen->setDatabase(database, actor.name);
+    m_reportsScreen->setAnalysisPool(&m_analysisPool);
     m_window.addScreen(ui::ReportsScreen::screenId(), m_reportsScreen, QObject::tr("Reports"));
 }
 

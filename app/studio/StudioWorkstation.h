@@ -15,6 +15,8 @@
 #include "ui/MainWindow.h"
 #include "ui/SuitConnection.h"
 
+#include <QThreadPool>
+
 namespace sare::storage {
 class StudioDatabase;
 }
@@ -55,6 +57,9 @@ private:
 
     // Declaration order is destruction order reversed: the window and its screens go first,
     // then the guard and filter, the connection (which closes its session), the buffers last.
+    // Results of stored sessions are built here, one at a time, for the Trials and Reports screens:
+    // off the GUI thread, and never two reading one recording (EDFlib refuses that).
+    QThreadPool m_analysisPool;
     devices::LiveSignals m_live;
     StudioSessionFactory m_factory;
     ui::SuitConnection m_connection{m_factory, m_live};

@@ -41,6 +41,7 @@ std::vector<devices::LiveSample> LiveStrainFeed::samplesAfter(double afterS)
 TrialService::TrialService(QObject *parent) : QObject(parent)
 {
     m_timer.setInterval(20); // cues within 20 ms of their time
+    m_ownPool.setMaxThreadCount(1);
     connect(&m_timer, &QTimer::timeout, this, &TrialService::tick);
     connect(&m_resultWatcher, &QFutureWatcher<trialdb::BuiltSessionResult>::finished, this,
             &TrialService::resultBuilt);

@@ -17,6 +17,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 #include <QTimer>
 #include <deque>
 #include <functional>
@@ -122,6 +123,9 @@ public:
     // when it is ready, instead of on the caller's thread at the trial's end: the GUI's thread
     // serves the E-stop. databaseNote() says what became of it; the destructor waits for it.
     void setResultOffThread(bool off) { m_resultOffThread = off; }
+    // The pool it is built on (one thread, shared with the Reports screen by app/studio: EDFlib
+    // refuses a recording opened twice at once); the service's own when never set.
+    void setResultPool(QThreadPool *pool) { m_pool = pool ? pool : &m_ownPool; }
     bool buildingResult() const { return m_resultPending; }
     void waitForResult(); // stores a result being built now, on this thread
 
@@ -181,6 +185,8 @@ private:
     bool m_stoppingSafely = false;
     QString m_haltReason; // a database failure: stop after the current action
     bool m_resultOffThread = false;
+    QThreadPool m_ownPool;
+    QThreadPool *m_pool = &m_ownPool;
     QFutureWatcher<trialdb::BuiltSessionResult> m_resultWatcher;
     bool m_resultPending = false; // a result is being built, not yet stored
 };

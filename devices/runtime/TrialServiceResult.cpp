@@ -22,7 +22,7 @@ bool TrialService::startResultJob()
     auto promise = std::make_shared<QPromise<trialdb::BuiltSessionResult>>();
     m_resultPending = true;
     m_resultWatcher.setFuture(promise->future());
-    QThreadPool::globalInstance()->start([promise, job = *job] {
+    m_pool->start([promise, job = *job] {
         promise->start();
         promise->addResult(trialdb::buildSessionResult(job));
         promise->finish();

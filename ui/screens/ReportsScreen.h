@@ -55,6 +55,9 @@ public:
     // False (with the reason) only when it cannot start: no database, no such session.
     bool openStoredSession(qint64 sessionId);
     bool isAnalysing() const { return m_job != 0; }
+    // Where results are built: one thread, shared with the trial service by app/studio, because
+    // EDFlib refuses a recording opened twice at once; the screen's own when never set.
+    void setAnalysisPool(QThreadPool *pool) { m_analysisPool = pool ? pool : &m_pool; }
     void cancelAnalysis(); // the result being built is dropped; the shown one stays
     StoredSessionPicker *sessionPicker() const { return m_picker; }
     StoredRunEmgPanel *runEmgPanel() const { return m_runEmg; }
@@ -101,6 +104,7 @@ private:
     // One build at a time: EDFlib refuses a file that is open already, so a cancelled build still
     // reading must finish before the next one opens the same recordings.
     QThreadPool m_pool;
+    QThreadPool *m_analysisPool = &m_pool;
     std::shared_ptr<std::atomic_bool> m_cancelled; // the current build's; a queued one then never starts
     quint64 m_job = 0;                             // the build whose answer is awaited; 0 when none
     quint64 m_lastJob = 0; // numbers each build, so a cancelled one's answer is dropped

@@ -107,7 +107,7 @@ void ReportsScreen::startAnalysis(qint64 sessionId, bool storeResult)
     auto promise = std::make_shared<QPromise<StoredSessionBuild>>();
     watcher->setFuture(promise->future());
     m_cancelled = std::make_shared<std::atomic_bool>(false);
-    m_pool.start([promise, path, sessionId, storeResult, cancelled = m_cancelled] {
+    m_analysisPool->start([promise, path, sessionId, storeResult, cancelled = m_cancelled] {
         promise->start();
         // Cancelled while queued behind another build: nothing is read. An exclusion's rebuild
         // (storeResult) always runs, so the result stored matches the lifts stored.

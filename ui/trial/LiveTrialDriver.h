@@ -62,6 +62,7 @@ public:
     // The session's result is built on a pool thread (TrialService::setResultOffThread).
     bool buildingResult() const { return m_service.buildingResult(); }
     void waitForResult() { m_service.waitForResult(); }
+    void setAnalysisPool(QThreadPool *pool) { m_service.setResultPool(pool); }
     bool abort(const QString &reason, QString *error = nullptr) { return m_service.abort(reason, error); }
 
     void setStepIntervalMs(int ms) { m_service.setStepIntervalMs(ms); }
