@@ -2,7 +2,8 @@
 // composition: a "Mark lift invalid" dialog opened at lift 2 holds lift 2 while the trial counts
 // two more lifts behind it, and OK excludes lift 2 (in the runner and in the studio database),
 // not the newest lift; a repeat asked in one scenario run and answered in the next repeats
-// nothing; a finished trial is read-only on the screen.
+// nothing; a finished trial is read-only on the screen. And a baseline during which the worker
+// moved is refused on the screen with the Fitting screen's words and recorded again.
 
 #include "TrialScreenRig.h"
 #include "app/studio/StudioSuitSession.h"
@@ -166,6 +167,39 @@ private Q_SLOTS:
         QCOMPARE(store.scenarioRuns(trials[0].id)[0].validLifts, 5);
         driver.waitForResult();
         connection.disconnectSuit();
+    }
+
+    // The trial's baseline is judged as the Fitting screen's is: a worker who stoops during it is
+    // refused with the Fitting screen's words on the screen, and the baseline is recorded again.
+    void aBaselineThatMovesIsRefusedOnTheScreenAndRecordedAgain()
+    {
+        Rig rig;
+        QVERIFY(rig.open());
+        rig.prepare(
+            writeProtocol(m_dir, QStringLiteral("baseline.json"), {{QStringLiteral("baseline_s"), 5}}),
+            QStringLiteral("B01"), m_dir.filePath(QStringLiteral("baseline")));
+        QTest::mouseClick(rig.button("trialStartButton"), Qt::LeftButton);
+        QCOMPARE(rig.phase(), TrialPhase::Baseline);
+        // The simulated worker lifts at its own pace (every 3.6 s) instead of standing still.
+        QVERIFY(rig.connection.setSimulatedWorkerFollowsCues(false));
+        QVERIFY(rig.runUntil([&] { return rig.runner()->baselineAttempt() == 2; }, 15000));
+        auto *message = rig.window.findChild<QLabel *>(QStringLiteral("trialMessage"));
+        QVERIFY2(message->text().startsWith(
+                     QStringLiteral("Baseline refused, recording it again: The worker was not still")),
+                 qPrintable(message->text()));
+        QCOMPARE(rig.phase(), TrialPhase::Baseline);
+        // Standing still, the next one is accepted and the scenarios begin.
+        QVERIFY(rig.connection.setSimulatedWorkerFollowsCues(true));
+        QVERIFY(rig.runUntil([&] { return rig.phase() != TrialPhase::Baseline; }, 20000));
+        QCOMPARE(rig.phase(), TrialPhase::Instructions);
+        const QStringList marks = annotations(
+            QDir(m_dir.filePath(QStringLiteral("baseline"))).filePath(QStringLiteral("B01-baseline.edf")));
+        QVERIFY2(marks.contains(QStringLiteral("baseline start, attempt 2")) &&
+                     marks.contains(QStringLiteral("baseline end")),
+                 qPrintable(marks.join('|')));
+        QVERIFY(std::any_of(marks.begin(), marks.end(), [](const QString &m) {
+            return m.startsWith(QStringLiteral("baseline refused"));
+        }));
     }
 };
 
