@@ -1,7 +1,7 @@
 # ui: Qt Widgets + QCustomPlot. Windows, plots, editors, report rendering.
 # Every plot lives behind ui/plot/ so the plotting library stays swappable.
 add_library(sare_ui STATIC
-  MainWindow.h MainWindow.cpp
+  MainWindow.h MainWindow.cpp MainWindowBusy.cpp
   AboutDialog.h AboutDialog.cpp
   BuildInfo.h BuildInfo.cpp
   WindowCapture.h WindowCapture.cpp
@@ -53,7 +53,8 @@ target_sources(sare_ui PRIVATE
   report/EfficiencyBarPlot.h report/EfficiencyBarPlot.cpp
   report/StoredSessionPicker.h report/StoredSessionPicker.cpp
   report/StoredRunEmgPanel.h report/StoredRunEmgPanel.cpp
-  screens/ReportsScreen.h screens/ReportsScreen.cpp)
+  report/StoredLiftExclusionPanel.h report/StoredLiftExclusionPanel.cpp
+  screens/ReportsScreen.h screens/ReportsScreen.cpp screens/ReportsScreenAnalysis.cpp)
 # Trials screen (issue 11): the live trial driver and its screen.
 target_sources(sare_ui PRIVATE
   trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp
@@ -63,7 +64,7 @@ target_sources(sare_ui PRIVATE
   trial/TrialRunTable.h trial/TrialRunTable.cpp
   trial/InterruptedTrialsPanel.h trial/InterruptedTrialsPanel.cpp
   trial/TrialLivePlot.h trial/TrialLivePlot.cpp
-  screens/TrialScreen.h screens/TrialScreen.cpp)
+  screens/TrialScreen.h screens/TrialScreen.cpp screens/TrialDialogs.cpp)
 target_link_libraries(sare_ui PUBLIC sare_trial sare_trialdb sare_trial_service)
 # External EMG per scenario run: attach the lab amplifier's file and check its alignment.
 target_sources(sare_ui PRIVATE

@@ -9,4 +9,5 @@ sare_core_library(sare_trialdb
     TrialDatabaseLink.h TrialDatabaseLink.cpp
     TrialSubject.h TrialSubject.cpp
     SessionProvenance.h SessionProvenance.cpp
+    LiftExclusion.h LiftExclusion.cpp
   LIBS sare_report sare_storage sare_trial sare_control)

@@ -11,12 +11,12 @@
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
 #include "core/trialdb/ExternalEmg.h"
+#include "core/trialdb/TrialDatabaseLink.h"
 #include "ui/plot/TimePlotStack.h"
 #include "ui/report/StoredRunEmgPanel.h"
 #include "ui/report/StoredSessionPicker.h"
 #include "ui/screens/ReportsScreen.h"
 #include "ui/trial/EmgAttachDialog.h"
-#include "core/trialdb/TrialDatabaseLink.h"
 #include "ui/trial/TrialLivePlot.h"
 
 #include <QCryptographicHash>
@@ -25,6 +25,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QStandardPaths>
@@ -69,6 +70,17 @@ QString screenshotPath(const QString &name)
     const QString dir = QCoreApplication::applicationDirPath() + QStringLiteral("/screenshots");
     QDir().mkpath(dir);
     return dir + QLatin1Char('/') + name + QStringLiteral(".png");
+}
+
+// The Reports screen builds a stored session's result off the GUI thread: waits for its answer.
+bool openStored(ui::ReportsScreen &reports, qint64 sessionId)
+{
+    QSignalSpy opened(&reports, &ui::ReportsScreen::storedSessionOpened);
+    if (!reports.openStoredSession(sessionId))
+        return false;
+    if (opened.isEmpty() && !opened.wait(20000))
+        return false;
+    return opened.last().at(1).toBool();
 }
 
 QString messageText(Rig &rig)
@@ -167,7 +179,8 @@ private Q_SLOTS:
                                [](const storage::StoredFile &f) { return !f.scenarioRunId; }),
                  1); // the baseline belongs to no scenario run
 
-        // The simulated suit records EMG: the screen stores the session's result.
+        // The simulated suit records EMG: the screen stores the session's result, built off the GUI thread.
+        QTRY_COMPARE_WITH_TIMEOUT(store.results(session.id).size(), 1, 20000);
         const QList<storage::StoredResult> results = store.results(session.id);
         QCOMPARE(results.size(), 1);
         QCOMPARE(results.front().subjects, 1);
@@ -185,7 +198,7 @@ private Q_SLOTS:
         ui::ReportsScreen reports;
         reports.setDatabase(&db);
         QCOMPARE(reports.sessionPicker()->sessionCount(), 1);
-        QVERIFY2(reports.openStoredSession(session.id), qPrintable(reports.lastError()));
+        QVERIFY2(openStored(reports, session.id), qPrintable(reports.lastError()));
         QCOMPARE(int(reports.result()->subjects.size()), 1);
         QCOMPARE(reports.result()->subjects.front().subject, QStringLiteral("D01"));
         reports.resize(1280, 800);
@@ -229,7 +242,7 @@ private Q_SLOTS:
                      store, run, {lab, QStringLiteral("LES"), emg1.startOffsetS, QStringLiteral("offset")},
                      QStringLiteral("Operator A"), &why),
                  qPrintable(why));
-        QVERIFY2(reports.openStoredSession(session.id), qPrintable(reports.lastError()));
+        QVERIFY2(openStored(reports, session.id), qPrintable(reports.lastError()));
         emg->setCurrentRun(run.id);
         QVERIFY2(source->text().startsWith(QStringLiteral("EMG: lab.csv, channel LES")),
                  qPrintable(source->text()));
@@ -239,7 +252,7 @@ private Q_SLOTS:
         }));
         // A recording gone from disk: the result stored at the trial's end is shown, and said so.
         QVERIFY(QFile::remove(store.files(trial.id).back().path));
-        QVERIFY2(reports.openStoredSession(session.id), qPrintable(reports.lastError()));
+        QVERIFY2(openStored(reports, session.id), qPrintable(reports.lastError()));
         QVERIFY(reports.findChild<QLabel *>(QStringLiteral("reportsSourceLabel"))
                     ->text()
                     .contains(QStringLiteral("as stored")));
