@@ -1,6 +1,7 @@
 #include "app/studio/StudioWorkstation.h"
 
 #include "core/storage/StudioDatabase.h"
+#include "devices/runtime/FaultHistoryRecorder.h"
 #include "devices/runtime/SuitSession.h"
 #include "ui/SafetyStrip.h"
 #include "ui/screens/ConnectionScreen.h"
@@ -62,7 +63,18 @@ void StudioWorkstation::addScreens(storage::StudioDatabase *database, const cont
                              m_thresholdsScreen->setSubjectContext({f->baselineMeanKpa});
                      });
 
-    m_faultScreen = new ui::FaultHistoryScreen(m_connection);
+    // Faults go to the database as they happen, whichever screen is shown, and stay there
+    // across reconnects: the recorder follows every session the connection opens.
+    if (database) {
+        m_faultRecorder = std::make_unique<runtime::FaultHistoryRecorder>(*database, actor.name);
+        QObject::connect(&m_connection, &ui::SuitConnection::sessionOpened, m_faultRecorder.get(),
+                         [this](runtime::SuitSession *s) {
+                             m_faultRecorder->attach(*s, m_connection.connectionString());
+                         });
+        QObject::connect(&m_connection, &ui::SuitConnection::sessionClosing, m_faultRecorder.get(),
+                         [this](runtime::SuitSession *) { m_faultRecorder->detach(); });
+    }
+    m_faultScreen = new ui::FaultHistoryScreen(m_connection, m_faultRecorder.get());
     m_window.addScreen(QStringLiteral("faults"), m_faultScreen, QObject::tr("Faults"));
 
     m_trialScreen = new ui::TrialScreen(m_connection, m_history, database);

@@ -15,8 +15,13 @@
 #include "ui/MainWindow.h"
 #include "ui/SuitConnection.h"
 
+#include <memory>
+
 namespace sare::storage {
 class StudioDatabase;
+}
+namespace sare::runtime {
+class FaultHistoryRecorder;
 }
 namespace sare::ui {
 class ConnectionScreen;
@@ -61,6 +66,7 @@ private:
     ui::LiveHistory m_history{m_live};
     ui::EmergencyStopFilter m_estop{m_connection};
     ui::AssistGuard m_guard{m_connection};
+    std::unique_ptr<runtime::FaultHistoryRecorder> m_faultRecorder; // with a database only
     ui::MainWindow m_window;
     ui::ConnectionScreen *m_connectionScreen = nullptr;
     ui::LiveScreen *m_liveScreen = nullptr;

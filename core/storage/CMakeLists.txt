@@ -36,7 +36,8 @@ set(SARE_STORAGE_STUDIO_SOURCES
   StudioRecords.h StudioRecords.cpp
   StudioDatabase.h StudioDatabase.cpp
   TrialStoreRecords.h TrialStoreRecords.cpp TrialStore.h TrialStore.cpp TrialStoreEmg.cpp
-  TrialStoreSensor.h TrialStoreSensor.cpp)
+  TrialStoreSensor.h TrialStoreSensor.cpp
+  FaultLog.h FaultLog.cpp)
 
 sare_core_library(sare_storage
   SOURCES ${SARE_STORAGE_IMPORT_SOURCES} ${SARE_STORAGE_RECORDER_SOURCES} ${SARE_STORAGE_STUDIO_SOURCES}

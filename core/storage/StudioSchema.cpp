@@ -177,6 +177,44 @@ QList<SchemaMigration> buildMigrations()
          QStringLiteral("ALTER TABLE files ADD COLUMN strain_sensitivity_kpa_per_pct REAL"
                         " CHECK (strain_sensitivity_kpa_per_pct IS NULL OR"
                         " strain_sensitivity_kpa_per_pct > 0)")}});
+    // Fault history (issue 18, docs/architecture.md "Fault history"): each suit session the
+    // studio opened and every fault it raised, kept across reconnects and restarts, with who
+    // acknowledged it. Only added; a fault row changes once, when it is acknowledged.
+    list.append(SchemaMigration{
+        7,
+        QStringLiteral("suit sessions and the faults they raised"),
+        {QStringLiteral("CREATE TABLE suit_sessions ("
+                        " id INTEGER PRIMARY KEY AUTOINCREMENT,"
+                        " connection TEXT NOT NULL CHECK (length(trim(connection)) > 0),"
+                        " operator_name TEXT NOT NULL,"
+                        " host TEXT NOT NULL DEFAULT '',"
+                        " pid INTEGER NOT NULL DEFAULT 0,"
+                        " opened_utc TEXT NOT NULL,"
+                        " closed_utc TEXT)"),
+         QStringLiteral("CREATE TABLE faults ("
+                        " id INTEGER PRIMARY KEY AUTOINCREMENT,"
+                        " suit_session_id INTEGER NOT NULL REFERENCES suit_sessions(id) ON DELETE RESTRICT,"
+                        " when_utc TEXT NOT NULL,"
+                        " session_time_s REAL NOT NULL,"
+                        " code TEXT NOT NULL CHECK (length(trim(code)) > 0),"
+                        " description TEXT NOT NULL,"
+                        " value REAL NOT NULL,"
+                        " limit_value REAL NOT NULL,"
+                        " acknowledged_utc TEXT,"
+                        " acknowledged_by TEXT,"
+                        " CHECK ((acknowledged_utc IS NULL) = (acknowledged_by IS NULL)))"),
+         QStringLiteral("CREATE INDEX faults_by_session ON faults(suit_session_id, id)"),
+         QStringLiteral("CREATE TRIGGER faults_no_delete BEFORE DELETE ON faults"
+                        " BEGIN SELECT RAISE(ABORT, 'the fault history is append-only'); END"),
+         // The one change allowed: an unacknowledged row gains its acknowledgement, nothing else.
+         QStringLiteral(
+             "CREATE TRIGGER faults_acknowledge_only BEFORE UPDATE ON faults"
+             " WHEN OLD.acknowledged_utc IS NOT NULL OR NEW.id IS NOT OLD.id"
+             " OR NEW.suit_session_id IS NOT OLD.suit_session_id OR NEW.when_utc IS NOT OLD.when_utc"
+             " OR NEW.session_time_s IS NOT OLD.session_time_s OR NEW.code IS NOT OLD.code"
+             " OR NEW.description IS NOT OLD.description OR NEW.value IS NOT OLD.value"
+             " OR NEW.limit_value IS NOT OLD.limit_value"
+             " BEGIN SELECT RAISE(ABORT, 'a stored fault changes only by being acknowledged once'); END")}});
     return list;
 }
 

@@ -10,7 +10,8 @@ add_library(sare_runtime STATIC
   SessionWriter.h SessionWriter.cpp
   VirtualCanPortClaim.h VirtualCanPortClaim.cpp
   RealTimeScheduling.h RealTimeScheduling.cpp
-  SuitSession.h SuitSession.cpp SuitSessionRecording.cpp)
+  SuitSession.h SuitSession.cpp SuitSessionRecording.cpp
+  FaultHistoryRecorder.h FaultHistoryRecorder.cpp)
 target_link_libraries(sare_runtime PUBLIC sare_devices PRIVATE sare_build_flags)
 
 # The one trial service both front ends drive (the Trials screen, sare trial run --connect).

@@ -35,3 +35,4 @@ sare_add_qtest(tst_edfrecoverynorecord SOURCES tst_edfrecoverynorecord.cpp EdfRe
 sare_add_qtest(tst_trialstore SOURCES tst_trialstore.cpp LIBS sare_storage Qt6::Sql)
 # Schema v5: each recording's sensor geometry and strain calibration (issue 17)
 sare_add_qtest(tst_trialsensormigration SOURCES tst_trialsensormigration.cpp LIBS sare_storage Qt6::Sql)
+sare_add_qtest(tst_faultlog SOURCES tst_faultlog.cpp LIBS sare_storage Qt6::Sql)

@@ -81,8 +81,7 @@ private Q_SLOTS:
 
         auto db = StudioDatabase::open(path, &error);
         QVERIFY2(db, qPrintable(error));
-        QCOMPARE(db->schemaVersion(), 5);
-        QCOMPARE(StudioDatabase::latestSchemaVersion(), 5);
+        QCOMPARE(db->schemaVersion(), StudioDatabase::latestSchemaVersion()); // v5 and any later
         const QStringList columns = columnsOf(db->connection(), QStringLiteral("files"));
         for (const QString &c : kSensorColumns)
             QVERIFY2(columns.contains(c), qPrintable(c));
@@ -130,7 +129,7 @@ private Q_SLOTS:
         db.reset();
         db = StudioDatabase::open(path, &error); // opening again migrates nothing
         QVERIFY2(db, qPrintable(error));
-        QCOMPARE(db->schemaVersion(), 5);
+        QCOMPARE(db->schemaVersion(), StudioDatabase::latestSchemaVersion());
     }
 
     void theColumnsRefuseValuesNoSensorHas()

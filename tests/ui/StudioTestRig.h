@@ -1,6 +1,6 @@
 #pragma once
 // The workstation as sare-studio composes it (app/studio/StudioWorkstation),
-// for the shell's GUI tests, without a database. Settings go to a private directory so
+// for the shell's GUI tests, without a database unless given one. Settings go to a private directory so
 // copies of a test can run side by side.
 
 #include "app/studio/StudioWorkstation.h"
@@ -38,7 +38,12 @@ inline QString screenshotPath(const QString &name)
 }
 
 struct StudioTestRig {
-    studio::StudioWorkstation workstation{nullptr};
+    // database: null for the shell without one (nothing kept), or a studio database to keep.
+    explicit StudioTestRig(storage::StudioDatabase *database = nullptr, const control::Actor &actor = {})
+        : workstation(database, actor)
+    {
+    }
+    studio::StudioWorkstation workstation;
     ui::SuitConnection &connection = workstation.connection();
     ui::MainWindow &window = workstation.window();
     ui::ConnectionScreen *connectionScreen = workstation.connectionScreen();

@@ -4,6 +4,8 @@
 
 #include "StudioTestRig.h"
 #include "core/control/FaultCode.h"
+#include "core/storage/FaultLog.h"
+#include "core/storage/StudioDatabase.h"
 #include "ui/SuitStateText.h"
 
 #include <QLabel>
@@ -95,6 +97,62 @@ private Q_SLOTS:
         auto *strip = rig.window.findChild<QLabel *>(QStringLiteral("activeFault"));
         QTRY_VERIFY(strip->text().contains(QStringLiteral("outside the valid sensor range")));
         QVERIFY(rig.capture(QStringLiteral("faults-sensor-range")));
+    }
+
+    // With the studio database the history outlives the session: a reconnect, and another
+    // workstation on the same file (a restart), show the earlier fault with who acknowledged it.
+    void theStoredHistoryOutlivesAReconnectAndARestart()
+    {
+        QTemporaryDir dir;
+        QString error;
+        auto db = storage::StudioDatabase::open(dir.filePath(QStringLiteral("studio.sqlite")), &error);
+        QVERIFY2(db, qPrintable(error));
+        const control::Actor anna{QStringLiteral("anna"), control::ParameterRole::Operator};
+        {
+            testing::StudioTestRig rig(db.get(), anna);
+            rig.window.showScreen(QStringLiteral("faults"));
+            rig.window.show();
+            QTableWidget *table = rig.faultScreen->table();
+            auto *acknowledge =
+                rig.window.findChild<QPushButton *>(QStringLiteral("faultsAcknowledgeButton"));
+            QVERIFY(rig.connection.connectTo(QStringLiteral("sim")));
+            QTRY_VERIFY_WITH_TIMEOUT(rig.bothNodesOnline(), kTimeoutMs);
+            rig.connection.emergencyStop();
+            QTRY_COMPARE_WITH_TIMEOUT(table->rowCount(), 1, kTimeoutMs);
+            QTRY_COMPARE(table->item(0, 6)->text(), QStringLiteral("not yet"));
+            QVERIFY(table->item(0, 7)->text().startsWith(QStringLiteral("sim, opened ")));
+            QTRY_VERIFY(acknowledge->isEnabled());
+            QTest::mouseClick(acknowledge, Qt::LeftButton);
+            QTRY_VERIFY_WITH_TIMEOUT(table->item(0, 6)->text().endsWith(QStringLiteral(" by anna")),
+                                     kTimeoutMs);
+
+            rig.connection.disconnectSuit();
+            QCOMPARE(table->rowCount(), 1);
+            QVERIFY(rig.connection.connectTo(QStringLiteral("sim")));
+            QTRY_VERIFY_WITH_TIMEOUT(rig.bothNodesOnline(), kTimeoutMs);
+            // The earlier session's fault is still listed, and is not counted as this session's.
+            QCOMPARE(table->rowCount(), 1);
+            auto *summary = rig.window.findChild<QLabel *>(QStringLiteral("faultSummary"));
+            QTRY_VERIFY(summary->text().contains(QStringLiteral("No fault in this session")));
+            QVERIFY2(summary->text().contains(QStringLiteral("1 from earlier suit sessions")),
+                     qPrintable(summary->text()));
+            rig.connection.emergencyStop();
+            QTRY_COMPARE_WITH_TIMEOUT(table->rowCount(), 2, kTimeoutMs);
+            QCOMPARE(table->item(0, 6)->text(), QStringLiteral("not yet"));
+            QVERIFY(table->item(1, 6)->text().endsWith(QStringLiteral(" by anna")));
+            QVERIFY(rig.capture(QStringLiteral("faults-stored-history")));
+        }
+        // A restart: a new workstation on the file lists both, the second unacknowledged (the
+        // program closed with it latched).
+        testing::StudioTestRig again(db.get(), anna);
+        QTableWidget *table = again.faultScreen->table();
+        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->item(0, 2)->text(), QStringLiteral("e-stop"));
+        QCOMPARE(table->item(0, 6)->text(), QStringLiteral("not yet"));
+        const auto stored = storage::FaultLog(db->connection()).recent(10, &error);
+        QCOMPARE(stored.size(), 2);
+        QVERIFY(stored[0].suitSessionId != stored[1].suitSessionId);
+        QCOMPARE(stored[1].acknowledgedBy, QStringLiteral("anna"));
     }
 
     void valuesAndLimitsCarryTheirUnits()
