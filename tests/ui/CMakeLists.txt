@@ -27,3 +27,4 @@ sare_add_qtest(tst_trialscreenresume SOURCES tst_trialscreenresume.cpp TrialScre
 sare_add_qtest(tst_emgattachdialog SOURCES tst_emgattachdialog.cpp EmgAttachFixture.h LIBS sare_ui LABEL ui)
 # The Trials screen and `sare trial run --simulate` store the same trial (one trial service)
 sare_add_qtest(tst_trialfrontends SOURCES tst_trialfrontends.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180 NEEDS_CLI)
+sare_add_qtest(tst_operatorday SOURCES tst_operatorday.cpp OperatorDayRig.h StudioTestRig.h LIBS sare_studio_composition LABEL ui TIMEOUT 300)
