@@ -37,3 +37,4 @@ sare_add_qtest(tst_trialstore SOURCES tst_trialstore.cpp LIBS sare_storage Qt6::
 sare_add_qtest(tst_trialsensormigration SOURCES tst_trialsensormigration.cpp LIBS sare_storage Qt6::Sql)
 # Schema v6: each trial's parameter set, audit trail head and operator (issue 18)
 sare_add_qtest(tst_trialprovenancemigration SOURCES tst_trialprovenancemigration.cpp LIBS sare_storage Qt6::Sql)
+sare_add_qtest(tst_faultlog SOURCES tst_faultlog.cpp LIBS sare_storage Qt6::Sql)
