@@ -184,7 +184,11 @@ private Q_SLOTS:
                 strain && strain->durationS() > runS - 1.0,
                 qPrintable(QStringLiteral("%1 s of %2 s").arg(strain ? strain->durationS() : -1).arg(runS)));
         }
+        // The setup steps on to the next subject once the trial ends.
+        QCOMPARE(rig.screen->setup().subject(), QStringLiteral("T02"));
+        QCOMPARE(rig.screen->setup().subjectNumber(), 2);
         // A second trial of the same subject into the same directory would overwrite: refused.
+        rig.screen->setup().setSubject(QStringLiteral("T01"), 1);
         QTest::mouseClick(rig.button("trialStartButton"), Qt::LeftButton);
         QCOMPARE(rig.phase(), TrialPhase::Finished);
         QVERIFY(rig.window.findChild<QLabel *>(QStringLiteral("trialMessage"))
