@@ -36,7 +36,7 @@ target_sources(sare_ui PRIVATE
 target_include_directories(sare_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sare_ui PUBLIC sare_runtime sare_devices Eigen3::Eigen edflib::edflib Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
                               PRIVATE sare_build_flags)
-target_link_libraries(sare_ui PUBLIC sare_fitting)
+target_link_libraries(sare_ui PUBLIC sare_fitting sare_fitting_store)
 # The trial report (issue 11): tables, figures and the PDF from core/report's TrialResult.
 # Qt Gui only (no widgets), so the `sare` command line can print the PDF offscreen.
 add_library(sare_report_pdf STATIC

@@ -245,8 +245,8 @@ int runFit(const QStringList &args)
         return StopSignals::received() ? 128 + StopSignals::received() : ExitFailure;
     }
 
-    const std::optional<StoredFitting> stored =
-        storeFitting(*db, *worker, procedure, o.operatorName, QDateTime::currentDateTimeUtc(), &error);
+    const std::optional<StoredFitting> stored = fitting::storeFitting(
+        *db, *worker, procedure, o.operatorName, QDateTime::currentDateTimeUtc(), &error);
     if (!stored)
         return refuse(QStringLiteral("the fitting could not be stored: %1").arg(error));
     const QJsonObject report = fitReportJson(procedure, metadata, current, *stored, info);

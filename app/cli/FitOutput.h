@@ -5,6 +5,7 @@
 // object, whose text form says the same.
 
 #include "core/control/ControllerParameters.h"
+#include "core/fitting/FittedWorkerStore.h"
 #include "core/fitting/FittingProcedure.h"
 #include "core/storage/StudioDatabase.h"
 
@@ -15,23 +16,7 @@
 
 namespace sare::cli {
 
-struct StoredFitting {
-    storage::WorkerRecord worker; // as stored (its id)
-    bool workerCreated = false;
-    qint64 fittingId = 0;
-    qint64 parameterSetId = 0;
-    QString parameterSetName;
-    control::ParameterValues parameterSetValues;
-};
-
-// worker.id == 0: a new worker, stored first. The procedure must be in Review with valid
-// thresholds; marks it saved. nullopt with *error, and nothing stored, when any write fails.
-std::optional<StoredFitting> storeFitting(storage::StudioDatabase &db, const storage::WorkerRecord &worker,
-                                          fitting::FittingProcedure &procedure, const QString &operatorName,
-                                          const QDateTime &whenUtc, QString *error);
-
-// "fitted 2026-12-24 05:10", local time: what the operator reads in the set list.
-QString fittedSetName(const QDateTime &whenUtc);
+using fitting::StoredFitting;
 
 struct FitRun {
     QString connection; // as given ("sim (lockstep)" for --simulate)

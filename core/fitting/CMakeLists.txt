@@ -11,3 +11,8 @@ sare_core_library(sare_fitting
     ThresholdSuggestion.h ThresholdSuggestion.cpp
     FittingProcedure.h FittingProcedure.cpp
   LIBS sare_model sare_control)
+
+# A completed fitting stored with its parameter set (the Fitting screen, sare fit).
+sare_core_library(sare_fitting_store
+  SOURCES FittedWorkerStore.h FittedWorkerStore.cpp
+  LIBS sare_fitting sare_storage sare_control)

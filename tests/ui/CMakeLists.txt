@@ -33,4 +33,4 @@ sare_add_qtest(tst_trialfrontends SOURCES tst_trialfrontends.cpp TrialScreenRig.
 sare_add_qtest(tst_reportsscreenanalysis SOURCES tst_reportsscreenanalysis.cpp StoredSessionFixture.h StudioTestRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 120)
 sare_add_qtest(tst_trialdialogs SOURCES tst_trialdialogs.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180)
 sare_add_qtest(tst_mainwindowbusyquestion SOURCES tst_mainwindowbusyquestion.cpp StudioTestRig.h TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 120)
-sare_add_qtest(tst_operatorday SOURCES tst_operatorday.cpp OperatorDayRig.h StudioTestRig.h LIBS sare_studio_composition LABEL ui TIMEOUT 300)
+sare_add_qtest(tst_operatorday SOURCES tst_operatorday.cpp OperatorDayRig.h StudioTestRig.h TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 300)

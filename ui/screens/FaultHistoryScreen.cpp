@@ -199,11 +199,13 @@ void FaultHistoryScreen::summarise(const QList<Row> &rows, const QString &storag
     if (current == 0)
         text = tr("No fault in this session.");
     else if (latched)
-        text = tr("%n fault(s) in this session. Latched now: %1", nullptr, current)
+        text = (current == 1 ? tr("1 fault in this session. Latched now: %1")
+                             : tr("%1 faults in this session. Latched now: %2").arg(current))
                    .arg(st.latchedFault != control::FaultCode::None ? faultSentence(st.latchedFault)
                                                                     : displayName(st.controllerState));
     else
-        text = tr("%n fault(s) in this session, none latched now.", nullptr, current);
+        text = current == 1 ? tr("1 fault in this session, none latched now.")
+                            : tr("%1 faults in this session, none latched now.").arg(current);
     m_summary->setText(text + kept + problem);
 }
 

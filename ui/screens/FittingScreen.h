@@ -101,6 +101,7 @@ private:
     std::unique_ptr<fitting::FittingProcedure> m_procedure;
     std::optional<fitting::SksReferenceStrain> m_reference;
     QString m_screenRefusal; // refusals of the screen itself (no suit, armed), beside the procedure's
+    QString m_savedSet;      // "parameter set 4 “fitted …”", stored with the fitting
     std::optional<bool> m_workerInstructed; // what the simulated worker was last told (per session)
     double m_consumedUntilS = 0.0;
     QElapsedTimer m_replotClock;

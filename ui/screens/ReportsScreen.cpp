@@ -2,6 +2,7 @@
 
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
+#include "core/trialdb/SessionProvenance.h"
 #include "ui/report/EfficiencyBarPlot.h"
 #include "ui/report/EfficiencyReportPdf.h"
 #include "ui/report/ReportTableModel.h"
@@ -199,6 +200,7 @@ bool ReportsScreen::openResults(const QString &path)
         const report::TrialResult result = report::trialResultFromJson(doc.object());
         m_source = QFileInfo(file).absoluteFilePath();
         m_exportDir.clear();
+        m_storedSession = 0;
         showResult(result);
         return true;
     } catch (const std::invalid_argument &e) {
@@ -236,10 +238,11 @@ void ReportsScreen::showResult(const report::TrialResult &result)
             included += r.includedLifts;
         }
     m_status->setStyleSheet(QString());
-    m_status->setText(tr("Protocol %1 · %2 subjects, %3 in the group statistics · %4 of %5 lifts included · "
+    m_status->setText(tr("Protocol %1 · %2, %3 in the group statistics · %4 of %5 lifts included · "
                          "normalisation %6")
                           .arg(result.protocol)
-                          .arg(result.subjects.size())
+                          .arg(result.subjects.size() == 1 ? tr("1 subject")
+                                                           : tr("%1 subjects").arg(result.subjects.size()))
                           .arg(group)
                           .arg(included)
                           .arg(lifts)
@@ -280,6 +283,9 @@ QString ReportsScreen::exportPdf(const QString &path)
                                   ? QStringLiteral(SARE_VERSION)
                                   : QCoreApplication::applicationVersion();
     context.source = m_source;
+    // A stored session's title block: trial date, operator, worker, parameter set, repeated runs.
+    if (m_database && m_storedSession > 0)
+        context.provenance = trialdb::sessionProvenance(*m_database, m_storedSession);
     return writeAtomically(path, report::renderEfficiencyReport(*m_result, context).pdf);
 }
 

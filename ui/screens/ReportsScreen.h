@@ -95,6 +95,7 @@ private:
     QString m_source;
     QString m_exportDir; // where exports are offered; the source's directory when empty
     storage::StudioDatabase *m_database = nullptr;
+    qint64 m_storedSession = 0; // the stored session shown (its title block); 0 for a results file
     StoredSessionPicker *m_picker = nullptr;
     StoredRunEmgPanel *m_runEmg = nullptr;
     StoredLiftExclusionPanel *m_liftExclusion = nullptr;

@@ -161,6 +161,7 @@ void ReportsScreen::analysisDone(qint64 sessionId, const StoredSessionBuild &bui
     }
     m_source = source;
     m_exportDir = session->outDir;
+    m_storedSession = sessionId;
     showResult(*result);
     if (m_picker)
         m_picker->setCurrentSession(sessionId);
