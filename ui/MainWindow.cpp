@@ -9,12 +9,15 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QLabel>
+#include <QGuiApplication>
 #include <QMenuBar>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace sare::ui {
 
@@ -188,9 +191,56 @@ void MainWindow::buildMenus()
 
 void MainWindow::restoreSettings()
 {
-    const QByteArray geometry = QSettings().value(kGeometryKey).toByteArray();
-    if (!geometry.isEmpty())
-        restoreGeometry(geometry);
+    const QByteArray saved = QSettings().value(kGeometryKey).toByteArray();
+    if (saved.isEmpty() || !restoreGeometry(saved))
+        return;
+    m_fitOnShow = !isVisible(); // the window frame's size is known once the platform shows it
+    fitToScreen();
+}
+
+void MainWindow::fitToScreen()
+{
+    // The geometry was saved on another monitor, a larger one, or before the resolution changed:
+    // Qt keeps it as saved when its screen still exists, even where it overhangs the screen.
+    if (isMaximized() || isFullScreen())
+        return;
+    const QRect frame = frameGeometry();
+    QScreen *screen = QGuiApplication::screenAt(frame.center());
+    if (!screen)
+        screen = QGuiApplication::primaryScreen();
+    if (!screen)
+        return;
+    const QRect fitted = fittedToScreen(frame, screen->availableGeometry(), minimumSize());
+    if (fitted == frame)
+        return;
+    // The window frame (title bar, borders) is outside geometry(): keep its margins.
+    const QMargins decoration(geometry().left() - frame.left(), geometry().top() - frame.top(),
+                              frame.right() - geometry().right(), frame.bottom() - geometry().bottom());
+    setGeometry(fitted.marginsRemoved(decoration));
+}
+
+void MainWindow::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    if (!m_fitOnShow)
+        return;
+    m_fitOnShow = false;
+    fitToScreen();
+    // A window manager may add its frame after the show: fit again once it has.
+    QTimer::singleShot(0, this, &MainWindow::fitToScreen);
+}
+
+QRect MainWindow::fittedToScreen(const QRect &frame, const QRect &available, const QSize &minimum)
+{
+    if (!available.isValid())
+        return frame;
+    // Shrink to the screen, never below what the screens need; then move it onto the screen. A
+    // screen narrower than the minimum keeps the left edge visible, where the state badge is.
+    const QSize size(std::max(std::min(frame.width(), available.width()), minimum.width()),
+                     std::max(std::min(frame.height(), available.height()), minimum.height()));
+    const int x = std::max(available.left(), std::min(frame.left(), available.right() + 1 - size.width()));
+    const int y = std::max(available.top(), std::min(frame.top(), available.bottom() + 1 - size.height()));
+    return QRect(QPoint(x, y), size);
 }
 
 void MainWindow::saveSettings() const

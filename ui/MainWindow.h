@@ -1,5 +1,6 @@
 #pragma once
 #include <QMainWindow>
+#include <QRect>
 #include <QStringList>
 
 class QLabel;
@@ -31,8 +32,11 @@ public:
     // The status bar follows this connection; File ▸ Disconnect and closing ask the guard first.
     void watchConnection(SuitConnection &connection, AssistGuard *guard);
 
-    // Window geometry and the last screen (QSettings).
+    // Window geometry and the last screen (QSettings). The restored window is fitted to the
+    // screen it lands on, so the safety strip (E-STOP at its right end) is never off-screen.
     void restoreSettings();
+    // frame moved and shrunk to lie inside available, keeping at least minimum (a frame rect).
+    static QRect fittedToScreen(const QRect &frame, const QRect &available, const QSize &minimum);
     void saveSettings() const;
     static QString lastScreen(); // "" when none was saved
 
@@ -44,10 +48,12 @@ public Q_SLOTS:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     void buildMenus();
     void refreshConnectionText();
+    void fitToScreen();
 
     QTabWidget *m_tabs = nullptr;
     QVBoxLayout *m_frame = nullptr;
@@ -55,6 +61,7 @@ private:
     SuitConnection *m_suit = nullptr;
     AssistGuard *m_guard = nullptr;
     bool m_closeApproved = false;
+    bool m_fitOnShow = false;
 };
 
 } // namespace sare::ui

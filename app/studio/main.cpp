@@ -21,13 +21,31 @@
 #include <QJsonObject>
 #include <QTimer>
 #include <cstdio>
+#include <cstring>
+#include <memory>
+
+namespace {
+// --help and --version answer without a display (a terminal over ssh, a packaging script): a
+// QApplication would abort without one before the parser could print anything.
+bool asksOnlyForText(int argc, char **argv)
+{
+    for (int i = 1; i < argc; ++i)
+        for (const char *flag : {"-h", "-?", "--help", "--help-all", "-v", "--version"})
+            if (std::strcmp(argv[i], flag) == 0)
+                return true;
+    return false;
+}
+} // namespace
 
 int main(int argc, char **argv)
 {
-    QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("SARE Studio"));
-    QApplication::setOrganizationName(QStringLiteral("SARE Studio"));
-    QApplication::setApplicationVersion(QStringLiteral(SARE_VERSION_FULL)); // About shows it
+    const std::unique_ptr<QCoreApplication> application =
+        asksOnlyForText(argc, argv) ? std::make_unique<QCoreApplication>(argc, argv)
+                                    : std::make_unique<QApplication>(argc, argv);
+    QCoreApplication &app = *application;
+    QCoreApplication::setApplicationName(QStringLiteral("SARE Studio"));
+    QCoreApplication::setOrganizationName(QStringLiteral("SARE Studio"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SARE_VERSION_FULL)); // About shows it
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -161,7 +179,9 @@ int main(int argc, char **argv)
         std::printf("%s\n", qPrintable(window.screenIds().join(QLatin1Char('\n'))));
         return 0;
     }
-    window.restoreSettings();
+    // An explicit size wins over the saved one (which restoring would fit to the screen).
+    if (!parser.isSet(windowSize))
+        window.restoreSettings();
     if (parser.isSet(windowSize)) {
         const QStringList wh = parser.value(windowSize).split(QLatin1Char('x'));
         const int w = wh.size() == 2 ? wh[0].toInt() : 0, h = wh.size() == 2 ? wh[1].toInt() : 0;

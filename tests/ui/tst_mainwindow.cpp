@@ -3,6 +3,10 @@
 #include "ui/MainWindow.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QFile>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
@@ -102,6 +106,44 @@ private Q_SLOTS:
         w.restoreSettings();
         QCOMPARE(w.size(), QSize(1100, 700));
     }
+    void testFitsAGeometryToTheScreen()
+    {
+        using sare::ui::MainWindow;
+        const QRect screen(0, 0, 1024, 640);
+        const QSize minimum(1000, 600);
+        // Inside already: kept.
+        QCOMPARE(MainWindow::fittedToScreen({10, 20, 1010, 610}, screen, minimum), QRect(10, 20, 1010, 610));
+        // Saved on a 4K monitor: shrunk to the screen.
+        QCOMPARE(MainWindow::fittedToScreen({0, 0, 3000, 2000}, screen, minimum), screen);
+        // Off the right and bottom edges (a monitor that is gone): moved back, right edge visible.
+        QCOMPARE(MainWindow::fittedToScreen({2500, 1500, 1100, 620}, screen, minimum),
+                 QRect(0, 20, 1024, 620));
+        // Above and left of the screen: the strip at the top must not hide under the edge.
+        QCOMPARE(MainWindow::fittedToScreen({-400, -300, 1000, 600}, screen, minimum), QRect(0, 0, 1000, 600));
+        // A second screen to the right keeps its offset.
+        QCOMPARE(MainWindow::fittedToScreen({1500, 0, 2000, 900}, {1024, 0, 1280, 800}, minimum),
+                 QRect(1024, 0, 1280, 800));
+    }
+    void testRestoredGeometryFitsTheScreen()
+    {
+        // This test's screen is 1280x800 (main below); save a window that overhangs its right and
+        // bottom edges (Qt only moves a restored window that lies wholly off the screen).
+        {
+            sare::ui::MainWindow w;
+            w.setGeometry(600, 300, 1200, 700);
+            QSettings().setValue("window/geometry", w.saveGeometry());
+        }
+        sare::ui::MainWindow w;
+        w.restoreSettings();
+        const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+        QCOMPARE(available.size(), QSize(1280, 800));
+        QVERIFY2(available.contains(w.frameGeometry()),
+                 qPrintable(QString("%1,%2 %3x%4").arg(w.frameGeometry().x()).arg(w.frameGeometry().y()).arg(w.frameGeometry().width()).arg(w.frameGeometry().height())));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY2(available.contains(w.frameGeometry()),
+                 qPrintable(QString("%1,%2 %3x%4").arg(w.frameGeometry().x()).arg(w.frameGeometry().y()).arg(w.frameGeometry().width()).arg(w.frameGeometry().height())));
+    }
     void testFitsA1024x640Screen()
     {
         sare::ui::MainWindow w;
@@ -125,5 +167,19 @@ private Q_SLOTS:
     }
 };
 
-QTEST_MAIN(TestMainWindow)
+// A screen of known size (the offscreen platform's default is 800x600, below the window's minimum).
+int main(int argc, char **argv)
+{
+    QTemporaryDir dir;
+    QFile config(dir.filePath("screens.json"));
+    if (!config.open(QIODevice::WriteOnly) ||
+        config.write(R"({"screens":[{"name":"test","x":0,"y":0,"width":1280,"height":800,)"
+                     R"("logicalDpi":96,"logicalBaseDpi":96,"dpr":1}]})") < 0)
+        return 1;
+    config.close();
+    qputenv("QT_QPA_PLATFORM", ("offscreen:configfile=" + config.fileName()).toLocal8Bit());
+    QApplication app(argc, argv);
+    TestMainWindow test;
+    return QTest::qExec(&test, argc, argv);
+}
 #include "tst_mainwindow.moc"

@@ -55,6 +55,24 @@ private Q_SLOTS:
         QVERIFY(image.width() >= 800);
         QVERIFY(image.height() >= 500);
     }
+    void testHelpAndVersionNeedNoDisplay()
+    {
+        // xcb with no DISPLAY: a QApplication would abort; the help must still print.
+        for (const char *flag : {"--help", "--version"}) {
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.remove("DISPLAY");
+            env.remove("WAYLAND_DISPLAY");
+            env.insert("QT_QPA_PLATFORM", "xcb");
+            p.setProcessEnvironment(env);
+            p.start(SARE_STUDIO_PATH, {flag});
+            QVERIFY(p.waitForFinished(30000));
+            QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+            QCOMPARE(p.exitCode(), 0);
+            const QByteArray out = p.readAllStandardOutput();
+            QVERIFY2(out.contains(qstrcmp(flag, "--help") == 0 ? "--simulate" : "sare-studio"), out.constData());
+        }
+    }
     void testRejectsBadQuitAfter()
     {
         QTemporaryDir dir;
