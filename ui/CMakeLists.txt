@@ -31,6 +31,7 @@ target_sources(sare_ui PRIVATE
   screens/LiveScreenTimeline.h screens/LiveScreenTimeline.cpp
   screens/LiveScreenCharts.h screens/LiveScreenCharts.cpp
   widgets/NumericReadout.h widgets/NumericReadout.cpp
+  widgets/ReservedLines.h
   widgets/SpineGauge.h widgets/SpineGauge.cpp
   UiBenchmark.h UiBenchmark.cpp)
 target_include_directories(sare_ui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,9 +6,9 @@
 #include <QApplication>
 #include <QFile>
 #include <QGuiApplication>
-#include <QScreen>
 #include <QLabel>
 #include <QMenuBar>
+#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTabWidget>
@@ -119,7 +119,8 @@ private Q_SLOTS:
         QCOMPARE(MainWindow::fittedToScreen({2500, 1500, 1100, 620}, screen, minimum),
                  QRect(0, 20, 1024, 620));
         // Above and left of the screen: the strip at the top must not hide under the edge.
-        QCOMPARE(MainWindow::fittedToScreen({-400, -300, 1000, 600}, screen, minimum), QRect(0, 0, 1000, 600));
+        QCOMPARE(MainWindow::fittedToScreen({-400, -300, 1000, 600}, screen, minimum),
+                 QRect(0, 0, 1000, 600));
         // A second screen to the right keeps its offset.
         QCOMPARE(MainWindow::fittedToScreen({1500, 0, 2000, 900}, {1024, 0, 1280, 800}, minimum),
                  QRect(1024, 0, 1280, 800));
@@ -137,12 +138,18 @@ private Q_SLOTS:
         w.restoreSettings();
         const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
         QCOMPARE(available.size(), QSize(1280, 800));
-        QVERIFY2(available.contains(w.frameGeometry()),
-                 qPrintable(QString("%1,%2 %3x%4").arg(w.frameGeometry().x()).arg(w.frameGeometry().y()).arg(w.frameGeometry().width()).arg(w.frameGeometry().height())));
+        QVERIFY2(available.contains(w.frameGeometry()), qPrintable(QString("%1,%2 %3x%4")
+                                                                       .arg(w.frameGeometry().x())
+                                                                       .arg(w.frameGeometry().y())
+                                                                       .arg(w.frameGeometry().width())
+                                                                       .arg(w.frameGeometry().height())));
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY2(available.contains(w.frameGeometry()),
-                 qPrintable(QString("%1,%2 %3x%4").arg(w.frameGeometry().x()).arg(w.frameGeometry().y()).arg(w.frameGeometry().width()).arg(w.frameGeometry().height())));
+        QVERIFY2(available.contains(w.frameGeometry()), qPrintable(QString("%1,%2 %3x%4")
+                                                                       .arg(w.frameGeometry().x())
+                                                                       .arg(w.frameGeometry().y())
+                                                                       .arg(w.frameGeometry().width())
+                                                                       .arg(w.frameGeometry().height())));
     }
     void testFitsA1024x640Screen()
     {

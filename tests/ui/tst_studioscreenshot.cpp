@@ -70,7 +70,8 @@ private Q_SLOTS:
             QCOMPARE(p.exitStatus(), QProcess::NormalExit);
             QCOMPARE(p.exitCode(), 0);
             const QByteArray out = p.readAllStandardOutput();
-            QVERIFY2(out.contains(qstrcmp(flag, "--help") == 0 ? "--simulate" : "sare-studio"), out.constData());
+            QVERIFY2(out.contains(qstrcmp(flag, "--help") == 0 ? "--simulate" : "sare-studio"),
+                     out.constData());
         }
     }
     void testRejectsBadQuitAfter()

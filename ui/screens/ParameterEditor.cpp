@@ -1,6 +1,7 @@
 #include "ui/screens/ParameterEditor.h"
 
 #include <QLocale>
+#include <QRegularExpression>
 #include <QUndoCommand>
 #include <utility>
 
@@ -73,10 +74,10 @@ std::optional<QString> ParameterEditor::check(const QString &key, double value) 
     if (!info)
         return tr("unknown parameter '%1'").arg(key);
     if (auto error = m_metadata.validateValue(key, value))
-        return error;
+        return withNames(*error);
     if (!control::mayChange(m_actor.role, info->role))
         return tr("%1: changing it needs the %2 role (%3 has the %4 role)")
-            .arg(key, QLatin1String(control::toString(info->role)), m_actor.name,
+            .arg(info->name, QLatin1String(control::toString(info->role)), m_actor.name,
                  QLatin1String(control::toString(m_actor.role)));
     return std::nullopt;
 }
@@ -162,16 +163,39 @@ QStringList ParameterEditor::crossCheckWith(const QString &key, double value) co
 {
     control::ParameterValues values = m_changes.proposed();
     values.insert(key, value);
-    return m_metadata.crossCheck(values, m_subject);
+    QStringList problems = m_metadata.crossCheck(values, m_subject);
+    for (QString &p : problems)
+        p = withNames(p);
+    return problems;
+}
+
+QString ParameterEditor::withNames(QString message) const
+{
+    // The metadata's checks name parameters by key (activation_pressure_kpa), which suits logs and
+    // the CLI; the operator knows them by their names. Keys are whole snake_case words.
+    static const QRegularExpression word(QStringLiteral("[a-z][a-z0-9]*(?:_[a-z0-9]+)+"));
+    QString out;
+    qsizetype done = 0;
+    for (auto it = word.globalMatch(message); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        const control::ParameterInfo *info = m_metadata.find(m.captured());
+        if (!info)
+            continue;
+        out += message.mid(done, m.capturedStart() - done) + info->name;
+        done = m.capturedEnd();
+    }
+    return out + message.mid(done);
 }
 
 QStringList ParameterEditor::problems() const
 {
     QStringList problems = m_changes.validate(m_subject);
+    for (QString &p : problems)
+        p = withNames(p);
     for (const control::ParameterChange &change : m_changes.diff())
         if (!control::mayChange(m_actor.role, change.role))
             problems << tr("%1: changing it needs the %2 role")
-                            .arg(change.key, QLatin1String(control::toString(change.role)));
+                            .arg(change.name, QLatin1String(control::toString(change.role)));
     return problems;
 }
 

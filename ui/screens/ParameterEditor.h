@@ -49,6 +49,8 @@ public:
     QStringList crossCheckWith(const QString &key, double value) const;
     // The proposed set's problems: cross-checks and the actor's role, one line each.
     QStringList problems() const;
+    // message with every parameter key in it replaced by that parameter's display name.
+    QString withNames(QString message) const;
     bool isStaged(const QString &key) const { return m_changes.staged().contains(key); }
 
     // For the undo commands: sets or clears one staged value without a command.

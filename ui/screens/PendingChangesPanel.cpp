@@ -1,6 +1,7 @@
 #include "ui/screens/PendingChangesPanel.h"
 
 #include "ui/screens/ParameterEditor.h"
+#include "ui/widgets/ReservedLines.h"
 
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -29,7 +30,6 @@ PendingChangesPanel::PendingChangesPanel(ParameterEditor &editor, QWidget *paren
     m_diff->setTextElideMode(Qt::ElideMiddle);
     m_diff->setWordWrap(false);
     m_status->setObjectName(QStringLiteral("applyStatus"));
-    m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_apply->setObjectName(QStringLiteral("applyButton"));
     m_revert->setObjectName(QStringLiteral("revertButton"));
@@ -59,12 +59,16 @@ PendingChangesPanel::PendingChangesPanel(ParameterEditor &editor, QWidget *paren
     buttons->addStretch(1);
     buttons->addWidget(m_revert);
     buttons->addWidget(m_apply);
+    // The buttons above the table and the status under it in reserved lines: a status appearing,
+    // growing or going shortens the table, never moves a button.
+    reserveLines(m_title, 2);
+    reserveLines(m_status, 3);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_title);
+    layout->addLayout(buttons);
     layout->addWidget(m_diff, 1);
     layout->addWidget(m_status);
-    layout->addLayout(buttons);
     connect(&m_editor, &ParameterEditor::changed, this, &PendingChangesPanel::refresh);
     refresh();
 }

@@ -4,12 +4,14 @@
 #include "core/storage/StudioDatabase.h"
 #include "devices/runtime/SuitSession.h"
 #include "ui/SuitConnection.h"
+#include "ui/SuitStateText.h"
 #include "ui/screens/AuditTrailView.h"
 #include "ui/screens/ParameterEditor.h"
 #include "ui/screens/ParameterSetBar.h"
 #include "ui/screens/ParameterTableModel.h"
 #include "ui/screens/ParameterValueDelegate.h"
 #include "ui/screens/PendingChangesPanel.h"
+#include "ui/widgets/ReservedLines.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -59,9 +61,7 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     m_search->setClearButtonEnabled(true);
     connect(m_search, &QLineEdit::textChanged, m_filter, &QSortFilterProxyModel::setFilterFixedString);
     m_reason->setObjectName(QStringLiteral("editReason"));
-    m_reason->setWordWrap(true);
     m_description->setObjectName(QStringLiteral("parameterDescription"));
-    m_description->setWordWrap(true);
     m_description->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_controllerState->setObjectName(QStringLiteral("controllerStateLabel"));
 
@@ -77,6 +77,12 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
             [this](const QModelIndex &current) {
                 const int row = m_filter->mapToSource(current).row();
                 const auto &params = m_editor->metadata().parameters();
+                // A reason about another parameter no longer answers anything on this row.
+                if (!m_reasonKey.isEmpty() &&
+                    (row < 0 || row >= params.size() || params[row].key != m_reasonKey)) {
+                    m_reason->clear();
+                    m_reasonKey.clear();
+                }
                 if (row >= 0 && row < params.size())
                     m_description->setText(
                         QStringLiteral("<b>%1</b> (%2): %3")
@@ -95,7 +101,14 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     QAction *undoAction = undo.createUndoAction(this, tr("Undo"));
     undoAction->setShortcuts({QKeySequence::Undo});
     QAction *redoAction = undo.createRedoAction(this, tr("Redo"));
-    redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    // Ctrl+Shift+Z and Ctrl+Y on every platform, each once: QKeySequence::Redo already is
+    // Ctrl+Shift+Z on most desktops, and one key twice on an action is an ambiguous shortcut.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence &key :
+         {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+        if (!redoKeys.contains(key))
+            redoKeys << key;
+    redoAction->setShortcuts(redoKeys);
     for (QAction *a : {undoAction, redoAction}) {
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
         addAction(a);
@@ -109,10 +122,21 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     leftLayout->addWidget(m_table, 1);
     leftLayout->addWidget(m_reason);
     leftLayout->addWidget(m_description);
+    // Reserved lines: a reason or description of another length never moves the table's end.
+    reserveLines(m_reason, 2);
+    reserveLines(m_description, 2);
 
     auto *top = new QSplitter(Qt::Horizontal, this);
+    // Which parameters Apply can send depends on the controller's state: said above the pending
+    // changes, on a line of its own, so its changing length moves nothing.
+    auto *right = new QWidget(this);
+    auto *rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    reserveLines(m_controllerState, 2);
+    rightLayout->addWidget(m_controllerState);
+    rightLayout->addWidget(m_pending, 1);
     top->addWidget(left);
-    top->addWidget(m_pending);
+    top->addWidget(right);
     top->setStretchFactor(0, 3);
     top->setStretchFactor(1, 1);
     top->setSizes({3000, 1000}); // proportions, scaled to the width when shown
@@ -126,15 +150,27 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     auto *stagedOnly = new QCheckBox(tr("Staged only"), this);
     stagedOnly->setObjectName(QStringLiteral("stagedOnlyCheck"));
     connect(stagedOnly, &QCheckBox::toggled, m_filter, &ParameterFilterModel::setStagedOnly);
-    auto *resetDefault = new QPushButton(tr("Reset to default"), this);
-    resetDefault->setObjectName(QStringLiteral("resetDefaultButton"));
-    resetDefault->setToolTip(tr("Stage the selected parameter's default value"));
-    connect(resetDefault, &QPushButton::clicked, this, &ThresholdsScreen::resetCurrentToDefault);
+    m_resetDefault = new QPushButton(tr("&Reset to default"), this);
+    m_resetDefault->setObjectName(QStringLiteral("resetDefaultButton"));
+    connect(m_resetDefault, &QPushButton::clicked, this, &ThresholdsScreen::resetCurrentToDefault);
+    // Only with a row to act on: a button that silently does nothing teaches the operator to distrust it.
+    const auto followCurrentRow = [this] {
+        const QString key = m_table->currentIndex().data(ParameterTableModel::KeyRole).toString();
+        const control::ParameterInfo *info = m_editor->metadata().find(key);
+        m_resetDefault->setEnabled(info != nullptr);
+        m_resetDefault->setToolTip(
+            info ? tr("Stage %1's default, %2")
+                       .arg(info->name, m_editor->metadata().formatValue(key, info->defaultValue))
+                 : tr("Select a parameter in the table to stage its default"));
+    };
+    connect(m_table->selectionModel(), &QItemSelectionModel::currentChanged, this, followCurrentRow);
+    connect(m_filter, &QAbstractItemModel::modelReset, this, followCurrentRow);
+    connect(m_filter, &QAbstractItemModel::rowsRemoved, this, followCurrentRow);
+    followCurrentRow();
     auto *head = new QHBoxLayout;
     head->addWidget(m_search, 1);
     head->addWidget(stagedOnly);
-    head->addWidget(resetDefault);
-    head->addWidget(m_controllerState);
+    head->addWidget(m_resetDefault);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(head);
     layout->addWidget(m_sets);
@@ -213,6 +249,7 @@ void ThresholdsScreen::showReason(const QString &key, const std::optional<QStrin
 {
     const control::ParameterInfo *info = m_editor->metadata().find(key);
     const QString name = info ? info->name : key;
+    m_reasonKey = key;
     if (!reason) {
         // A value in range may still fail a cross-check: say so now, in amber, and let it be staged
         // (fixing two related values takes two edits); Apply refuses until it passes.
@@ -223,9 +260,10 @@ void ThresholdsScreen::showReason(const QString &key, const std::optional<QStrin
         m_reason->setStyleSheet(problems.isEmpty() ? QString() : QStringLiteral("color: #b26a00;"));
         return;
     }
-    QString why = *reason; // the metadata's reasons start with the key, which the name replaces
-    if (why.startsWith(key + QStringLiteral(": ")))
-        why = why.mid(key.size() + 2);
+    QString why = *reason; // the editor's reasons start with the parameter's name, said once here
+    for (const QString &prefix : {name, key})
+        if (why.startsWith(prefix + QStringLiteral(": ")))
+            why = why.mid(prefix.size() + 2);
     m_reason->setText(tr("%1 refused: %2").arg(name, why));
     m_reason->setStyleSheet(QStringLiteral("color: #c62828;"));
 }
@@ -327,15 +365,16 @@ void ThresholdsScreen::onRefused(std::uint32_t requestId, const QStringList &key
     QStringList names;
     for (const QString &key : keys) {
         const control::ParameterInfo *info = m_editor->metadata().find(key);
-        names << (info ? QStringLiteral("%1 (%2)").arg(info->name, key) : key);
+        names << (info ? info->name : key);
     }
-    const QString state = m_session ? QLatin1String(control::toString(m_session->status().controllerState))
-                                    : QStringLiteral("?");
+    const QString state =
+        m_session ? displayName(m_session->status().controllerState).toLower() : tr("unknown");
     showStatus(tr("The controller refused the change: %1 can only change while it is disarmed, and it is %2. "
                   "Nothing was applied; your edits are kept. Disarm, then Apply again.")
                    .arg(names.join(QStringLiteral(", ")), state),
                true);
-    m_model->setRefused(QSet<QString>(keys.cbegin(), keys.cend()));
+    m_refusedKeys = QSet<QString>(keys.cbegin(), keys.cend());
+    m_model->setRefused(m_refusedKeys);
     updateState();
     Q_EMIT changesRefused(keys);
 }
@@ -346,13 +385,26 @@ void ThresholdsScreen::updateState()
         m_controllerState->setText(tr("Not connected: edits can be staged and saved, not applied"));
     } else {
         const control::ControllerState state = m_session->status().controllerState;
-        const QString name = QLatin1String(control::toString(state));
+        const QString name = displayName(state).toLower();
         m_controllerState->setText(
             state == control::ControllerState::Disarmed
                 ? tr("Controller: %1 (every parameter can be applied)").arg(name)
                 : tr("Controller: %1 (parameters that need it disarmed will be refused)").arg(name));
     }
     m_pending->setApplyAllowed(m_session && !m_pendingRequest);
+    // The refusal's cause is gone once the controller is disarmed (or gone), or the refused edits are
+    // no longer staged: the red line and the marked rows go with it.
+    if (!m_refusedKeys.isEmpty()) {
+        bool stillStaged = false;
+        for (const QString &key : std::as_const(m_refusedKeys))
+            stillStaged = stillStaged || m_editor->isStaged(key);
+        if (!m_session || !stillStaged ||
+            m_session->status().controllerState == control::ControllerState::Disarmed) {
+            m_refusedKeys.clear();
+            m_model->setRefused({});
+            showStatus(QString(), false);
+        }
+    }
 }
 
 void ThresholdsScreen::showStatus(const QString &text, bool isError)

@@ -9,12 +9,14 @@
 
 #include "core/control/ParameterChangeSet.h"
 
+#include <QSet>
 #include <QWidget>
 #include <cstdint>
 #include <optional>
 
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QTableView;
 class QCheckBox;
 
@@ -90,10 +92,13 @@ private:
     QLabel *m_reason;
     QLabel *m_description;
     QLabel *m_controllerState;
+    QPushButton *m_resetDefault = nullptr;
     PendingChangesPanel *m_pending;
     runtime::SuitSession *m_session = nullptr;
     std::optional<std::uint32_t> m_pendingRequest;
     QList<control::ParameterChange> m_sentChanges;
+    QString m_reasonKey;         // the parameter the reason line speaks of
+    QSet<QString> m_refusedKeys; // what the controller's last refusal named, while it holds
 };
 
 } // namespace sare::ui
