@@ -2,6 +2,7 @@
 
 #include "devices/runtime/SuitSession.h"
 #include "ui/SuitConnection.h"
+#include "ui/SuitStateText.h"
 
 #include <QAbstractButton>
 #include <QMessageBox>
@@ -37,10 +38,35 @@ bool AssistGuard::runSafely(QWidget *dialogParent, const QString &what, std::fun
                     QMessageBox::Yes | QMessageBox::No, dialogParent);
     box.setObjectName(QStringLiteral("assistActiveQuestion"));
     box.button(QMessageBox::Yes)->setText(tr("Disarm and %1").arg(what));
-    box.button(QMessageBox::No)->setText(tr("Keep assisting"));
+    box.button(QMessageBox::No)->setText(tr("&Cancel: keep assisting"));
     box.setDefaultButton(QMessageBox::No);
-    if (box.exec() != QMessageBox::Yes)
+    // Esc is the E-stop here too (EmergencyStopFilter): the question must not stay asked about a
+    // suit that has stopped assisting meanwhile (an E-stop, a fault, a disarm from elsewhere).
+    QTimer watch;
+    watch.setInterval(kPollMs);
+    bool stillAssisting = true;
+    connect(&watch, &QTimer::timeout, &box, [&] {
+        if (!stillAssisting || m_connection.isAssistActive())
+            return;
+        stillAssisting = false;
+        const runtime::SuitSession *s = m_connection.session();
+        const QString state = s ? displayName(s->status().controllerState) : tr("Not connected");
+        box.setIcon(QMessageBox::Information);
+        box.setWindowTitle(tr("Assistance has stopped"));
+        box.setText(tr("The suit no longer assists (%1): nothing needs disarming.\n\n%2 now?")
+                        .arg(state, what.left(1).toUpper() + what.mid(1)));
+        box.button(QMessageBox::Yes)->setText(what.left(1).toUpper() + what.mid(1));
+        box.button(QMessageBox::No)->setText(tr("&Cancel"));
+    });
+    watch.start();
+    const int answer = box.exec();
+    watch.stop();
+    if (answer != QMessageBox::Yes)
         return false;
+    if (!m_connection.isAssistActive()) {
+        action(); // stopped while the question was open: nothing to wait for
+        return true;
+    }
     if (runtime::SuitSession *s = m_connection.session())
         s->disarm();
     m_pending = std::move(action);

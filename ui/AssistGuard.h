@@ -23,7 +23,8 @@ public:
     // Runs action at once when nothing assists. Otherwise asks (a QMessageBox on dialogParent,
     // objectName "assistActiveQuestion"); on Yes disarms and runs action once the controller has
     // left the assist states (after timeoutMs it E-stops the suit and runs action anyway); on No
-    // does nothing. Returns false on No.
+    // does nothing. Returns false on No. Should the suit stop assisting while the question is open
+    // (an E-stop), the question changes to whether to go ahead, and Yes then acts at once.
     bool runSafely(QWidget *dialogParent, const QString &what, std::function<void()> action);
     bool isWaiting() const;
     void setTimeoutMs(int ms) { m_timeoutMs = ms; }

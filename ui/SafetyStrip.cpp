@@ -1,6 +1,7 @@
 #include "ui/SafetyStrip.h"
 
 #include "devices/runtime/SuitSession.h"
+#include "ui/LiveHistory.h"
 #include "ui/SuitConnection.h"
 #include "ui/SuitStateText.h"
 
@@ -11,6 +12,7 @@
 #include <QPushButton>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <cmath>
 
 namespace sare::ui {
 
@@ -137,49 +139,90 @@ SafetyStrip::SafetyStrip(SuitConnection &connection, QWidget *parent)
     refresh();
 }
 
+void SafetyStrip::setLiveHistory(const LiveHistory *history)
+{
+    m_history = history;
+    refresh();
+}
+
+void SafetyStrip::showNoLink(const QString &why, const QString &link)
+{
+    // Not "Disarmed" and "No fault": nothing has answered, so nothing is known about the suit.
+    m_state->setText(tr("No link"));
+    m_state->setStyleSheet(badgeStyle(noLinkColour()));
+    m_fault->setText(why);
+    m_link->setText(link);
+}
+
+QString SafetyStrip::stoppedText(const QString &why) const
+{
+    // What the operator must know to decide on Acknowledge: where the actuator is held, with what
+    // force, and what pressing it will do.
+    QString held = tr("Actuator held");
+    if (m_history) {
+        const auto stroke = m_history->latest(LiveChannel::StrokeMm);
+        const auto thrust = m_history->latest(LiveChannel::ThrustN);
+        if (stroke && std::isfinite(stroke->value) && thrust && std::isfinite(thrust->value))
+            held = tr("Actuator held at %1 mm, %2 N")
+                       .arg(stroke->value, 0, 'f', 0)
+                       .arg(thrust->value, 0, 'f', 0);
+        else if (stroke && std::isfinite(stroke->value))
+            held = tr("Actuator held at %1 mm").arg(stroke->value, 0, 'f', 0);
+    }
+    return tr("%1 %2 — Acknowledge returns it home slowly (Alt+K), then Arm assists again.")
+        .arg(why, held.toHtmlEscaped());
+}
+
 void SafetyStrip::refresh()
 {
     runtime::SuitSession *s = m_connection.session();
     if (!s) {
-        m_state->setText(tr("Not connected"));
-        m_state->setStyleSheet(badgeStyle(QColor(0x54, 0x6e, 0x7a)));
-        m_fault->setText(tr("No suit connected: File ▸ Connect… (Ctrl+K)."));
-        m_link->clear();
+        showNoLink(tr("No suit connected: File ▸ Connect… (Ctrl+K)."), QString());
         m_recording->setText(tr("Not recording"));
         for (QPushButton *b : {m_arm, m_disarm, m_acknowledge})
             b->setEnabled(false);
         return;
     }
     const runtime::SessionStatus st = s->status();
-    m_state->setText(displayName(st.controllerState));
-    m_state->setStyleSheet(badgeStyle(stateColour(st.controllerState)));
-
-    QString fault;
-    if (st.latchedFault != control::FaultCode::None)
-        fault = tr("<b>Fault:</b> %1").arg(faultSentence(st.latchedFault).toHtmlEscaped());
-    else if (st.controllerState == control::ControllerState::EStop)
-        fault = tr("<b>Emergency stop.</b> Acknowledge once it is safe.");
-    else
-        fault = tr("No fault.");
-    if (st.lastRefusal != control::OperatorRefusal::None)
-        fault += tr("<br>Refused: %1")
-                     .arg(QCoreApplication::translate("OperatorRefusal", control::toString(st.lastRefusal))
-                              .toHtmlEscaped());
-    m_fault->setText(fault);
-    m_link->setText(linkWords(st, m_connection.connectionString()));
-    m_recording->setText(st.recording ? tr("● Recording to %1").arg(st.recordingPath) : tr("Not recording"));
-
     const bool up = st.linkState == devices::SuitLink::State::Connected;
     const bool suitAnswers =
         st.statistics.online(devices::NodeId::Sks) && st.statistics.online(devices::NodeId::Actuator);
+    m_recording->setText(st.recording ? tr("● Recording to %1").arg(st.recordingPath) : tr("Not recording"));
+    const bool stopped = st.controllerState == control::ControllerState::Fault ||
+                         st.controllerState == control::ControllerState::EStop;
+    if ((!up || !suitAnswers) && !stopped && st.latchedFault == control::FaultCode::None) {
+        showNoLink(up ? tr("The suit is not answering: check its power and cable.")
+                      : tr("The link to the suit is not up."),
+                   linkWords(st, m_connection.connectionString()));
+    } else {
+        m_state->setText(displayName(st.controllerState));
+        m_state->setStyleSheet(badgeStyle(stateColour(st.controllerState)));
+        QString fault;
+        if (st.controllerState == control::ControllerState::EStop)
+            fault = stoppedText(tr("<b>Emergency stop.</b>"));
+        else if (st.latchedFault != control::FaultCode::None)
+            fault =
+                stopped
+                    ? stoppedText(tr("<b>Fault:</b> %1").arg(faultSentence(st.latchedFault).toHtmlEscaped()))
+                    : tr("<b>Fault:</b> %1").arg(faultSentence(st.latchedFault).toHtmlEscaped());
+        else
+            fault = tr("No fault.");
+        if (st.lastRefusal != control::OperatorRefusal::None)
+            fault +=
+                tr("<br>Refused: %1")
+                    .arg(QCoreApplication::translate("OperatorRefusal", control::toString(st.lastRefusal))
+                             .toHtmlEscaped());
+        m_fault->setText(fault);
+        m_link->setText(linkWords(st, m_connection.connectionString()));
+    }
+
     const QString blocked = m_connection.manualArmBlocked();
     m_arm->setEnabled(blocked.isEmpty() && up && suitAnswers &&
                       st.controllerState == control::ControllerState::Disarmed);
     m_arm->setToolTip(blocked.isEmpty() ? tr("Arm the controller: it assists from the next flexion (Alt+A)")
                                         : tr("Arm by hand is off: %1").arg(blocked));
     m_disarm->setEnabled(m_connection.isAssistActive());
-    m_acknowledge->setEnabled(st.controllerState == control::ControllerState::Fault ||
-                              st.controllerState == control::ControllerState::EStop);
+    m_acknowledge->setEnabled(stopped);
 }
 
 } // namespace sare::ui

@@ -1,7 +1,9 @@
 #pragma once
 // The strip above every screen: the controller state in large type (words on a
 // colour), the latched fault with its sentence, whether the session records,
-// the suit's link, and Arm / Disarm / Acknowledge and the E-stop button.
+// the suit's link, and Arm / Disarm / Acknowledge and the E-stop button. After
+// an E-stop or a fault it says where the actuator is held and what Acknowledge
+// will do; before the suit answers it says "No link", never "Disarmed".
 
 #include "core/control/ControllerState.h"
 
@@ -13,18 +15,26 @@ class QTimer;
 
 namespace sare::ui {
 
+class LiveHistory;
 class SuitConnection;
 
 class SafetyStrip : public QWidget {
     Q_OBJECT
 public:
     explicit SafetyStrip(SuitConnection &connection, QWidget *parent = nullptr);
+    // Where the strip reads the actuator's stroke and force (the GUI's one history); without it the
+    // E-stop line says what Acknowledge does but not where the actuator stands.
+    void setLiveHistory(const LiveHistory *history);
 
 public Q_SLOTS:
     void refresh(); // a timer calls it; the session's signals too
 
 private:
+    QString stoppedText(const QString &why) const;
+    void showNoLink(const QString &why, const QString &link);
+
     SuitConnection &m_connection;
+    const LiveHistory *m_history = nullptr;
     QLabel *m_state = nullptr;
     QLabel *m_link = nullptr;
     QLabel *m_fault = nullptr;

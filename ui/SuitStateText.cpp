@@ -23,17 +23,25 @@ QString displayName(control::ControllerState state)
 
 QColor stateColour(control::ControllerState state)
 {
+    // The one palette of controller states: the strip's badge, the live view's state readout and
+    // band, the connection and fault screens all take their colour from here, so a colour means the
+    // same state everywhere. Each is dark enough for white words on it (badgeStyle).
     switch (state) {
-    case control::ControllerState::Disarmed: return QColor(0x54, 0x6e, 0x7a);
-    case control::ControllerState::Armed: return QColor(0x15, 0x65, 0xc0);
-    case control::ControllerState::Following:
-    case control::ControllerState::Assisting:
-    case control::ControllerState::Repressurising: return QColor(0x2e, 0x7d, 0x32);
-    case control::ControllerState::ReturningHome: return QColor(0x6a, 0x1b, 0x9a);
-    case control::ControllerState::Fault:
-    case control::ControllerState::EStop: return QColor(0xc6, 0x28, 0x28);
+    case control::ControllerState::Disarmed: return QColor(0x54, 0x6e, 0x7a);       // blue grey
+    case control::ControllerState::Armed: return QColor(0x15, 0x65, 0xc0);          // blue
+    case control::ControllerState::Following: return QColor(0x2e, 0x7d, 0x32);      // green
+    case control::ControllerState::Assisting: return QColor(0xb2, 0x5e, 0x00);      // amber
+    case control::ControllerState::Repressurising: return QColor(0x00, 0x79, 0x6b); // teal
+    case control::ControllerState::ReturningHome: return QColor(0x6a, 0x1b, 0x9a);  // purple
+    case control::ControllerState::Fault: return QColor(0xc6, 0x28, 0x28);          // red
+    case control::ControllerState::EStop: return QColor(0x8e, 0x00, 0x00);          // dark red
     }
-    return QColor(0x54, 0x6e, 0x7a);
+    return noLinkColour();
+}
+
+QColor noLinkColour()
+{
+    return QColor(0x61, 0x61, 0x61); // neutral grey: no state is known
 }
 
 QString faultSentence(control::FaultCode code)

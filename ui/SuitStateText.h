@@ -12,7 +12,10 @@
 namespace sare::ui {
 
 QString displayName(control::ControllerState state);
+// The one colour of each controller state, wherever the GUI shows it.
 QColor stateColour(control::ControllerState state);
+// No session, or a link that never came up: no controller state is known.
+QColor noLinkColour();
 // FaultCode's sentence, through tr().
 QString faultSentence(control::FaultCode code);
 // "412 ms", "3.2 MPa": a fault's value or limit in the unit of the parameter it broke.

@@ -21,7 +21,9 @@ StudioWorkstation::StudioWorkstation(storage::StudioDatabase *database, const co
     QObject::connect(&m_connection, &ui::SuitConnection::sessionOpened, &m_history,
                      [this](runtime::SuitSession *) { m_history.clear(); });
     m_window.watchConnection(m_connection, &m_guard);
-    m_window.setSafetyStrip(new ui::SafetyStrip(m_connection));
+    auto *strip = new ui::SafetyStrip(m_connection);
+    strip->setLiveHistory(&m_history); // where the actuator is held after an E-stop
+    m_window.setSafetyStrip(strip);
     addScreens(database, actor);
 }
 

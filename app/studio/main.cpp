@@ -39,9 +39,12 @@ bool asksOnlyForText(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    const std::unique_ptr<QCoreApplication> application =
-        asksOnlyForText(argc, argv) ? std::make_unique<QCoreApplication>(argc, argv)
-                                    : std::make_unique<QApplication>(argc, argv);
+    // Qt's own file dialogs, not the desktop's: a native dialog takes Esc for itself, out of the
+    // reach of the E-stop filter, and cannot be told that Esc stops the suit.
+    QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
+    const std::unique_ptr<QCoreApplication> application = asksOnlyForText(argc, argv)
+                                                              ? std::make_unique<QCoreApplication>(argc, argv)
+                                                              : std::make_unique<QApplication>(argc, argv);
     QCoreApplication &app = *application;
     QCoreApplication::setApplicationName(QStringLiteral("SARE Studio"));
     QCoreApplication::setOrganizationName(QStringLiteral("SARE Studio"));

@@ -1,6 +1,7 @@
 // Quitting (Ctrl+Q, closing the window) or disconnecting while the suit is
 // armed asks first; "keep assisting" leaves everything as it was, "disarm"
-// disarms and only then quits or disconnects.
+// disarms and only then quits or disconnects; an E-stop while asking turns
+// the question into whether to go ahead.
 
 #include "StudioTestRig.h"
 
@@ -9,6 +10,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTimer>
+#include <QWindow>
 
 using namespace sare;
 
@@ -116,6 +118,41 @@ private Q_SLOTS:
                           Qt::LeftButton);
         QVERIFY(asked);
         QTRY_VERIFY_WITH_TIMEOUT(rig.connection.session() == nullptr, kTimeoutMs);
+    }
+
+    void anEStopWhileAskingChangesTheQuestion()
+    {
+        testing::StudioTestRig rig;
+        rig.window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&rig.window));
+        QVERIFY(arm(rig));
+        QString askedFirst, askedAfter, cancelText, noteText;
+        QTimer::singleShot(200, this, [&] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            if (!box)
+                return;
+            askedFirst = box->text();
+            cancelText = box->button(QMessageBox::No)->text();
+            noteText = box->informativeText();
+            QTest::keyClick(box, Qt::Key_Escape); // the E-stop, from inside the question
+            if (!QTest::qWaitFor([&] { return !box->text().contains(QStringLiteral("armed")); }, kTimeoutMs))
+                return box->reject();
+            askedAfter = box->text();
+            ui::captureWidgetToPng(box,
+                                   testing::screenshotPath(QStringLiteral("assist-question-after-estop")));
+            QTest::mouseClick(box->button(QMessageBox::Yes), Qt::LeftButton);
+        });
+        bool ran = false;
+        QVERIFY(rig.workstation.assistGuard().runSafely(&rig.window, QStringLiteral("disconnect"),
+                                                        [&] { ran = true; }));
+        QVERIFY2(askedFirst.contains(QStringLiteral("Disarm the suit")), qPrintable(askedFirst));
+        QCOMPARE(cancelText, QStringLiteral("&Cancel: keep assisting"));
+        QVERIFY2(
+            noteText.contains(QStringLiteral("Esc is the E-stop; cancel with the Cancel button or Alt+C")),
+            qPrintable(noteText));
+        QVERIFY2(askedAfter.contains(QStringLiteral("no longer assists (E-stop)")), qPrintable(askedAfter));
+        QVERIFY(ran); // no disarm to wait for: the stopped suit is disconnected at once
+        QCOMPARE(rig.state(), control::ControllerState::EStop);
     }
 
     void quitWhileDisarmedDoesNotAsk()

@@ -1,13 +1,17 @@
 // Esc stops the suit from every screen, from an open modal dialog (About) and
 // from an open menu, and so does the strip's button: each time the controller
-// of the simulated suit reaches its E-stop state.
+// of the simulated suit reaches its E-stop state. Every dialog says so and
+// cancels on Alt+C instead.
 
 #include "StudioTestRig.h"
 #include "ui/AboutDialog.h"
 
 #include <QApplication>
+#include <QInputDialog>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTimer>
@@ -140,6 +144,50 @@ private Q_SLOTS:
         // Other keys pass untouched.
         QTest::keyClick(rig.window.windowHandle(), Qt::Key_A);
         QCOMPARE(rig.estop.stopsRequested(), 1);
+    }
+
+    void everyDialogSaysEscIsTheEStopAndCancelsOnAltC()
+    {
+        testing::StudioTestRig rig; // its filter; the dialogs stand alone, so each takes the keys
+        // A dialog Qt builds (the Save set name question), a message box, and the About dialog.
+        QInputDialog input;
+        input.setLabelText(QStringLiteral("Name of the set:"));
+        input.show();
+        input.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&input));
+        auto *note = input.findChild<QLabel *>(QStringLiteral("escapeNote"));
+        QVERIFY(note);
+        QCOMPARE(note->text(), QStringLiteral("Esc is the E-stop; cancel with the Cancel button or Alt+C."));
+        QVERIFY(note->isVisible());
+        bool cancelled = false;
+        connect(&input, &QDialog::rejected, this, [&] { cancelled = true; });
+        QTest::keyClick(&input, Qt::Key_Escape);
+        QVERIFY(input.isVisible()); // Esc stopped; it did not cancel
+        QVERIFY(!cancelled);
+        input.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&input));
+        QTest::keyClick(&input, Qt::Key_C, Qt::AltModifier);
+        QTRY_VERIFY(cancelled); // a mnemonic animates the click
+        QVERIFY(!input.isVisible());
+
+        QMessageBox box(QMessageBox::Question, QStringLiteral("Load"), QStringLiteral("Load the set?"),
+                        QMessageBox::Ok | QMessageBox::Cancel);
+        box.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&box));
+        QVERIFY2(box.informativeText().contains(QStringLiteral("Esc is the E-stop")),
+                 qPrintable(box.informativeText()));
+        QCOMPARE(box.button(QMessageBox::Cancel)->text(), QStringLiteral("&Cancel"));
+        box.show(); // shown again: said once
+        QCOMPARE(box.informativeText().count(QStringLiteral("E-stop")), 1);
+        box.close();
+
+        ui::AboutDialog about;
+        about.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&about));
+        note = about.findChild<QLabel *>(QStringLiteral("escapeNote"));
+        QVERIFY(note);
+        QVERIFY2(note->text().contains(QStringLiteral("Alt+C")), qPrintable(note->text()));
+        ui::captureWidgetToPng(&about, testing::screenshotPath(QStringLiteral("about-escape-note")));
     }
 
     void withoutASessionEscIsHarmless()

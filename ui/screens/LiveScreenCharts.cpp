@@ -1,6 +1,7 @@
 #include "ui/screens/LiveScreenCharts.h"
 
 #include "core/control/ControllerState.h"
+#include "ui/SuitStateText.h"
 
 #include <QCoreApplication>
 #include <algorithm>
@@ -130,34 +131,11 @@ void LiveScreenCharts::showStates(const LiveHistory &history, TimeSpan span)
 
 QColor LiveScreenCharts::stateColor(int state)
 {
-    using control::ControllerState;
-    switch (ControllerState(state)) {
-    case ControllerState::Disarmed: return QColor(150, 150, 150);
-    case ControllerState::Armed: return QColor(70, 130, 200);
-    case ControllerState::Following: return QColor(60, 170, 90);
-    case ControllerState::Assisting: return QColor(240, 160, 40);
-    case ControllerState::Fault: return QColor(210, 50, 50);
-    case ControllerState::ReturningHome: return QColor(150, 110, 200);
-    case ControllerState::EStop: return QColor(150, 20, 20);
-    case ControllerState::Repressurising: return QColor(60, 160, 160);
-    }
-    return QColor(120, 120, 120);
+    return stateColour(control::ControllerState(state)); // the strip's badge and the band agree
 }
 
 QString LiveScreenCharts::stateName(int state)
 {
-    using control::ControllerState;
-    switch (ControllerState(state)) {
-    case ControllerState::Disarmed: return trLive("Disarmed");
-    case ControllerState::Armed: return trLive("Armed");
-    case ControllerState::Following: return trLive("Following");
-    case ControllerState::Assisting: return trLive("Assisting");
-    case ControllerState::Fault: return trLive("Fault");
-    case ControllerState::ReturningHome: return trLive("Returning home");
-    case ControllerState::EStop: return trLive("E-stop");
-    case ControllerState::Repressurising: return trLive("Re-pressurising");
-    }
-    return trLive("Unknown");
+    return displayName(control::ControllerState(state));
 }
-
 } // namespace sare::ui
