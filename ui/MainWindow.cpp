@@ -11,6 +11,7 @@
 #include <QGuiApplication>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -53,7 +54,17 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 void MainWindow::addScreen(const QString &id, QWidget *screen, const QString &title)
 {
     screen->setProperty("screenId", id);
+    pressOnReturn(screen);
     m_tabs->addTab(screen, title);
+}
+
+void MainWindow::pressOnReturn(QWidget *widget)
+{
+    // Outside a dialog a push button takes only Space; operators press Return on the button they
+    // tabbed to. autoDefault gives Return to the focused button (and, outside dialogs, draws no
+    // default frame, so nothing changes on screen).
+    for (QPushButton *button : widget->findChildren<QPushButton *>())
+        button->setAutoDefault(true);
 }
 
 bool MainWindow::showScreen(const QString &id)
@@ -91,6 +102,7 @@ void MainWindow::setConnectionText(const QString &text, bool online)
 void MainWindow::setSafetyStrip(QWidget *strip)
 {
     strip->setParent(centralWidget());
+    pressOnReturn(strip);
     m_frame->insertWidget(0, strip);
 }
 

@@ -21,6 +21,7 @@ public:
     explicit MainWindow(QWidget *parent = nullptr);
 
     // id is what --screen names ("connection", "live", "thresholds", "fitting", "faults", ...).
+    // Return presses the screen's focused push button.
     void addScreen(const QString &id, QWidget *screen, const QString &title);
     bool showScreen(const QString &id); // false when no screen has that id
     QStringList screenIds() const;
@@ -54,6 +55,7 @@ private:
     void buildMenus();
     void refreshConnectionText();
     void fitToScreen();
+    static void pressOnReturn(QWidget *widget);
 
     QTabWidget *m_tabs = nullptr;
     QVBoxLayout *m_frame = nullptr;

@@ -8,6 +8,7 @@
 #include <QGuiApplication>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
@@ -150,6 +151,25 @@ private Q_SLOTS:
                                                                        .arg(w.frameGeometry().y())
                                                                        .arg(w.frameGeometry().width())
                                                                        .arg(w.frameGeometry().height())));
+    }
+    void testReturnPressesTheFocusedButton()
+    {
+        sare::ui::MainWindow w;
+        auto *screen = new QWidget;
+        auto *first = new QPushButton("First", screen);
+        auto *second = new QPushButton("Second", screen);
+        second->move(0, 40);
+        w.addScreen("buttons", screen, "Buttons");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        int firstClicks = 0, secondClicks = 0;
+        connect(first, &QPushButton::clicked, this, [&] { ++firstClicks; });
+        connect(second, &QPushButton::clicked, this, [&] { ++secondClicks; });
+        second->setFocus();
+        QTest::keyClick(second, Qt::Key_Return);
+        QTest::keyClick(second, Qt::Key_Enter);
+        QCOMPARE(secondClicks, 2);
+        QCOMPARE(firstClicks, 0);
     }
     void testFitsA1024x640Screen()
     {
