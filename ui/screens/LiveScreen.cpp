@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollBar>
+#include <QShortcut>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
@@ -75,6 +76,24 @@ LiveScreen::LiveScreen(LiveHistory &history, SuitConnection &connection, QWidget
         updateReadouts();
     });
     connect(m_scroll, &QScrollBar::valueChanged, this, &LiveScreen::scrollTo);
+    // Holding the slider pauses, so the view stops running away under the mouse before it moves.
+    connect(m_scroll, &QScrollBar::sliderPressed, this, [this] {
+        if (isFollowing())
+            pause();
+    });
+    connect(m_scroll, &QScrollBar::sliderReleased, this, &LiveScreen::refresh);
+    // The history by keyboard, wherever the focus is on this screen.
+    const auto key = [this](QKeySequence sequence, auto slot) {
+        auto *shortcut = new QShortcut(sequence, this);
+        shortcut->setContext(Qt::WidgetWithChildrenShortcut);
+        connect(shortcut, &QShortcut::activated, this, slot);
+    };
+    key(QKeySequence(Qt::Key_End), [this] { follow(); });
+    key(QKeySequence(Qt::Key_Home), [this] { m_scroll->triggerAction(QAbstractSlider::SliderToMinimum); });
+    key(QKeySequence(Qt::Key_PageUp),
+        [this] { m_scroll->triggerAction(QAbstractSlider::SliderPageStepSub); });
+    key(QKeySequence(Qt::Key_PageDown),
+        [this] { m_scroll->triggerAction(QAbstractSlider::SliderPageStepAdd); });
     connect(&m_connection, &SuitConnection::sessionOpened, this, &LiveScreen::watchSession);
     connect(&m_connection, &SuitConnection::sessionClosing, this,
             [this](runtime::SuitSession *s) { disconnect(s, nullptr, this, nullptr); });
@@ -94,6 +113,7 @@ QWidget *LiveScreen::buildControls()
     m_follow = new QPushButton(bar);
     m_follow->setObjectName(QStringLiteral("liveFollowButton"));
     connect(m_follow, &QPushButton::clicked, this, [this] { isFollowing() ? pause() : follow(); });
+    m_follow->setToolTip(tr("Pause the view, or follow the newest data again (End)"));
     m_window = new QComboBox(bar);
     m_window->setObjectName(QStringLiteral("liveWindowCombo"));
     for (double s : windowChoicesS())
@@ -244,6 +264,10 @@ void LiveScreen::refresh()
 
 void LiveScreen::updateScrollBar(double oldestS, double newestS)
 {
+    // While the operator holds the slider it is theirs: a new range or value each refresh would
+    // move it under the mouse (the view is paused there; the release brings the bar up to date).
+    if (m_scroll->isSliderDown())
+        return;
     const double window = m_span.toS - m_span.fromS;
     const int maximum = std::max(0, int(std::lround((newestS - oldestS - window) / kScrollStepS)));
     const int value =
