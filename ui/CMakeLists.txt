@@ -27,7 +27,7 @@ target_sources(sare_ui PRIVATE
   screens/AuditTrailView.h screens/AuditTrailView.cpp
   screens/PendingChangesPanel.h screens/PendingChangesPanel.cpp
   screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp
-  plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp
+  plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp plot/TimePlotStackBand.cpp
   screens/LiveScreenTimeline.h screens/LiveScreenTimeline.cpp
   screens/LiveScreenCharts.h screens/LiveScreenCharts.cpp
   widgets/NumericReadout.h widgets/NumericReadout.cpp

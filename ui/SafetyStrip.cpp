@@ -68,6 +68,10 @@ SafetyStrip::SafetyStrip(SuitConnection &connection, QWidget *parent)
     m_fault->setObjectName(QStringLiteral("activeFault"));
     m_fault->setWordWrap(true);
     m_fault->setFont(scaled(font(), 1.25, false));
+    // Two lines whatever it says (a fault's sentence, the E-stop's held stroke): the strip keeps its
+    // height, so the screens under it do not jump as the state changes.
+    m_fault->setMinimumHeight(m_fault->fontMetrics().lineSpacing() * 2);
+    m_fault->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     m_link = new QLabel(this);
     m_link->setObjectName(QStringLiteral("stripLink"));
     m_link->setWordWrap(true);
@@ -169,8 +173,7 @@ QString SafetyStrip::stoppedText(const QString &why) const
         else if (stroke && std::isfinite(stroke->value))
             held = tr("Actuator held at %1 mm").arg(stroke->value, 0, 'f', 0);
     }
-    return tr("%1 %2 — Acknowledge returns it home slowly (Alt+K), then Arm assists again.")
-        .arg(why, held.toHtmlEscaped());
+    return tr("%1 %2 — Acknowledge returns it home (Alt+K).").arg(why, held.toHtmlEscaped());
 }
 
 void SafetyStrip::refresh()

@@ -5,6 +5,7 @@
 
 #include "StudioTestRig.h"
 #include "ui/AboutDialog.h"
+#include "ui/LiveHistory.h"
 
 #include <QApplication>
 #include <QInputDialog>
@@ -126,6 +127,42 @@ private Q_SLOTS:
         QTRY_VERIFY(acknowledge->isEnabled());
         QTest::mouseClick(acknowledge, Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(rig.state() != control::ControllerState::EStop, kTimeoutMs);
+    }
+
+    void theStripSaysWhereTheActuatorIsHeldAndWhatAcknowledgeDoes()
+    {
+        testing::StudioTestRig rig;
+        rig.window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&rig.window));
+        auto *state = rig.window.findChild<QLabel *>(QStringLiteral("controllerState"));
+        auto *fault = rig.window.findChild<QLabel *>(QStringLiteral("activeFault"));
+        QCOMPARE(state->text(), QStringLiteral("No link")); // not "Disarmed": nothing answered yet
+        QVERIFY(freshSession(rig));
+        QTRY_COMPARE(state->text(), QStringLiteral("Disarmed"));
+        // Armed, the simulated worker stoops and the actuator follows; stop it out there.
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                if (!rig.connection.isAssistActive() && rig.state() == control::ControllerState::Disarmed)
+                    rig.connection.session()->arm();
+                const auto stroke = rig.workstation.history().latest(ui::LiveChannel::StrokeMm);
+                return rig.connection.isAssistActive() && stroke && stroke->value > 5.0;
+            },
+            20000));
+        rig.connection.emergencyStop();
+        QTRY_COMPARE_WITH_TIMEOUT(rig.state(), control::ControllerState::EStop, kTimeoutMs);
+        QTRY_VERIFY(fault->text().contains(QStringLiteral("Actuator held at")));
+        QVERIFY2(fault->text().contains(QStringLiteral(" mm, ")) &&
+                     fault->text().contains(QStringLiteral(" N")),
+                 qPrintable(fault->text()));
+        QVERIFY2(fault->text().contains(QStringLiteral("Acknowledge returns it home (Alt+K)")),
+                 qPrintable(fault->text()));
+        QCOMPARE(state->text(), QStringLiteral("E-stop"));
+        QVERIFY(rig.capture(QStringLiteral("estop-strip")));
+        rig.window.resize(1600, 1000);
+        QTest::qWait(250);
+        QVERIFY(ui::captureWidgetToPng(&rig.window,
+                                       testing::screenshotPath(QStringLiteral("estop-strip-1600x1000")))
+                    .isEmpty());
     }
 
     void escThroughThePlatformWindowStopsOnce()

@@ -20,7 +20,7 @@ private Q_SLOTS:
         rig.settle();
         const QList<QCPAxisRect *> rects = rig.plot()->axisRects();
         QCOMPARE(rects.size(), rig.screen->plot()->paneCount());
-        QVERIFY(rects.size() >= 6);
+        QVERIFY(rects.size() >= 5);
         int timeLabels = 0;
         for (QCPAxisRect *r : rects) {
             QCOMPARE(r->left(), rects.front()->left());
@@ -29,14 +29,26 @@ private Q_SLOTS:
             timeLabels += r->axis(QCPAxis::atBottom)->label().isEmpty() ? 0 : 1;
         }
         QCOMPARE(timeLabels, 1);
-        // % and ° on separate axes of the strain pane.
-        QCOMPARE(rects[1]->axis(QCPAxis::atLeft)->label(), QStringLiteral("strain (%)"));
-        QCOMPARE(rects[1]->axis(QCPAxis::atRight)->label(), QStringLiteral("flexion (°)"));
-        QVERIFY(rects[1]->axis(QCPAxis::atRight)->visible());
-        // Every live signal is drawn, thrust and line pressure included.
-        for (LiveChannel c : {LiveChannel::PressureKpa, LiveChannel::StrainPct, LiveChannel::LumbarFlexionDeg,
-                              LiveChannel::CurvaturePerM, LiveChannel::StrokeMm, LiveChannel::StrokeCommandMm,
-                              LiveChannel::ThrustN, LiveChannel::LinePressureMpa})
+        // % and ° on separate axes of the strain pane; one trace, the right axis reads it as flexion
+        // (20 % is 57° for the default sensor), so no second line hides the strain.
+        const int strainPane = rig.screen->charts()->strainPane();
+        QCOMPARE(rig.screen->plot()->paneLabel(strainPane, ui::TimePlotStack::Side::Left),
+                 QStringLiteral("strain (%)"));
+        QCOMPARE(rig.screen->plot()->paneLabel(strainPane, ui::TimePlotStack::Side::Right),
+                 QStringLiteral("flexion (°)"));
+        QCPAxis *percent = rects[strainPane]->axis(QCPAxis::atLeft);
+        QCPAxis *degrees = rects[strainPane]->axis(QCPAxis::atRight);
+        QVERIFY(degrees->visible());
+        QVERIFY(qAbs(degrees->range().upper - percent->range().upper * 57.2958 / 20.0) < 0.01);
+        QCOMPARE(rig.screen->charts()->seriesOf(LiveChannel::LumbarFlexionDeg), -1);
+        QCOMPARE(rig.screen->charts()->seriesOf(LiveChannel::CurvaturePerM), -1);
+        // No rotated axis titles: they ran into each other in short panes.
+        for (QCPAxisRect *r : rects)
+            QVERIFY(r->axis(QCPAxis::atLeft)->label().isEmpty());
+        // Every other live signal is drawn, thrust and line pressure included.
+        for (LiveChannel c :
+             {LiveChannel::PressureKpa, LiveChannel::StrainPct, LiveChannel::StrokeMm,
+              LiveChannel::StrokeCommandMm, LiveChannel::ThrustN, LiveChannel::LinePressureMpa})
             QVERIFY2(rig.screen->plot()->pointCount(rig.screen->charts()->seriesOf(c)) > 700,
                      qPrintable(QString::number(int(c))));
         // The controller-state band: Disarmed, then Following.

@@ -1,10 +1,11 @@
 // TimePlotStack on its own: panes share the time range, data in and out,
-// levels shown and hidden, bad ids ignored.
+// levels shown and hidden, bad ids ignored, a right axis linked to the left.
 
 #include "ui/plot/TimePlotStack.h"
 
 #include <QTest>
 #include <cmath>
+#include <qcustomplot.h>
 #include <vector>
 
 using sare::devices::LiveSample;
@@ -30,6 +31,34 @@ private Q_SLOTS:
         QTRY_VERIFY(plot.replotCount() > 0);
         QCOMPARE(plot.plotAreaLeft(a), plot.plotAreaLeft(b));
         QCOMPARE(plot.plotAreaRight(a), plot.plotAreaRight(b));
+    }
+
+    void aLinkedRightAxisReadsTheLeftInItsOwnUnit()
+    {
+        TimePlotStack plot;
+        const int pane = plot.addPane(QStringLiteral("strain (%)"), QStringLiteral("flexion (°)"));
+        const int s = plot.addSeries(pane, TimePlotStack::Side::Left, QStringLiteral("strain"), Qt::green);
+        plot.linkRightAxis(pane, 1.0, 2.865);
+        std::vector<LiveSample> samples;
+        for (int i = 0; i <= 100; ++i)
+            samples.push_back({i * 0.01, i * 0.2}); // 0 .. 20 %
+        plot.replaceData(s, samples);
+        plot.setTimeRange(0.0, 1.0);
+        plot.resize(600, 300);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        plot.redraw();
+        QTRY_VERIFY(plot.replotCount() > 0);
+        auto *qcp = plot.findChild<QCustomPlot *>();
+        QCPAxis *left = qcp->axisRect(0)->axis(QCPAxis::atLeft);
+        QCPAxis *right = qcp->axisRect(0)->axis(QCPAxis::atRight);
+        QVERIFY(left->range().contains(0.0) && left->range().contains(20.0));
+        QVERIFY(qAbs(right->range().lower - (1.0 + 2.865 * left->range().lower)) < 1e-9);
+        QVERIFY(qAbs(right->range().upper - (1.0 + 2.865 * left->range().upper)) < 1e-9);
+        // The titles sit inside the pane, level, over room the data leave free at the top.
+        QVERIFY(left->label().isEmpty());
+        QCOMPARE(plot.paneLabel(pane, TimePlotStack::Side::Left), QStringLiteral("strain (%)"));
+        QVERIFY(left->coordToPixel(20.0) > qcp->axisRect(0)->top() + plot.fontMetrics().height());
     }
 
     void dataInAndOut()

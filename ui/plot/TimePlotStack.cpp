@@ -75,10 +75,7 @@ int TimePlotStack::addPane(const QString &leftLabel, const QString &rightLabel, 
     rect->setRangeDrag(Qt::Horizontal);
     rect->setRangeZoom(Qt::Horizontal);
     rect->axis(QCPAxis::atTop)->setVisible(false);
-    rect->axis(QCPAxis::atLeft)->setLabel(leftLabel);
-    QCPAxis *right = rect->axis(QCPAxis::atRight);
-    right->setVisible(!rightLabel.isEmpty());
-    right->setLabel(rightLabel);
+    rect->axis(QCPAxis::atRight)->setVisible(!rightLabel.isEmpty());
     QCPAxis *time = rect->axis(QCPAxis::atBottom);
     connect(time, qOverload<const QCPRange &>(&QCPAxis::rangeChanged), this, [this, time](const QCPRange &r) {
         if (m_settingRange)
@@ -94,6 +91,9 @@ int TimePlotStack::addPane(const QString &leftLabel, const QString &rightLabel, 
     Pane pane;
     pane.rect = rect;
     pane.hasRight = !rightLabel.isEmpty();
+    pane.label[0] = leftLabel;
+    pane.label[1] = rightLabel;
+    addTitles(pane);
     pane.cursor = new QCPItemStraightLine(m_plot);
     pane.cursor->setClipAxisRect(rect);
     for (QCPItemPosition *p : {pane.cursor->point1, pane.cursor->point2})
@@ -113,6 +113,7 @@ int TimePlotStack::addBandPane(const QString &label)
     Pane &p = m_panes[std::size_t(pane)];
     p.band = true;
     p.fixed[0] = true;
+    p.title[0]->setVisible(false); // the intervals name themselves
     QCPAxis *left = p.rect->axis(QCPAxis::atLeft);
     left->setRange(0.0, 1.0);
     left->setTicks(false);
@@ -164,8 +165,11 @@ int TimePlotStack::addLevel(int pane, const QString &label, const QColor &color,
     level.text->setPositionAlignment(Qt::AlignLeft | (below ? Qt::AlignTop : Qt::AlignBottom));
     for (QCPItemPosition *pos : {level.line->point1, level.line->point2, level.text->position})
         pos->setAxes(p.rect->axis(QCPAxis::atBottom), p.rect->axis(QCPAxis::atLeft));
-    level.text->position->setAxisRect(p.rect);
-    level.text->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
+    // Just right of the pane's titles, so the two never cover each other.
+    level.text->position->setTypeX(QCPItemPosition::ptAbsolute);
+    level.text->position->setParentAnchorX((p.hasRight ? p.title[1] : p.title[0])->topRight);
+    level.pane = pane;
+    level.below = below;
     m_levels.push_back(level);
     const int id = int(m_levels.size()) - 1;
     setLevel(id, kNaN, label);
@@ -185,7 +189,7 @@ void TimePlotStack::setLevel(int id, double value, const QString &label)
     if (shown) {
         level.line->point1->setCoords(0.0, value);
         level.line->point2->setCoords(1.0, value);
-        level.text->position->setCoords(0.005, value);
+        level.text->position->setCoords(fontMetrics().averageCharWidth(), value);
     }
 }
 
@@ -239,65 +243,6 @@ double TimePlotStack::valueAt(int series, double timeS) const
     const auto after = std::upper_bound(data->constBegin(), data->constEnd(), timeS,
                                         [](double t, const QCPGraphData &d) { return t < d.key; });
     return after == data->constBegin() ? kNaN : (after - 1)->value;
-}
-
-void TimePlotStack::setBand(int pane, const std::vector<BandSegment> &segments)
-{
-    Pane &p = m_panes[std::size_t(pane)];
-    QCPAxis *time = p.rect->axis(QCPAxis::atBottom);
-    QCPAxis *value = p.rect->axis(QCPAxis::atLeft);
-    while (p.bandRects.size() < segments.size()) {
-        auto *rect = new QCPItemRect(m_plot);
-        rect->setClipAxisRect(p.rect);
-        rect->setPen(Qt::NoPen);
-        auto *text = new QCPItemText(m_plot);
-        text->setClipAxisRect(p.rect);
-        text->setFont(font());
-        for (QCPItemPosition *pos : {rect->topLeft, rect->bottomRight, text->position})
-            pos->setAxes(time, value);
-        p.bandRects.push_back(rect);
-        p.bandTexts.push_back(text);
-    }
-    const double span = std::max(1e-9, time->range().size());
-    const double pxPerS = p.rect->width() > 0 ? p.rect->width() / span : 0.0;
-    for (std::size_t i = 0; i < p.bandRects.size(); ++i) {
-        const bool used = i < segments.size();
-        p.bandRects[i]->setVisible(used);
-        p.bandTexts[i]->setVisible(false);
-        if (!used)
-            continue;
-        const BandSegment &s = segments[i];
-        p.bandRects[i]->topLeft->setCoords(s.t0S, 1.0);
-        p.bandRects[i]->bottomRight->setCoords(s.t1S, 0.0);
-        p.bandRects[i]->setBrush(s.color);
-        // The state's name where the interval is wide enough to hold it.
-        const double t0 = std::max(s.t0S, time->range().lower), t1 = std::min(s.t1S, time->range().upper);
-        if ((t1 - t0) * pxPerS > textWidth(s.text)) {
-            QCPItemText *text = p.bandTexts[i];
-            text->setText(s.text);
-            text->setColor(s.color.lightnessF() > 0.55 ? Qt::black : Qt::white);
-            text->position->setCoords(0.5 * (t0 + t1), 0.5);
-            text->setVisible(true);
-        }
-    }
-    p.bandShown = int(segments.size());
-}
-
-int TimePlotStack::textWidth(const QString &text)
-{
-    // Measured once per name, not per frame: a text layout costs more than the band itself.
-    const auto known = m_textWidths.constFind(text);
-    if (known != m_textWidths.constEnd())
-        return *known;
-    const QFontMetrics metrics(font());
-    const int width = metrics.horizontalAdvance(text) + metrics.averageCharWidth();
-    m_textWidths.insert(text, width);
-    return width;
-}
-
-int TimePlotStack::bandSegmentsShown(int pane) const
-{
-    return m_panes[std::size_t(pane)].bandShown;
 }
 
 void TimePlotStack::setTimeRange(double t0S, double t1S)
@@ -355,12 +300,18 @@ void TimePlotStack::rescale(int pane, Side side)
     QCPAxis *axis = valueAxis(pane, side);
     const QCPRange current = axis->range();
     const double wanted = std::max(p.minSpan[sideIndex(side)], data.size() * 1.16);
+    // The titles take the top of the pane: the data stay below them.
+    const double titled = p.title[0]->visible() && p.rect->height() > 0
+                              ? std::min(0.35, 1.2 * fontMetrics().height() / double(p.rect->height()))
+                              : 0.0;
+    const QCPRange usable(current.lower, current.upper - titled * current.size());
     // Hysteresis: keep the axis while the data fit and fill a fair part of it, so ticks
     // (and the tick labels' width) do not change every frame.
-    if (current.contains(data.lower) && current.contains(data.upper) && current.size() <= 2.5 * wanted)
+    if (usable.contains(data.lower) && usable.contains(data.upper) &&
+        current.size() <= 2.5 * wanted / (1 - titled))
         return;
-    const double mid = data.center();
-    axis->setRange(mid - wanted / 2, mid + wanted / 2);
+    const double lower = data.center() - wanted / 2;
+    axis->setRange(lower, lower + wanted / (1.0 - titled));
 }
 
 void TimePlotStack::redraw()
@@ -372,9 +323,16 @@ void TimePlotStack::redraw()
             for (QCPAxis *axis : {p.rect->axis(QCPAxis::atLeft), p.rect->axis(QCPAxis::atRight)})
                 axis->ticker()->setTickCount(std::clamp(p.rect->height() / tickSpacing, 2, 6));
         rescale(pane, Side::Left);
-        if (m_panes[std::size_t(pane)].hasRight)
+        if (p.linked) {
+            const QCPRange left = p.rect->axis(QCPAxis::atLeft)->range();
+            p.rect->axis(QCPAxis::atRight)
+                ->setRange(p.linkOffset + p.linkFactor * left.lower,
+                           p.linkOffset + p.linkFactor * left.upper);
+        } else if (p.hasRight) {
             rescale(pane, Side::Right);
+        }
     }
+    placeLevelLabels();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -390,7 +348,15 @@ int TimePlotStack::plotAreaRight(int pane) const
 
 QString TimePlotStack::paneLabel(int pane, Side side) const
 {
-    return valueAxis(pane, side)->label();
+    return m_panes[std::size_t(pane)].label[sideIndex(side)];
+}
+
+void TimePlotStack::linkRightAxis(int pane, double offset, double factor)
+{
+    Pane &p = m_panes[std::size_t(pane)];
+    p.linked = std::isfinite(offset) && std::isfinite(factor) && factor != 0.0;
+    p.linkOffset = offset;
+    p.linkFactor = factor;
 }
 
 } // namespace sare::ui

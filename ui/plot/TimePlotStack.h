@@ -52,6 +52,9 @@ public:
     // Fixed value range; otherwise the axis follows the data in view, never narrower than minSpan.
     void setValueRange(int pane, Side side, double lower, double upper);
     void setMinimumSpan(int pane, Side side, double span);
+    // The right axis reads offset + factor × the left one: one signal in two units (strain in %,
+    // flexion in °), drawn once instead of twice on top of itself.
+    void linkRightAxis(int pane, double offset, double factor);
     // A labelled horizontal line (a threshold); returns its id. setLevel(NaN) hides it.
     // below: the label sits under the line (two close levels keep their labels apart).
     int addLevel(int pane, const QString &label, const QColor &color, Qt::PenStyle style, bool below = false);
@@ -105,6 +108,13 @@ private:
         std::vector<QCPItemRect *> bandRects;
         std::vector<QCPItemText *> bandTexts;
         int bandShown = 0;
+        // The axis titles, written level inside the plot's top corners: a rotated label is
+        // longer than a short pane is high and runs into its neighbours' (1024x640).
+        QString label[2];
+        QCPItemText *title[2] = {nullptr, nullptr};
+        bool linked = false;
+        double linkOffset = 0.0;
+        double linkFactor = 1.0;
     };
     struct Series {
         QCPGraph *graph = nullptr;
@@ -115,10 +125,14 @@ private:
         QCPItemStraightLine *line = nullptr;
         QCPItemText *text = nullptr;
         double value = 0.0;
+        int pane = 0;
+        bool below = false;
     };
     QCPAxis *valueAxis(int pane, Side side) const;
     void rescale(int pane, Side side);
     void applyLook();
+    void addTitles(Pane &pane);
+    void placeLevelLabels();
     void relabelTimeAxes();
     int textWidth(const QString &text);
 

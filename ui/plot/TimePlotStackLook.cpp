@@ -20,6 +20,47 @@ void TimePlotStack::relabelTimeAxes()
     }
 }
 
+void TimePlotStack::addTitles(Pane &pane)
+{
+    // Both at the top left, the right axis's title after the left's with an arrow to its axis: the
+    // top right corner is where a following view draws the newest samples.
+    for (int side = 0; side < 2; ++side) {
+        auto *title = new QCPItemText(m_plot);
+        title->setLayer(QStringLiteral("axes")); // above the traces
+        title->setClipToAxisRect(false);
+        title->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
+        if (side == 0) {
+            title->position->setType(QCPItemPosition::ptAxisRectRatio);
+            title->position->setAxisRect(pane.rect);
+            title->position->setCoords(0.0, 0.0);
+            title->setText(pane.label[0]);
+        } else {
+            title->position->setType(QCPItemPosition::ptAbsolute);
+            title->position->setParentAnchor(pane.title[0]->topRight);
+            title->position->setCoords(0.0, 0.0);
+            title->setText(tr("%1 \u2192").arg(pane.label[1])); // "flexion (°) →"
+        }
+        title->setVisible(!pane.label[side].isEmpty());
+        title->setSelectable(false);
+        pane.title[side] = title;
+    }
+}
+
+void TimePlotStack::placeLevelLabels()
+{
+    // A label goes on the side of its line that has room for it in the pane, so a threshold near
+    // an edge of the value axis keeps its words (the trial view's "end 3 %" lost its lower half).
+    const int room = fontMetrics().height();
+    for (Level &l : m_levels) {
+        if (!l.line->visible())
+            continue;
+        const QCPAxisRect *rect = m_panes[std::size_t(l.pane)].rect;
+        const double y = rect->axis(QCPAxis::atLeft)->coordToPixel(l.value);
+        const bool below = l.below ? y + room <= rect->bottom() : y - room < rect->top();
+        l.text->setPositionAlignment(Qt::AlignLeft | (below ? Qt::AlignTop : Qt::AlignBottom));
+    }
+}
+
 void TimePlotStack::applyLook()
 {
     m_textWidths.clear();
@@ -35,8 +76,10 @@ void TimePlotStack::applyLook()
         m_background->setBrush(pal.brush(QPalette::Base));
     QFont tickFont = font();
     const QFontMetrics metrics(tickFont);
-    // Room for "−000.0" and a label, so the plot edge does not move with the digits.
-    const int leftMin = metrics.horizontalAdvance(QStringLiteral("\u2212000.0")) + 2 * metrics.height();
+    // Room for "−000.0", so the plot edge does not move with the digits (the titles are inside).
+    const int leftMin = metrics.horizontalAdvance(QStringLiteral("\u2212000.0")) + metrics.height();
+    QColor veil = base; // behind a title: the trace under it shows faintly, the words read
+    veil.setAlphaF(0.7f);
     for (Pane &p : m_panes) {
         p.rect->setMinimumMargins(
             QMargins(leftMin, metrics.height() / 3, leftMin, 0)); // right: the same for ° and N
@@ -54,6 +97,12 @@ void TimePlotStack::applyLook()
             axis->grid()->setZeroLinePen(QPen(grid, 1));
         }
         p.cursor->setPen(QPen(text, 1, Qt::DashLine));
+        for (QCPItemText *t : p.title) {
+            t->setFont(tickFont);
+            t->setColor(text);
+            t->setBrush(veil);
+            t->setPadding(QMargins(metrics.averageCharWidth() / 2, 0, metrics.averageCharWidth() / 2, 0));
+        }
         for (QCPItemText *t : p.bandTexts)
             t->setFont(font());
     }

@@ -203,6 +203,7 @@ void LiveScreen::updateThresholds()
     const runtime::SuitSession *session = m_connection.session();
     const control::ControllerSettings &s = session ? session->activeSettings() : m_connection.settings();
     m_charts->setThresholds(s.activationPressureKpa, s.activationPressureKpa + s.activationHysteresisKpa);
+    m_charts->setSpine(session ? session->recordingSetup().spine : model::SpineCurvatureParameters{});
     refresh();
 }
 

@@ -1,11 +1,13 @@
 #include "ui/screens/LiveScreenCharts.h"
 
 #include "core/control/ControllerState.h"
+#include "core/model/SpineCurvature.h"
 #include "ui/SuitStateText.h"
 
 #include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace sare::ui {
 
@@ -23,8 +25,11 @@ LiveScreenCharts::LiveScreenCharts(TimePlotStack &plot) : m_plot(plot)
 {
     m_seriesOf.fill(-1);
     const int pressure = plot.addPane(trLive("pressure (kPa)"), {}, 5);
-    const int strain = plot.addPane(trLive("strain (%)"), trLive("flexion (°)"), 4);
-    const int curvature = plot.addPane(trLive("curvature (1/m)"), {}, 4);
+    // Flexion and curvature are strain times a per-subject constant (κ = ε/h, flexion κL): three
+    // plots of them drew one shape three times, and the dashed flexion hid the strain under it.
+    // One trace, strain, with flexion read off the right axis; curvature is in the readouts.
+    const int strain = plot.addPane(trLive("strain (%)"), trLive("flexion (°)"), 5);
+    m_strainPane = strain;
     const int stroke = plot.addPane(trLive("stroke (mm)"), {}, 4);
     const int thrust = plot.addPane(trLive("thrust (N)"), trLive("line (MPa)"), 4);
     m_statePane = plot.addBandPane(trLive("state"));
@@ -33,10 +38,6 @@ LiveScreenCharts::LiveScreenCharts(TimePlotStack &plot) : m_plot(plot)
         {LiveChannel::PressureKpa, pressure, Side::Left, trLive("SKS pressure"), QColor(52, 124, 214),
          Qt::SolidLine},
         {LiveChannel::StrainPct, strain, Side::Left, trLive("Strain"), QColor(46, 166, 70), Qt::SolidLine},
-        {LiveChannel::LumbarFlexionDeg, strain, Side::Right, trLive("Lumbar flexion"), QColor(160, 110, 210),
-         Qt::DashLine}, // dashed: flexion follows strain, so the two lines often coincide
-        {LiveChannel::CurvaturePerM, curvature, Side::Left, trLive("Curvature"), QColor(176, 120, 80),
-         Qt::SolidLine},
         {LiveChannel::StrokeMm, stroke, Side::Left, trLive("Stroke"), QColor(222, 64, 60), Qt::SolidLine},
         {LiveChannel::StrokeCommandMm, stroke, Side::Left, trLive("Commanded"), QColor(240, 150, 40),
          Qt::DashLine},
@@ -52,13 +53,24 @@ LiveScreenCharts::LiveScreenCharts(TimePlotStack &plot) : m_plot(plot)
     // Spans that keep a still signal still on screen, not magnified noise.
     plot.setMinimumSpan(pressure, Side::Left, 20.0);
     plot.setMinimumSpan(strain, Side::Left, 2.0);
-    plot.setMinimumSpan(strain, Side::Right, 10.0);
-    plot.setMinimumSpan(curvature, Side::Left, 0.5);
     plot.setValueRange(stroke, Side::Left, -2.0, 42.0); // 0 to beyond the 40 mm hardware limit
     plot.setMinimumSpan(thrust, Side::Left, 50.0);
     plot.setMinimumSpan(thrust, Side::Right, 0.5);
     m_activationLevel = plot.addLevel(pressure, {}, QColor(214, 60, 60), Qt::DashLine, true);
     m_releaseLevel = plot.addLevel(pressure, {}, QColor(214, 140, 40), Qt::DotLine);
+    setSpine({});
+}
+
+void LiveScreenCharts::setSpine(const model::SpineCurvatureParameters &parameters)
+{
+    // Flexion is linear in strain: its axis is the strain axis relabelled.
+    try {
+        const model::SpineCurvature spine(parameters);
+        const double offset = spine.lumbarFlexionDeg(0.0);
+        m_plot.linkRightAxis(m_strainPane, offset, spine.lumbarFlexionDeg(1.0) - offset);
+    } catch (const std::invalid_argument &) {
+        m_plot.linkRightAxis(m_strainPane, 0.0, 0.0); // no usable geometry: no flexion scale
+    }
 }
 
 int LiveScreenCharts::seriesOf(LiveChannel channel) const

@@ -5,8 +5,7 @@
 // scrolled out, a jump (pause, scroll back, zoom) reloads the span.
 //
 //   pressure (kPa)       SKS pressure, activation and release thresholds
-//   strain (%) | (°)     strain left, lumbar flexion right
-//   curvature (1/m)
+//   strain (%) | (°)     strain; the right axis reads it as lumbar flexion
 //   stroke (mm)          actual and commanded
 //   thrust (N) | (MPa)   thrust left, line pressure right
 //   state                the controller state as coloured intervals
@@ -18,6 +17,10 @@
 #include <QColor>
 #include <QString>
 #include <array>
+
+namespace sare::model {
+struct SpineCurvatureParameters;
+}
 
 namespace sare::ui {
 
@@ -39,10 +42,13 @@ public:
     // Forget what is loaded (the history was cleared: a new session, a new time base).
     void invalidate();
     void setThresholds(double activationKpa, double releaseKpa);
+    // The subject's sensor geometry, which turns strain into flexion (the strain pane's right axis).
+    void setSpine(const model::SpineCurvatureParameters &parameters);
 
     int seriesOf(LiveChannel channel) const; // -1 for the state channel (a band, not a series)
     const std::vector<LiveTrace> &traces() const { return m_traces; }
     int pressurePane() const { return 0; }
+    int strainPane() const { return m_strainPane; }
     int statePane() const { return m_statePane; }
     int activationLevel() const { return m_activationLevel; }
     int releaseLevel() const { return m_releaseLevel; }
@@ -67,6 +73,7 @@ private:
     std::vector<Feed> m_feeds;
     std::array<int, kLiveChannelCount> m_seriesOf{};
     int m_statePane = -1;
+    int m_strainPane = -1;
     int m_activationLevel = -1;
     int m_releaseLevel = -1;
 };

@@ -63,6 +63,7 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     m_reason->setObjectName(QStringLiteral("editReason"));
     m_description->setObjectName(QStringLiteral("parameterDescription"));
     m_description->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_description->setText(tr("Select a parameter to read what it does."));
     m_controllerState->setObjectName(QStringLiteral("controllerStateLabel"));
 
     connect(delegate, &ParameterValueDelegate::typed, this,
