@@ -77,8 +77,11 @@ QString EmergencyStopFilter::escapeNote(const QString &cancelText)
         --from;
     while (to < plain.size() && plain.at(to).isLetter())
         ++to;
-    return tr("Esc is the E-stop; cancel with the %1 button or Alt+%2.")
-        .arg(plain.mid(from, to - from), plain.at(amp).toUpper());
+    const QString word = plain.mid(from, to - from);
+    if (word == tr("Close"))
+        return tr("Esc is the E-stop; close this window with the Close button or Alt+%1.")
+            .arg(plain.at(amp).toUpper());
+    return tr("Esc is the E-stop; cancel with the %1 button or Alt+%2.").arg(word, plain.at(amp).toUpper());
 }
 
 void EmergencyStopFilter::explainEscape(QDialog &dialog)
@@ -102,11 +105,19 @@ void EmergencyStopFilter::explainEscape(QDialog &dialog)
     label->setWordWrap(true);
     if (auto *grid = qobject_cast<QGridLayout *>(dialog.layout()))
         grid->addWidget(label, grid->rowCount(), 0, 1, -1);
-    else if (auto *box = qobject_cast<QBoxLayout *>(dialog.layout()))
-        box->addWidget(label);
-    else
-        return delete label; // a dialog without a layout we can extend: its own text must say it
-    label->show();           // added as the dialog shows, after Qt showed its children
+    else if (auto *box = qobject_cast<QBoxLayout *>(dialog.layout())) {
+        // Just above the buttons, where the eye goes to cancel.
+        const auto *buttons = dialog.findChild<QDialogButtonBox *>();
+        const int at = buttons ? box->indexOf(buttons) : -1;
+        box->insertWidget(at < 0 ? box->count() : at, label);
+    } else {
+        delete label; // a dialog without a layout we can extend: its own text must say it
+        return;
+    }
+    label->show(); // added as the dialog shows, after Qt showed its children
+    // Room for the line: the dialog was sized before it was there.
+    dialog.layout()->activate();
+    dialog.resize(dialog.size().expandedTo(dialog.sizeHint()));
 }
 
 bool EmergencyStopFilter::eventFilter(QObject *watched, QEvent *event)

@@ -8,6 +8,7 @@
 #include "ui/LiveHistory.h"
 
 #include <QApplication>
+#include <QFileDialog>
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenu>
@@ -196,6 +197,7 @@ private Q_SLOTS:
         QVERIFY(note);
         QCOMPARE(note->text(), QStringLiteral("Esc is the E-stop; cancel with the Cancel button or Alt+C."));
         QVERIFY(note->isVisible());
+        ui::captureWidgetToPng(&input, testing::screenshotPath(QStringLiteral("input-escape-note")));
         bool cancelled = false;
         connect(&input, &QDialog::rejected, this, [&] { cancelled = true; });
         QTest::keyClick(&input, Qt::Key_Escape);
@@ -218,12 +220,23 @@ private Q_SLOTS:
         QCOMPARE(box.informativeText().count(QStringLiteral("E-stop")), 1);
         box.close();
 
+        QFileDialog files(nullptr, QStringLiteral("Export parameter set"));
+        files.setOption(QFileDialog::DontUseNativeDialog); // as sare-studio runs (main.cpp)
+        files.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&files));
+        note = files.findChild<QLabel *>(QStringLiteral("escapeNote"));
+        QVERIFY(note && note->isVisible());
+        QVERIFY2(note->text().contains(QStringLiteral("Alt+C")), qPrintable(note->text()));
+        ui::captureWidgetToPng(&files, testing::screenshotPath(QStringLiteral("file-dialog-escape-note")));
+        files.close();
+
         ui::AboutDialog about;
         about.show();
         QVERIFY(QTest::qWaitForWindowExposed(&about));
         note = about.findChild<QLabel *>(QStringLiteral("escapeNote"));
         QVERIFY(note);
-        QVERIFY2(note->text().contains(QStringLiteral("Alt+C")), qPrintable(note->text()));
+        QCOMPARE(note->text(),
+                 QStringLiteral("Esc is the E-stop; close this window with the Close button or Alt+C."));
         ui::captureWidgetToPng(&about, testing::screenshotPath(QStringLiteral("about-escape-note")));
     }
 
