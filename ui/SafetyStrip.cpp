@@ -115,14 +115,17 @@ SafetyStrip::SafetyStrip(SuitConnection &connection, QWidget *parent)
     layout->addWidget(m_estop);
 
     connect(m_arm, &QPushButton::clicked, this, [this] {
+        m_refusal = control::OperatorRefusal::None; // refused again for the same reason: say it again
         if (runtime::SuitSession *s = m_connection.session())
             s->arm();
     });
     connect(m_disarm, &QPushButton::clicked, this, [this] {
+        m_refusal = control::OperatorRefusal::None; // refused again for the same reason: say it again
         if (runtime::SuitSession *s = m_connection.session())
             s->disarm();
     });
     connect(m_acknowledge, &QPushButton::clicked, this, [this] {
+        m_refusal = control::OperatorRefusal::None; // refused again for the same reason: say it again
         if (runtime::SuitSession *s = m_connection.session())
             s->acknowledge();
     });
@@ -141,6 +144,21 @@ SafetyStrip::SafetyStrip(SuitConnection &connection, QWidget *parent)
     connect(m_timer, &QTimer::timeout, this, &SafetyStrip::refresh);
     m_timer->start();
     refresh();
+}
+
+bool SafetyStrip::refusalStillHolds(const runtime::SessionStatus &st)
+{
+    // The session keeps the last refusal until the next command; its cause (not at home, an
+    // E-stop active, ...) is gone once the controller has moved on, and so is the line.
+    if (st.lastRefusal == control::OperatorRefusal::None) {
+        m_refusal = control::OperatorRefusal::None;
+        return false;
+    }
+    if (st.lastRefusal != m_refusal) {
+        m_refusal = st.lastRefusal;
+        m_refusedIn = st.controllerState;
+    }
+    return st.controllerState == m_refusedIn;
 }
 
 void SafetyStrip::setLiveHistory(const LiveHistory *history)
@@ -210,7 +228,7 @@ void SafetyStrip::refresh()
                     : tr("<b>Fault:</b> %1").arg(faultSentence(st.latchedFault).toHtmlEscaped());
         else
             fault = tr("No fault.");
-        if (st.lastRefusal != control::OperatorRefusal::None)
+        if (refusalStillHolds(st))
             fault +=
                 tr("<br>Refused: %1")
                     .arg(QCoreApplication::translate("OperatorRefusal", control::toString(st.lastRefusal))

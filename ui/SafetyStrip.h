@@ -5,6 +5,7 @@
 // an E-stop or a fault it says where the actuator is held and what Acknowledge
 // will do; before the suit answers it says "No link", never "Disarmed".
 
+#include "core/control/AssistController.h"
 #include "core/control/ControllerState.h"
 
 #include <QWidget>
@@ -12,6 +13,10 @@
 class QLabel;
 class QPushButton;
 class QTimer;
+
+namespace sare::runtime {
+struct SessionStatus;
+}
 
 namespace sare::ui {
 
@@ -31,6 +36,7 @@ public Q_SLOTS:
 
 private:
     QString stoppedText(const QString &why) const;
+    bool refusalStillHolds(const runtime::SessionStatus &status);
     void showNoLink(const QString &why, const QString &link);
 
     SuitConnection &m_connection;
@@ -44,6 +50,8 @@ private:
     QPushButton *m_acknowledge = nullptr;
     QPushButton *m_estop = nullptr;
     QTimer *m_timer = nullptr;
+    control::OperatorRefusal m_refusal = control::OperatorRefusal::None; // the one last shown
+    control::ControllerState m_refusedIn = control::ControllerState::Disarmed;
 };
 
 } // namespace sare::ui

@@ -124,10 +124,16 @@ private Q_SLOTS:
         QVERIFY(button && button->isEnabled());
         QTest::mouseClick(button, Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(rig.state(), control::ControllerState::EStop, kTimeoutMs);
+        // Arm while stopped is refused, and the strip says why while the E-stop holds...
+        auto *fault = rig.window.findChild<QLabel *>(QStringLiteral("activeFault"));
+        rig.connection.session()->arm();
+        QTRY_VERIFY(fault->text().contains(QStringLiteral("Refused")));
         auto *acknowledge = rig.window.findChild<QPushButton *>(QStringLiteral("acknowledgeButton"));
         QTRY_VERIFY(acknowledge->isEnabled());
         QTest::mouseClick(acknowledge, Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(rig.state() != control::ControllerState::EStop, kTimeoutMs);
+        // ...and no longer once the controller has left it.
+        QTRY_VERIFY(!fault->text().contains(QStringLiteral("Refused")));
     }
 
     void theStripSaysWhereTheActuatorIsHeldAndWhatAcknowledgeDoes()
