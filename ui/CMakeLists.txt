@@ -26,7 +26,7 @@ target_sources(sare_ui PRIVATE
   screens/ParameterSetBar.h screens/ParameterSetBar.cpp
   screens/AuditTrailView.h screens/AuditTrailView.cpp
   screens/PendingChangesPanel.h screens/PendingChangesPanel.cpp
-  screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp
+  screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp screens/ThresholdsScreenApply.cpp
   plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp plot/TimePlotStackBand.cpp
   screens/LiveScreenTimeline.h screens/LiveScreenTimeline.cpp
   screens/LiveScreenCharts.h screens/LiveScreenCharts.cpp
