@@ -26,11 +26,12 @@ target_sources(sare_ui PRIVATE
   screens/ParameterSetBar.h screens/ParameterSetBar.cpp
   screens/AuditTrailView.h screens/AuditTrailView.cpp
   screens/PendingChangesPanel.h screens/PendingChangesPanel.cpp
-  screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp
-  plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp
+  screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp screens/ThresholdsScreenApply.cpp
+  plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp plot/TimePlotStackBand.cpp
   screens/LiveScreenTimeline.h screens/LiveScreenTimeline.cpp
   screens/LiveScreenCharts.h screens/LiveScreenCharts.cpp
   widgets/NumericReadout.h widgets/NumericReadout.cpp
+  widgets/ReservedLines.h
   widgets/SpineGauge.h widgets/SpineGauge.cpp
   UiBenchmark.h UiBenchmark.cpp)
 target_include_directories(sare_ui PUBLIC ${PROJECT_SOURCE_DIR})

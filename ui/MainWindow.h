@@ -1,6 +1,7 @@
 #pragma once
 #include <QMainWindow>
 #include <QPointer>
+#include <QRect>
 #include <QStringList>
 #include <functional>
 
@@ -23,6 +24,7 @@ public:
     explicit MainWindow(QWidget *parent = nullptr);
 
     // id is what --screen names ("connection", "live", "thresholds", "fitting", "faults", ...).
+    // Return presses the screen's focused push button.
     void addScreen(const QString &id, QWidget *screen, const QString &title);
     bool showScreen(const QString &id); // false when no screen has that id
     QStringList screenIds() const;
@@ -39,8 +41,11 @@ public:
     // not; stop(why) is called when the operator answers yes (MainWindowBusy.cpp).
     void setBusyQuestion(std::function<QString()> whatIsBusy, std::function<void(const QString &)> stop);
 
-    // Window geometry and the last screen (QSettings).
+    // Window geometry and the last screen (QSettings). The restored window is fitted to the
+    // screen it lands on, so the safety strip (E-STOP at its right end) is never off-screen.
     void restoreSettings();
+    // frame moved and shrunk to lie inside available, keeping at least minimum (a frame rect).
+    static QRect fittedToScreen(const QRect &frame, const QRect &available, const QSize &minimum);
     void saveSettings() const;
     static QString lastScreen(); // "" when none was saved
 
@@ -52,10 +57,13 @@ public Q_SLOTS:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     void buildMenus();
     void refreshConnectionText();
+    void fitToScreen();
+    static void pressOnReturn(QWidget *widget);
 
     QTabWidget *m_tabs = nullptr;
     QVBoxLayout *m_frame = nullptr;
@@ -68,6 +76,7 @@ private:
     std::function<QString()> m_busy;
     std::function<void(const QString &)> m_stopBusy;
     QPointer<QMessageBox> m_busyQuestion; // the one open, if any
+    bool m_fitOnShow = false;
 };
 
 } // namespace sare::ui

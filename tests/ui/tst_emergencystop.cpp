@@ -1,13 +1,19 @@
 // Esc stops the suit from every screen, from an open modal dialog (About) and
 // from an open menu, and so does the strip's button: each time the controller
-// of the simulated suit reaches its E-stop state.
+// of the simulated suit reaches its E-stop state. Every dialog says so and
+// cancels on Alt+C instead.
 
 #include "StudioTestRig.h"
 #include "ui/AboutDialog.h"
+#include "ui/LiveHistory.h"
 
 #include <QApplication>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTimer>
@@ -118,10 +124,52 @@ private Q_SLOTS:
         QVERIFY(button && button->isEnabled());
         QTest::mouseClick(button, Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(rig.state(), control::ControllerState::EStop, kTimeoutMs);
+        // Arm while stopped is refused, and the strip says why while the E-stop holds...
+        auto *fault = rig.window.findChild<QLabel *>(QStringLiteral("activeFault"));
+        rig.connection.session()->arm();
+        QTRY_VERIFY(fault->text().contains(QStringLiteral("Refused")));
         auto *acknowledge = rig.window.findChild<QPushButton *>(QStringLiteral("acknowledgeButton"));
         QTRY_VERIFY(acknowledge->isEnabled());
         QTest::mouseClick(acknowledge, Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(rig.state() != control::ControllerState::EStop, kTimeoutMs);
+        // ...and no longer once the controller has left it.
+        QTRY_VERIFY(!fault->text().contains(QStringLiteral("Refused")));
+    }
+
+    void theStripSaysWhereTheActuatorIsHeldAndWhatAcknowledgeDoes()
+    {
+        testing::StudioTestRig rig;
+        rig.window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&rig.window));
+        auto *state = rig.window.findChild<QLabel *>(QStringLiteral("controllerState"));
+        auto *fault = rig.window.findChild<QLabel *>(QStringLiteral("activeFault"));
+        QCOMPARE(state->text(), QStringLiteral("No link")); // not "Disarmed": nothing answered yet
+        QVERIFY(freshSession(rig));
+        QTRY_COMPARE(state->text(), QStringLiteral("Disarmed"));
+        // Armed, the simulated worker stoops and the actuator follows; stop it out there.
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                if (!rig.connection.isAssistActive() && rig.state() == control::ControllerState::Disarmed)
+                    rig.connection.session()->arm();
+                const auto stroke = rig.workstation.history().latest(ui::LiveChannel::StrokeMm);
+                return rig.connection.isAssistActive() && stroke && stroke->value > 5.0;
+            },
+            20000));
+        rig.connection.emergencyStop();
+        QTRY_COMPARE_WITH_TIMEOUT(rig.state(), control::ControllerState::EStop, kTimeoutMs);
+        QTRY_VERIFY(fault->text().contains(QStringLiteral("Actuator held at")));
+        QVERIFY2(fault->text().contains(QStringLiteral(" mm, ")) &&
+                     fault->text().contains(QStringLiteral(" N")),
+                 qPrintable(fault->text()));
+        QVERIFY2(fault->text().contains(QStringLiteral("Acknowledge returns it home (Alt+K)")),
+                 qPrintable(fault->text()));
+        QCOMPARE(state->text(), QStringLiteral("E-stop"));
+        QVERIFY(rig.capture(QStringLiteral("estop-strip")));
+        rig.window.resize(1600, 1000);
+        QTest::qWait(250);
+        QVERIFY(ui::captureWidgetToPng(&rig.window,
+                                       testing::screenshotPath(QStringLiteral("estop-strip-1600x1000")))
+                    .isEmpty());
     }
 
     void escThroughThePlatformWindowStopsOnce()
@@ -140,6 +188,62 @@ private Q_SLOTS:
         // Other keys pass untouched.
         QTest::keyClick(rig.window.windowHandle(), Qt::Key_A);
         QCOMPARE(rig.estop.stopsRequested(), 1);
+    }
+
+    void everyDialogSaysEscIsTheEStopAndCancelsOnAltC()
+    {
+        testing::StudioTestRig rig; // its filter; the dialogs stand alone, so each takes the keys
+        // A dialog Qt builds (the Save set name question), a message box, and the About dialog.
+        QInputDialog input;
+        input.setLabelText(QStringLiteral("Name of the set:"));
+        input.show();
+        input.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&input));
+        auto *note = input.findChild<QLabel *>(QStringLiteral("escapeNote"));
+        QVERIFY(note);
+        QCOMPARE(note->text(), QStringLiteral("Esc is the E-stop; cancel with the Cancel button or Alt+C."));
+        QVERIFY(note->isVisible());
+        ui::captureWidgetToPng(&input, testing::screenshotPath(QStringLiteral("input-escape-note")));
+        bool cancelled = false;
+        connect(&input, &QDialog::rejected, this, [&] { cancelled = true; });
+        QTest::keyClick(&input, Qt::Key_Escape);
+        QVERIFY(input.isVisible()); // Esc stopped; it did not cancel
+        QVERIFY(!cancelled);
+        input.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&input));
+        QTest::keyClick(&input, Qt::Key_C, Qt::AltModifier);
+        QTRY_VERIFY(cancelled); // a mnemonic animates the click
+        QVERIFY(!input.isVisible());
+
+        QMessageBox box(QMessageBox::Question, QStringLiteral("Load"), QStringLiteral("Load the set?"),
+                        QMessageBox::Ok | QMessageBox::Cancel);
+        box.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&box));
+        QVERIFY2(box.informativeText().contains(QStringLiteral("Esc is the E-stop")),
+                 qPrintable(box.informativeText()));
+        QCOMPARE(box.button(QMessageBox::Cancel)->text(), QStringLiteral("&Cancel"));
+        box.show(); // shown again: said once
+        QCOMPARE(box.informativeText().count(QStringLiteral("E-stop")), 1);
+        box.close();
+
+        QFileDialog files(nullptr, QStringLiteral("Export parameter set"));
+        files.setOption(QFileDialog::DontUseNativeDialog); // as sare-studio runs (main.cpp)
+        files.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&files));
+        note = files.findChild<QLabel *>(QStringLiteral("escapeNote"));
+        QVERIFY(note && note->isVisible());
+        QVERIFY2(note->text().contains(QStringLiteral("Alt+C")), qPrintable(note->text()));
+        ui::captureWidgetToPng(&files, testing::screenshotPath(QStringLiteral("file-dialog-escape-note")));
+        files.close();
+
+        ui::AboutDialog about;
+        about.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&about));
+        note = about.findChild<QLabel *>(QStringLiteral("escapeNote"));
+        QVERIFY(note);
+        QCOMPARE(note->text(),
+                 QStringLiteral("Esc is the E-stop; close this window with the Close button or Alt+C."));
+        ui::captureWidgetToPng(&about, testing::screenshotPath(QStringLiteral("about-escape-note")));
     }
 
     void withoutASessionEscIsHarmless()

@@ -4,86 +4,7 @@
 // readouts that neither jump nor read "−0", the palette, and screenshots of a
 // live simulated suit at 1024×640 and 1920×1080.
 
-#include "app/studio/StudioSessionFactory.h"
-#include "devices/LiveSignals.h"
-#include "devices/runtime/SuitSession.h"
-#include "ui/LiveHistory.h"
-#include "ui/SuitConnection.h"
-#include "ui/WindowCapture.h"
-#include "ui/plot/TimePlotStack.h"
-#include "ui/screens/LiveScreen.h"
-#include "ui/screens/LiveScreenCharts.h"
-#include "ui/widgets/NumericReadout.h"
-#include "ui/widgets/SpineGauge.h"
-
-#include <QComboBox>
-#include <QDir>
-#include <QLabel>
-#include <QPushButton>
-#include <QScrollBar>
-#include <QSignalSpy>
-#include <QStandardPaths>
-#include <QTest>
-#include <QVBoxLayout>
-#include <qcustomplot.h>
-
-using namespace sare;
-using ui::LiveChannel;
-
-namespace {
-
-// A screen on hand-pushed samples: every channel at rateHz from 0 to untilS, value = f(t).
-struct Rig {
-    studio::StudioSessionFactory factory;
-    devices::LiveSignals live;
-    ui::SuitConnection connection{factory, live};
-    ui::LiveHistory history{live};
-    QWidget window;
-    ui::LiveScreen *screen = nullptr;
-
-    Rig()
-    {
-        auto *layout = new QVBoxLayout(&window);
-        screen = new ui::LiveScreen(history, connection, &window);
-        layout->addWidget(screen);
-        window.resize(1024, 640);
-    }
-    void push(double fromS, double untilS, double rateHz)
-    {
-        for (double t = fromS; t <= untilS; t += 1.0 / rateHz) {
-            live.pressureKpa.push(t, 300.0 - t / 10.0);
-            live.strainPct.push(t, t / 100.0);
-            live.curvaturePerM.push(t, 0.1);
-            live.lumbarFlexionDeg.push(t, 20.0);
-            live.strokeMm.push(t, 10.0);
-            live.strokeCommandMm.push(t, 11.0);
-            live.thrustN.push(t, 500.0);
-            live.linePressureMpa.push(t, 2.0);
-            live.controllerState.push(t, t < untilS / 2 ? 0.0 : 2.0);
-        }
-        history.drain();
-    }
-    QCustomPlot *plot() const { return screen->plot()->findChild<QCustomPlot *>(); }
-    bool showAndWait()
-    {
-        window.show();
-        return QTest::qWaitForWindowExposed(&window);
-    }
-    void settle() // lets the queued replot run
-    {
-        QCoreApplication::processEvents();
-        QCoreApplication::processEvents();
-    }
-};
-
-QString screenshotPath(const QString &name)
-{
-    const QString dir = QCoreApplication::applicationDirPath() + QStringLiteral("/screenshots");
-    QDir().mkpath(dir);
-    return dir + QLatin1Char('/') + name + QStringLiteral(".png");
-}
-
-} // namespace
+#include "LiveScreenRig.h"
 
 class TestLiveScreen : public QObject {
     Q_OBJECT
@@ -99,7 +20,7 @@ private Q_SLOTS:
         rig.settle();
         const QList<QCPAxisRect *> rects = rig.plot()->axisRects();
         QCOMPARE(rects.size(), rig.screen->plot()->paneCount());
-        QVERIFY(rects.size() >= 6);
+        QVERIFY(rects.size() >= 5);
         int timeLabels = 0;
         for (QCPAxisRect *r : rects) {
             QCOMPARE(r->left(), rects.front()->left());
@@ -108,14 +29,26 @@ private Q_SLOTS:
             timeLabels += r->axis(QCPAxis::atBottom)->label().isEmpty() ? 0 : 1;
         }
         QCOMPARE(timeLabels, 1);
-        // % and ° on separate axes of the strain pane.
-        QCOMPARE(rects[1]->axis(QCPAxis::atLeft)->label(), QStringLiteral("strain (%)"));
-        QCOMPARE(rects[1]->axis(QCPAxis::atRight)->label(), QStringLiteral("flexion (°)"));
-        QVERIFY(rects[1]->axis(QCPAxis::atRight)->visible());
-        // Every live signal is drawn, thrust and line pressure included.
-        for (LiveChannel c : {LiveChannel::PressureKpa, LiveChannel::StrainPct, LiveChannel::LumbarFlexionDeg,
-                              LiveChannel::CurvaturePerM, LiveChannel::StrokeMm, LiveChannel::StrokeCommandMm,
-                              LiveChannel::ThrustN, LiveChannel::LinePressureMpa})
+        // % and ° on separate axes of the strain pane; one trace, the right axis reads it as flexion
+        // (20 % is 57° for the default sensor), so no second line hides the strain.
+        const int strainPane = rig.screen->charts()->strainPane();
+        QCOMPARE(rig.screen->plot()->paneLabel(strainPane, ui::TimePlotStack::Side::Left),
+                 QStringLiteral("strain (%)"));
+        QCOMPARE(rig.screen->plot()->paneLabel(strainPane, ui::TimePlotStack::Side::Right),
+                 QStringLiteral("flexion (°)"));
+        QCPAxis *percent = rects[strainPane]->axis(QCPAxis::atLeft);
+        QCPAxis *degrees = rects[strainPane]->axis(QCPAxis::atRight);
+        QVERIFY(degrees->visible());
+        QVERIFY(qAbs(degrees->range().upper - percent->range().upper * 57.2958 / 20.0) < 0.01);
+        QCOMPARE(rig.screen->charts()->seriesOf(LiveChannel::LumbarFlexionDeg), -1);
+        QCOMPARE(rig.screen->charts()->seriesOf(LiveChannel::CurvaturePerM), -1);
+        // No rotated axis titles: they ran into each other in short panes.
+        for (QCPAxisRect *r : rects)
+            QVERIFY(r->axis(QCPAxis::atLeft)->label().isEmpty());
+        // Every other live signal is drawn, thrust and line pressure included.
+        for (LiveChannel c :
+             {LiveChannel::PressureKpa, LiveChannel::StrainPct, LiveChannel::StrokeMm,
+              LiveChannel::StrokeCommandMm, LiveChannel::ThrustN, LiveChannel::LinePressureMpa})
             QVERIFY2(rig.screen->plot()->pointCount(rig.screen->charts()->seriesOf(c)) > 700,
                      qPrintable(QString::number(int(c))));
         // The controller-state band: Disarmed, then Following.

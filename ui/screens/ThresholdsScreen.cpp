@@ -4,12 +4,14 @@
 #include "core/storage/StudioDatabase.h"
 #include "devices/runtime/SuitSession.h"
 #include "ui/SuitConnection.h"
+#include "ui/SuitStateText.h"
 #include "ui/screens/AuditTrailView.h"
 #include "ui/screens/ParameterEditor.h"
 #include "ui/screens/ParameterSetBar.h"
 #include "ui/screens/ParameterTableModel.h"
 #include "ui/screens/ParameterValueDelegate.h"
 #include "ui/screens/PendingChangesPanel.h"
+#include "ui/widgets/ReservedLines.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -20,8 +22,6 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QTableView>
-#include <QTableWidget>
-#include <QTimer>
 #include <QVBoxLayout>
 
 namespace sare::ui {
@@ -59,10 +59,9 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     m_search->setClearButtonEnabled(true);
     connect(m_search, &QLineEdit::textChanged, m_filter, &QSortFilterProxyModel::setFilterFixedString);
     m_reason->setObjectName(QStringLiteral("editReason"));
-    m_reason->setWordWrap(true);
     m_description->setObjectName(QStringLiteral("parameterDescription"));
-    m_description->setWordWrap(true);
     m_description->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_description->setText(tr("Select a parameter to read what it does."));
     m_controllerState->setObjectName(QStringLiteral("controllerStateLabel"));
 
     connect(delegate, &ParameterValueDelegate::typed, this,
@@ -77,6 +76,12 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
             [this](const QModelIndex &current) {
                 const int row = m_filter->mapToSource(current).row();
                 const auto &params = m_editor->metadata().parameters();
+                // A reason about another parameter no longer answers anything on this row.
+                if (!m_reasonKey.isEmpty() &&
+                    (row < 0 || row >= params.size() || params[row].key != m_reasonKey)) {
+                    m_reason->clear();
+                    m_reasonKey.clear();
+                }
                 if (row >= 0 && row < params.size())
                     m_description->setText(
                         QStringLiteral("<b>%1</b> (%2): %3")
@@ -95,7 +100,14 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     QAction *undoAction = undo.createUndoAction(this, tr("Undo"));
     undoAction->setShortcuts({QKeySequence::Undo});
     QAction *redoAction = undo.createRedoAction(this, tr("Redo"));
-    redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    // Ctrl+Shift+Z and Ctrl+Y on every platform, each once: QKeySequence::Redo already is
+    // Ctrl+Shift+Z on most desktops, and one key twice on an action is an ambiguous shortcut.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence &key :
+         {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+        if (!redoKeys.contains(key))
+            redoKeys << key;
+    redoAction->setShortcuts(redoKeys);
     for (QAction *a : {undoAction, redoAction}) {
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
         addAction(a);
@@ -109,10 +121,21 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     leftLayout->addWidget(m_table, 1);
     leftLayout->addWidget(m_reason);
     leftLayout->addWidget(m_description);
+    // Reserved lines: a reason or description of another length never moves the table's end.
+    reserveLines(m_reason, 2);
+    reserveLines(m_description, 2);
 
     auto *top = new QSplitter(Qt::Horizontal, this);
+    // Which parameters Apply can send depends on the controller's state: said above the pending
+    // changes, on a line of its own, so its changing length moves nothing.
+    auto *right = new QWidget(this);
+    auto *rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    reserveLines(m_controllerState, 2);
+    rightLayout->addWidget(m_controllerState);
+    rightLayout->addWidget(m_pending, 1);
     top->addWidget(left);
-    top->addWidget(m_pending);
+    top->addWidget(right);
     top->setStretchFactor(0, 3);
     top->setStretchFactor(1, 1);
     top->setSizes({3000, 1000}); // proportions, scaled to the width when shown
@@ -126,15 +149,27 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     auto *stagedOnly = new QCheckBox(tr("Staged only"), this);
     stagedOnly->setObjectName(QStringLiteral("stagedOnlyCheck"));
     connect(stagedOnly, &QCheckBox::toggled, m_filter, &ParameterFilterModel::setStagedOnly);
-    auto *resetDefault = new QPushButton(tr("Reset to default"), this);
-    resetDefault->setObjectName(QStringLiteral("resetDefaultButton"));
-    resetDefault->setToolTip(tr("Stage the selected parameter's default value"));
-    connect(resetDefault, &QPushButton::clicked, this, &ThresholdsScreen::resetCurrentToDefault);
+    m_resetDefault = new QPushButton(tr("&Reset to default"), this);
+    m_resetDefault->setObjectName(QStringLiteral("resetDefaultButton"));
+    connect(m_resetDefault, &QPushButton::clicked, this, &ThresholdsScreen::resetCurrentToDefault);
+    // Only with a row to act on: a button that silently does nothing teaches the operator to distrust it.
+    const auto followCurrentRow = [this] {
+        const QString key = m_table->currentIndex().data(ParameterTableModel::KeyRole).toString();
+        const control::ParameterInfo *info = m_editor->metadata().find(key);
+        m_resetDefault->setEnabled(info != nullptr);
+        m_resetDefault->setToolTip(
+            info ? tr("Stage %1's default, %2")
+                       .arg(info->name, m_editor->metadata().formatValue(key, info->defaultValue))
+                 : tr("Select a parameter in the table to stage its default"));
+    };
+    connect(m_table->selectionModel(), &QItemSelectionModel::currentChanged, this, followCurrentRow);
+    connect(m_filter, &QAbstractItemModel::modelReset, this, followCurrentRow);
+    connect(m_filter, &QAbstractItemModel::rowsRemoved, this, followCurrentRow);
+    followCurrentRow();
     auto *head = new QHBoxLayout;
     head->addWidget(m_search, 1);
     head->addWidget(stagedOnly);
-    head->addWidget(resetDefault);
-    head->addWidget(m_controllerState);
+    head->addWidget(m_resetDefault);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(head);
     layout->addWidget(m_sets);
@@ -213,6 +248,7 @@ void ThresholdsScreen::showReason(const QString &key, const std::optional<QStrin
 {
     const control::ParameterInfo *info = m_editor->metadata().find(key);
     const QString name = info ? info->name : key;
+    m_reasonKey = key;
     if (!reason) {
         // A value in range may still fail a cross-check: say so now, in amber, and let it be staged
         // (fixing two related values takes two edits); Apply refuses until it passes.
@@ -223,9 +259,10 @@ void ThresholdsScreen::showReason(const QString &key, const std::optional<QStrin
         m_reason->setStyleSheet(problems.isEmpty() ? QString() : QStringLiteral("color: #b26a00;"));
         return;
     }
-    QString why = *reason; // the metadata's reasons start with the key, which the name replaces
-    if (why.startsWith(key + QStringLiteral(": ")))
-        why = why.mid(key.size() + 2);
+    QString why = *reason; // the editor's reasons start with the parameter's name, said once here
+    for (const QString &prefix : {name, key})
+        if (why.startsWith(prefix + QStringLiteral(": ")))
+            why = why.mid(prefix.size() + 2);
     m_reason->setText(tr("%1 refused: %2").arg(name, why));
     m_reason->setStyleSheet(QStringLiteral("color: #c62828;"));
 }
@@ -239,120 +276,32 @@ void ThresholdsScreen::resetCurrentToDefault()
             tr("staged its default %1").arg(m_editor->metadata().formatValue(key, info->defaultValue)));
 }
 
-bool ThresholdsScreen::apply(QString *why)
-{
-    const auto refuse = [why](const QString &text) {
-        if (why)
-            *why = text;
-        return false;
-    };
-    const QList<control::ParameterChange> changes = m_editor->changes().diff();
-    if (changes.isEmpty())
-        return refuse(tr("Nothing to apply: no staged edit differs from the controller."));
-    if (!m_session)
-        return refuse(tr("Not connected: connect to a suit to apply."));
-    if (m_pendingRequest)
-        return refuse(tr("Still waiting for the controller to answer the last Apply."));
-    const QStringList problems = m_editor->problems();
-    if (!problems.isEmpty())
-        return refuse(tr("Not applied:\n%1").arg(problems.join(QLatin1Char('\n'))));
-    m_sentChanges = changes;
-    m_pendingRequest =
-        m_session->applySettings(control::ControllerParameters::toSettings(m_editor->changes().proposed()));
-    showStatus(changes.size() == 1 ? tr("Sent 1 change to the controller…")
-                                   : tr("Sent %1 changes to the controller…").arg(changes.size()),
-               false);
-    // No answer (the link is down, the controller stalled): say so, but keep Apply locked, so a
-    // late acceptance is still audited.
-    QTimer::singleShot(5000, this, [this, id = *m_pendingRequest] {
-        if (m_pendingRequest == id)
-            showStatus(tr("The controller has not answered for 5 s. Apply stays locked until it answers or "
-                          "the connection closes."),
-                       true);
-    });
-    updateState();
-    return true;
-}
-
-void ThresholdsScreen::onApplied(std::uint32_t requestId, const control::ControllerSettings &settings)
-{
-    const control::ParameterValues values = control::ControllerParameters::fromSettings(settings);
-    if (!m_pendingRequest || requestId != *m_pendingRequest) {
-        m_editor->setControllerValues(values); // applied by someone else: follow the controller
-        return;
-    }
-    m_pendingRequest.reset();
-    QString context = tr("connection %1").arg(m_connection.connectionString());
-    if (!m_sets->workerCode().isEmpty())
-        context = tr("worker %1, %2").arg(m_sets->workerCode(), context);
-    QStringList errors;
-    for (const control::ParameterChange &change : m_sentChanges) {
-        storage::AuditRecord entry;
-        entry.whenUtc = QDateTime::currentDateTimeUtc();
-        entry.who = m_editor->actor().name;
-        entry.role = QLatin1String(control::toString(m_editor->actor().role));
-        entry.key = change.key;
-        entry.oldValue = change.oldValue;
-        entry.newValue = values.value(change.key, change.newValue);
-        entry.unit = change.unit;
-        entry.context = context;
-        QString error;
-        if (!m_audit->record(entry, &error))
-            errors << error;
-    }
-    m_editor->commitApplied(values, m_sentChanges);
-    m_reason->clear();
-    m_model->setRefused({});
-    const int count = int(m_sentChanges.size());
-    m_sentChanges.clear();
-    if (errors.isEmpty())
-        showStatus(count == 1 ? tr("Applied 1 change; the controller holds it now.")
-                              : tr("Applied %1 changes; the controller holds them now.").arg(count),
-                   false);
-    else
-        showStatus(tr("Applied %1 change(s), but the audit trail could not store them: %2")
-                       .arg(count)
-                       .arg(errors.join(QStringLiteral("; "))),
-                   true);
-    updateState();
-    Q_EMIT changesApplied(count);
-}
-
-void ThresholdsScreen::onRefused(std::uint32_t requestId, const QStringList &keys)
-{
-    if (!m_pendingRequest || requestId != *m_pendingRequest)
-        return;
-    m_pendingRequest.reset();
-    m_sentChanges.clear();
-    QStringList names;
-    for (const QString &key : keys) {
-        const control::ParameterInfo *info = m_editor->metadata().find(key);
-        names << (info ? QStringLiteral("%1 (%2)").arg(info->name, key) : key);
-    }
-    const QString state = m_session ? QLatin1String(control::toString(m_session->status().controllerState))
-                                    : QStringLiteral("?");
-    showStatus(tr("The controller refused the change: %1 can only change while it is disarmed, and it is %2. "
-                  "Nothing was applied; your edits are kept. Disarm, then Apply again.")
-                   .arg(names.join(QStringLiteral(", ")), state),
-               true);
-    m_model->setRefused(QSet<QString>(keys.cbegin(), keys.cend()));
-    updateState();
-    Q_EMIT changesRefused(keys);
-}
-
 void ThresholdsScreen::updateState()
 {
     if (!m_session) {
         m_controllerState->setText(tr("Not connected: edits can be staged and saved, not applied"));
     } else {
         const control::ControllerState state = m_session->status().controllerState;
-        const QString name = QLatin1String(control::toString(state));
+        const QString name = displayName(state).toLower();
         m_controllerState->setText(
             state == control::ControllerState::Disarmed
                 ? tr("Controller: %1 (every parameter can be applied)").arg(name)
                 : tr("Controller: %1 (parameters that need it disarmed will be refused)").arg(name));
     }
     m_pending->setApplyAllowed(m_session && !m_pendingRequest);
+    // The refusal's cause is gone once the controller is disarmed (or gone), or the refused edits are
+    // no longer staged: the red line and the marked rows go with it.
+    if (!m_refusedKeys.isEmpty()) {
+        bool stillStaged = false;
+        for (const QString &key : std::as_const(m_refusedKeys))
+            stillStaged = stillStaged || m_editor->isStaged(key);
+        if (!m_session || !stillStaged ||
+            m_session->status().controllerState == control::ControllerState::Disarmed) {
+            m_refusedKeys.clear();
+            m_model->setRefused({});
+            showStatus(QString(), false);
+        }
+    }
 }
 
 void ThresholdsScreen::showStatus(const QString &text, bool isError)
