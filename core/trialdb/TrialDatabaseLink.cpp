@@ -182,10 +182,10 @@ QString TrialDatabaseLink::storeBuiltResult(const BuiltSessionResult &built)
              .addResult(storedResultOf(built.sessionId, *built.result, report::toJson(*built.result)),
                         &error))
         throw std::runtime_error(QStringLiteral("studio database: result: %1").arg(error).toStdString());
-    return (built.result->subjects.size() == 1 ? trLink("result of session %1 stored (1 subject)")
-                                               : trLink("result of session %1 stored (%2 subjects)"))
-        .arg(built.sessionId)
-        .arg(built.result->subjects.size());
+    const std::size_t subjects = built.result->subjects.size();
+    return subjects == 1
+               ? trLink("result of session %1 stored (1 subject)").arg(built.sessionId)
+               : trLink("result of session %1 stored (%2 subjects)").arg(built.sessionId).arg(subjects);
 }
 
 QString TrialDatabaseLink::storeResult()

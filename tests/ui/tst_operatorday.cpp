@@ -188,6 +188,8 @@ private Q_SLOTS:
         QVERIFY(dialog);
         QVERIFY2(dialog->labelText().contains(QStringLiteral("lift 2 (")), qPrintable(dialog->labelText()));
         QVERIFY(shoot(rig, QStringLiteral("trial-invalid-dialog")));
+        QVERIFY(ui::captureWidgetToPng(dialog, screenshotPath(QStringLiteral("operator-day-invalid-dialog")))
+                    .isEmpty());
         QVERIFY(day.advanceUntil([&] { return runsLifts(1, 4) || !driver.isRunning(); }, 60.0));
         dialog->setTextValue(QStringLiteral("worker twisted"));
         dialog->accept();
@@ -215,6 +217,8 @@ private Q_SLOTS:
                  qPrintable(question->text()));
         QVERIFY(rig.window.isVisible());
         QVERIFY(shoot(rig, QStringLiteral("trial-quit-question")));
+        QVERIFY(ui::captureWidgetToPng(question, screenshotPath(QStringLiteral("operator-day-quit-question")))
+                    .isEmpty());
         question->button(QMessageBox::Cancel)->click();
         QCoreApplication::processEvents();
         QVERIFY(driver.isRunning());

@@ -74,6 +74,9 @@ TrialScreen::TrialScreen(SuitConnection &connection, LiveHistory &history, stora
     m_message = new QLabel(this);
     m_message->setObjectName(QStringLiteral("trialMessage"));
     m_message->setWordWrap(true);
+    // Three lines reserved, so a message growing or going does not move the buttons above it.
+    m_message->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    m_message->setMinimumHeight(3 * m_message->fontMetrics().lineSpacing());
     left->addWidget(m_message);
     layout->addLayout(left, 1);
 
