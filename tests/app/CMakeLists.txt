@@ -46,7 +46,7 @@ if(SARE_BUILD_GUI)
   target_link_libraries(tst_reportcli PRIVATE sare_trial)
 endif()
 # sare fit: the Fitting screen's procedure headless, on the lockstep simulated suit (issue 18)
-sare_add_qtest(tst_fitcli SOURCES tst_fitcli.cpp LIBS sare_storage Qt6::Network LABEL app TIMEOUT 120)
+sare_add_qtest(tst_fitcli SOURCES tst_fitcli.cpp LIBS sare_storage Qt6::Network Qt6::Sql LABEL app TIMEOUT 120)
 # sare fit's captures (app/cli/HeadlessFitting, compiled in) on a lockstep simulated suit: its refusals
 sare_add_qtest(tst_headlessfitting
   SOURCES tst_headlessfitting.cpp ${PROJECT_SOURCE_DIR}/app/cli/HeadlessFitting.cpp

@@ -10,6 +10,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSqlQuery>
 #include <QTcpServer>
 #include <QTemporaryDir>
 #include <QTest>
@@ -115,6 +116,47 @@ private Q_SLOTS:
             QVERIFY2(!t[QStringLiteral("unit")].toString().isEmpty(), qPrintable(key));
             QVERIFY(t.contains(QStringLiteral("current")));
         }
+    }
+
+    // The headless day: the worker fitted by `sare fit` runs a trial with `sare trial run --worker`,
+    // which starts the controller on the fitted set, audits what it changed and records the set.
+    void theFittedWorkersSetReachesTheTrial()
+    {
+        QTemporaryDir dir;
+        const QString dbPath = dir.filePath(QStringLiteral("studio.sqlite"));
+        const CliRun fit = runSare(simulatedFit(dbPath, kNewWorker + QStringList{"--operator", "op-7"}));
+        QVERIFY2(fit.exitCode == 0, fit.err.constData());
+        const QJsonObject fitted = QJsonDocument::fromJson(fit.out).object();
+        const qint64 setId = qint64(fitted[QStringLiteral("parameter_set")][QStringLiteral("id")].toDouble());
+        QVERIFY(setId > 0);
+        const CliRun trial = runSare({"trial", "run", "--simulate", "--subjects", "1", "--skip-relaxation",
+                                      "--worker", "W-100", "--operator", "op-7", "--db", dbPath, "--out",
+                                      dir.filePath(QStringLiteral("trial")), "--json"});
+        QVERIFY2(trial.exitCode == 0, trial.err.constData());
+
+        QString error;
+        const auto db = sare::storage::StudioDatabase::open(dbPath, &error);
+        QVERIFY2(db, qPrintable(error));
+        QSqlQuery q(db->connection());
+        QVERIFY(q.exec(
+            QStringLiteral("SELECT t.subject, w.code, t.parameter_set_id, t.audit_seq, t.operator_name,"
+                           " t.state FROM trials t JOIN workers w ON w.id = t.worker_id")));
+        QVERIFY(q.next());
+        QCOMPARE(q.value(0).toString(), QStringLiteral("W-100"));
+        QCOMPARE(q.value(1).toString(), QStringLiteral("W-100"));
+        QCOMPARE(q.value(2).toLongLong(), setId);
+        QCOMPARE(q.value(4).toString(), QStringLiteral("op-7"));
+        QCOMPARE(q.value(5).toString(), QStringLiteral("complete"));
+        QVERIFY(!q.next());
+        // Each value the fitted set changed from the controller's defaults is in the audit trail,
+        // up to the seq the trial names.
+        const auto audit = db->auditTrail();
+        QCOMPARE(q.exec(QStringLiteral("SELECT audit_seq FROM trials")) && q.next(), true);
+        QVERIFY(!audit.isEmpty());
+        QCOMPARE(q.value(0).toLongLong(), audit.last().seq);
+        for (const auto &a : audit)
+            QVERIFY2(a.context.contains(QStringLiteral("parameter set %1").arg(setId)),
+                     qPrintable(a.context));
     }
 
     void aSecondRunAddsASecondFittingForTheSameWorker()

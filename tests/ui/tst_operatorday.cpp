@@ -149,6 +149,11 @@ private Q_SLOTS:
         QCOMPARE(rig.window.currentScreenId(), QStringLiteral("thresholds"));
         ui::ThresholdsScreen &thresholds = *rig.workstation.thresholdsScreen();
         QVERIFY(!thresholds.editor().changes().diff().isEmpty());
+        // The set's other values are what the controller holds: none of them is refused for the
+        // clinician's role (the engineer's values come along unchanged).
+        for (const QLabel *label : thresholds.findChildren<QLabel *>())
+            QVERIFY2(!label->text().contains(QStringLiteral("but not these values")),
+                     qPrintable(label->text()));
         QVERIFY(shoot(rig, QStringLiteral("thresholds-set-staged")));
         QString error;
         QVERIFY2(thresholds.apply(&error), qPrintable(error));

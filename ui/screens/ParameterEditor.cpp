@@ -103,15 +103,17 @@ void ParameterEditor::stageMany(const control::ParameterValues &values, const QS
 {
     StagedStates states;
     for (auto it = values.cbegin(); it != values.cend(); ++it) {
-        if (auto error = check(it.key(), it.value())) {
+        // A value the controller already holds changes nothing: no role or limit is asked of it
+        // (a whole set loaded by a clinician names the engineer's values too, unchanged).
+        const bool held =
+            m_changes.active().contains(it.key()) && m_changes.active().value(it.key()) == it.value();
+        if (auto error = held ? std::nullopt : check(it.key(), it.value())) {
             if (refused)
                 *refused << *error;
             continue;
         }
         const std::optional<double> before = stagedValue(m_changes, it.key());
-        const std::optional<double> after = m_changes.active().value(it.key()) == it.value()
-                                                ? std::nullopt
-                                                : std::optional<double>(it.value());
+        const std::optional<double> after = held ? std::nullopt : std::optional<double>(it.value());
         if (before != after)
             states.insert(it.key(), {before, after});
     }

@@ -4,6 +4,7 @@
 
 #include <QLabel>
 #include <QResizeEvent>
+#include <QScopeGuard>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -80,9 +81,13 @@ TrialCuePanel::TrialCuePanel(QWidget *parent) : QWidget(parent)
 void TrialCuePanel::resizeEvent(QResizeEvent *event)
 {
     QWidget::resizeEvent(event);
-    // The cues grow with the panel, so a subject a few metres from a large screen can read them;
-    // never smaller than the desktop font scaled.
-    const double unit = std::max(double(QFontMetrics(font()).height()), height() / 26.0);
+    // The cues grow with the panel, so a subject a few metres from a large screen can read them.
+    // In a short panel (a 1024x640 window) they shrink, down to 60 % of the desktop font, so the
+    // lines of a cue fit inside it rather than overlap.
+    const double fontUnit = QFontMetrics(font()).height();
+    double unit = height() / 26.0;
+    if (unit < fontUnit)
+        unit = std::max(0.6 * fontUnit, std::min(fontUnit, height() / 22.0));
     for (QLabel *l : findChildren<QLabel *>()) {
         QFont f = l->font();
         f.setPixelSize(std::max(1, int(unit * l->property("cueScale").toDouble())));
@@ -108,6 +113,11 @@ void TrialCuePanel::pulse()
 
 void TrialCuePanel::showRunner(const trial::TrialRunner *runner, const QString &extra)
 {
+    // Empty lines take no room, so a short panel gives it to the lines that say something.
+    const auto hideEmpty = qScopeGuard([this] {
+        for (QLabel *l : findChildren<QLabel *>())
+            l->setVisible(!l->text().isEmpty());
+    });
     using P = trial::TrialPhase;
     m_extra->setText(extra);
     m_count->clear();
