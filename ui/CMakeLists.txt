@@ -16,7 +16,7 @@ add_library(sare_ui STATIC
   screens/ConnectionScreen.h screens/ConnectionScreen.cpp
   screens/FaultHistoryScreen.h screens/FaultHistoryScreen.cpp)
 target_sources(sare_ui PRIVATE
-  screens/FittingScreen.h screens/FittingScreen.cpp screens/FittingScreenPages.cpp
+  screens/FittingScreen.h screens/FittingScreen.cpp screens/FittingScreenPages.cpp screens/FittingScreenSave.cpp
   fitting/CalibrationPlot.h fitting/CalibrationPlot.cpp
   fitting/WorkerPicker.h fitting/WorkerPicker.cpp
   fitting/SuggestionTable.h fitting/SuggestionTable.cpp
