@@ -10,8 +10,8 @@
 #include <QDialog>
 #include <QPointer>
 #include <QWidget>
-#include <optional>
 #include <functional>
+#include <optional>
 
 class QCheckBox;
 
@@ -104,7 +104,7 @@ private:
     QPushButton *m_abort = nullptr;
     QCheckBox *m_sound = nullptr;
     QLabel *m_message = nullptr;
-    bool m_wasRunning = false; // a trial ran at the last refresh: the next subject is set up after it
+    bool m_wasRunning = false;    // a trial ran at the last refresh: the next subject is set up after it
     QPointer<QDialog> m_question; // one held question at a time
     QString m_questionSubject;    // what it names, for the message when the trial ends first
 };
