@@ -18,6 +18,7 @@
 #include "core/storage/StudioDatabase.h"
 #include "core/trial/TrialProtocol.h"
 #include "core/trialdb/TrialDatabaseLink.h"
+#include "devices/runtime/FaultHistoryRecorder.h"
 #include "devices/runtime/TrialService.h"
 #include "resources/ResourcePaths.h"
 
@@ -30,6 +31,7 @@
 #include <QTimer>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace sare::cli {
 
@@ -258,6 +260,13 @@ int runConnectedTrial(const QStringList &args)
     QString error;
     if (!session.connectSuit(&error))
         return runtimeFailure(QStringLiteral("trial: cannot connect to %1: %2").arg(o.connection, error));
+    // With --db the session's faults go to its fault history as the workstation's do
+    // (docs/architecture.md, "Fault history"); closed when this scope ends.
+    std::optional<runtime::FaultHistoryRecorder> faults;
+    if (db) {
+        faults.emplace(*db, o.operatorName);
+        faults->attach(session, o.connection);
+    }
     QElapsedTimer waited;
     waited.start();
     const auto ready = [&] {

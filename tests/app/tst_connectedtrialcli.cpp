@@ -7,6 +7,7 @@
 
 #include "../trial/ShortProtocol.h"
 
+#include "core/storage/FaultLog.h"
 #include "core/storage/RecordingReader.h"
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
@@ -221,8 +222,9 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString protocol = sare::test::writeShortProtocol(dir);
         TrialProcess trial;
+        const QString db = dir.filePath(QStringLiteral("studio.sqlite"));
         QVERIFY(trial.startTrial(common(protocol, dir.filePath(QStringLiteral("out"))) +
-                                 QStringList{QStringLiteral("--auto")}));
+                                 QStringList{QStringLiteral("--auto"), QStringLiteral("--db"), db}));
         QVERIFY2(trial.waitFor("COUNTDOWN", 60000), trial.err.constData());
         trial.process.write("\x1b");
         const QJsonObject o = trial.finish(60000);
@@ -232,6 +234,16 @@ private Q_SLOTS:
                  QStringLiteral("e-stop"));
         QVERIFY2(o[QStringLiteral("stopped")].toString().contains(QStringLiteral("e-stop")),
                  qPrintable(o[QStringLiteral("stopped")].toString()));
+        // The E-stop is in the database's fault history, of this suit session, not acknowledged.
+        QString error;
+        const auto studio = sare::storage::StudioDatabase::open(db, &error);
+        QVERIFY2(studio, qPrintable(error));
+        const QList<sare::storage::StoredFault> faults =
+            sare::storage::FaultLog(studio->connection()).recent(10, &error);
+        QVERIFY2(!faults.isEmpty(), qPrintable(error));
+        QCOMPARE(faults.last().fault.code, QStringLiteral("e-stop"));
+        QCOMPARE(faults.last().connection, QStringLiteral("sim"));
+        QVERIFY(!faults.last().acknowledged());
     }
 
     void testNoSuitMeansNoTrial()
