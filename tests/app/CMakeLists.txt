@@ -32,6 +32,10 @@ endif()
 sare_add_qtest(tst_recordcli SOURCES tst_recordcli.cpp LIBS sare_storage Qt6::Network LABEL app TIMEOUT 180)
 # sare trial run --connect sim: the trial service from the command line (issue 17)
 sare_add_qtest(tst_connectedtrialcli SOURCES tst_connectedtrialcli.cpp LIBS sare_trial sare_storage Qt6::Network LABEL app TIMEOUT 400)
+# Two processes in real time (the trial and sare emulate as the suit, over virtualcan): beside
+# another test on 2 cores the emulator's 1 ms steps came late enough, once in several full runs,
+# for the trial to stop safely mid-countdown. Alone, as the soak, it measures the program.
+set_tests_properties(tst_connectedtrialcli PROPERTIES RUN_SERIAL TRUE)
 sare_add_qtest(tst_simulateoutput SOURCES tst_simulateoutput.cpp LIBS Qt6::Core LABEL app)
 # sare trial run --db killed mid-trial, then list, recover and resume (issue 11, trialdb helper's line)
 sare_add_qtest(tst_trialcrash SOURCES tst_trialcrash.cpp LIBS sare_trial sare_storage Qt6::Sql LABEL app TIMEOUT 600)

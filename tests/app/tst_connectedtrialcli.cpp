@@ -181,7 +181,12 @@ private Q_SLOTS:
         const QJsonObject o = trial.finish(240000);
         emulator.terminate();
         emulator.waitForFinished(10000);
-        QVERIFY2(trial.process.exitCode() == 0, trial.err.constData());
+        // Why it stopped, and the fault, with the cues: a safe stop prints only "aborted".
+        QVERIFY2(trial.process.exitCode() == 0,
+                 qPrintable(QStringLiteral("stopped: %1; latched fault: %2\n%3")
+                                .arg(o[QStringLiteral("stopped")].toString(),
+                                     o[QStringLiteral("suit")][QStringLiteral("latched_fault")].toString(),
+                                     QString::fromUtf8(trial.err))));
         const QJsonObject suit = o[QStringLiteral("suit")].toObject();
         QCOMPARE(suit[QStringLiteral("latched_fault")].toString(), QStringLiteral("none"));
         const QJsonArray runs = o[QStringLiteral("trial")][QStringLiteral("runs")].toArray();
