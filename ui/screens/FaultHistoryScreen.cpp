@@ -39,18 +39,6 @@ QString clock(const QDateTime &t)
 }
 } // namespace
 
-struct FaultHistoryScreen::Row {
-    QDateTime at;
-    double sessionTimeS = 0.0;
-    QString code;
-    QString sentence;
-    double value = 0.0;
-    double limit = 0.0;
-    QString acknowledged; // empty: not stored
-    QString session;      // empty: the current one, not stored
-    bool current = true;  // raised by the session connected now
-};
-
 FaultHistoryScreen::FaultHistoryScreen(SuitConnection &connection, runtime::FaultHistoryRecorder *recorder,
                                        QWidget *parent)
     : QWidget(parent), m_connection(connection), m_recorder(recorder)
@@ -96,8 +84,12 @@ FaultHistoryScreen::FaultHistoryScreen(SuitConnection &connection, runtime::Faul
 
 void FaultHistoryScreen::attach(runtime::SuitSession *session)
 {
+    // The rows change with a fault (the recorder's changed() when it keeps them); a state change
+    // (several per assisted lift) only moves the summary and the button, so the stored history,
+    // up to kStoredRowsShown wrapped rows, is not read and laid out again on the GUI thread then.
     connect(session, &runtime::SuitSession::faultRaised, this, &FaultHistoryScreen::rebuild);
-    connect(session, &runtime::SuitSession::controllerStateChanged, this, &FaultHistoryScreen::rebuild);
+    connect(session, &runtime::SuitSession::controllerStateChanged, this,
+            [this] { summarise(m_rows, m_storageError); });
     rebuild();
 }
 
@@ -137,10 +129,11 @@ void FaultHistoryScreen::rebuild()
     QString storageError;
     // Stored rows while the recorder keeps them; the session's own list when it cannot.
     const bool stored = m_recorder && m_recorder->lastError().isEmpty();
-    const QList<Row> rows = stored ? storedRows(&storageError) : sessionRows();
-    fill(rows);
-    summarise(rows,
-              !storageError.isEmpty() ? storageError : (m_recorder ? m_recorder->lastError() : QString()));
+    m_rows = stored ? storedRows(&storageError) : sessionRows();
+    fill(m_rows);
+    m_storageError =
+        !storageError.isEmpty() ? storageError : (m_recorder ? m_recorder->lastError() : QString());
+    summarise(m_rows, m_storageError);
 }
 
 void FaultHistoryScreen::fill(const QList<Row> &rows)

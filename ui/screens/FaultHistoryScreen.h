@@ -34,10 +34,20 @@ public:
     static constexpr int kStoredRowsShown = 500;
 
 public Q_SLOTS:
-    void rebuild(); // faultRaised, state changes and the recorder's changes call it
+    void rebuild(); // a fault raised, a session opened or closed, the recorder's changes
 
 private:
-    struct Row;
+    struct Row {
+        QDateTime at;
+        double sessionTimeS = 0.0;
+        QString code;
+        QString sentence;
+        double value = 0.0;
+        double limit = 0.0;
+        QString acknowledged; // empty: not stored
+        QString session;      // empty: the current one, not stored
+        bool current = true;  // raised by the session connected now
+    };
     void attach(runtime::SuitSession *session);
     QList<Row> sessionRows() const;
     QList<Row> storedRows(QString *error) const;
@@ -49,6 +59,8 @@ private:
     QTableWidget *m_table = nullptr;
     QLabel *m_summary = nullptr;
     QPushButton *m_acknowledge = nullptr;
+    QList<Row> m_rows;      // as last read, for the summary between faults
+    QString m_storageError; // why the stored history could not be read or written, if so
 };
 
 } // namespace sare::ui
