@@ -35,7 +35,7 @@ target_sources(sare_ui PRIVATE
   widgets/SpineGauge.h widgets/SpineGauge.cpp
   UiBenchmark.h UiBenchmark.cpp)
 target_include_directories(sare_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sare_ui PUBLIC sare_runtime sare_devices Eigen3::Eigen edflib::edflib Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
+target_link_libraries(sare_ui PUBLIC sare_runtime sare_devices Eigen3::Eigen edflib::edflib Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 Qwt::Qwt
                               PRIVATE sare_build_flags)
 target_link_libraries(sare_ui PUBLIC sare_fitting sare_fitting_store)
 # The trial report (issue 11): tables, figures and the PDF from core/report's TrialResult.
