@@ -28,6 +28,7 @@ target_sources(sare_ui PRIVATE
   screens/PendingChangesPanel.h screens/PendingChangesPanel.cpp
   screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp screens/ThresholdsScreenApply.cpp
   plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp plot/TimePlotStackBand.cpp
+  plot/SampleSeriesData.h plot/SampleSeriesData.cpp plot/TimeScaleDraw.h plot/ScrollingCanvas.h plot/ScrollingCanvas.cpp
   screens/LiveScreenTimeline.h screens/LiveScreenTimeline.cpp
   screens/LiveScreenCharts.h screens/LiveScreenCharts.cpp
   widgets/NumericReadout.h widgets/NumericReadout.cpp

@@ -51,6 +51,7 @@ bool LiveHistory::drain()
         return false;
     for (Channel &c : m_channels)
         trim(c);
+    ++m_revision;
     Q_EMIT appended();
     return true;
 }
@@ -76,6 +77,7 @@ void LiveHistory::clear()
         c.first = 0;
     }
     m_latestTimeS = 0.0;
+    ++m_revision;
 }
 
 std::span<const devices::LiveSample> LiveHistory::all(LiveChannel channel) const

@@ -50,6 +50,9 @@ public:
     // Forgets everything (a new session starts its own time base).
     void clear();
 
+    // Goes up at every drain() that brought samples and at clear(): a span taken from window() or
+    // all() is valid while it stays the same.
+    std::uint64_t revision() const { return m_revision; }
     // Samples with time in [t0S, t1S], in time order; valid until the next drain() or clear().
     std::span<const devices::LiveSample> window(LiveChannel channel, double t0S, double t1S) const;
     std::span<const devices::LiveSample> all(LiveChannel channel) const;
@@ -74,6 +77,7 @@ private:
     std::array<Channel, kLiveChannelCount> m_channels;
     double m_retentionS;
     double m_latestTimeS = 0.0;
+    std::uint64_t m_revision = 0;
     QTimer *m_timer = nullptr;
 };
 

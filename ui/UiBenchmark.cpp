@@ -53,6 +53,7 @@ UiBenchmarkResult runUiBenchmark(QWidget &window, LiveScreen &screen, SuitConnec
     runEventLoopFor(options.warmupS / 2);
 
     const int frames0 = screen.plot()->replotCount();
+    const int scrolled0 = screen.plot()->scrolledFrames(), whole0 = screen.plot()->wholeFrames();
     const double process0 = cpuSeconds(RUSAGE_SELF), gui0 = cpuSeconds(RUSAGE_THREAD);
     QElapsedTimer wall;
     wall.start();
@@ -60,6 +61,8 @@ UiBenchmarkResult runUiBenchmark(QWidget &window, LiveScreen &screen, SuitConnec
     const double elapsed = double(wall.nsecsElapsed()) * 1e-9;
     result.seconds = elapsed;
     result.frames = screen.plot()->replotCount() - frames0;
+    result.scrolledPaneFrames = screen.plot()->scrolledFrames() - scrolled0;
+    result.wholePaneFrames = screen.plot()->wholeFrames() - whole0;
     result.fps = result.frames / elapsed;
     result.processCpuPercent = 100.0 * (cpuSeconds(RUSAGE_SELF) - process0) / elapsed;
     result.guiThreadCpuPercent = 100.0 * (cpuSeconds(RUSAGE_THREAD) - gui0) / elapsed;
@@ -75,7 +78,7 @@ QString describe(const UiBenchmarkResult &r)
     if (!r.error.isEmpty())
         return QObject::tr("bench-ui: cannot connect: %1\n").arg(r.error);
     return QObject::tr("bench-ui: live view %1x%2, %3, every live signal in a 10 s window, %4 s measured\n"
-                       "  redraw rate  %5 fps (%6 frames)\n"
+                       "  redraw rate  %5 fps (%6 frames; pane frames %12 scrolled, %13 drawn whole)\n"
                        "  process CPU  %7 % of one core (GUI thread %8 %, link and simulated suit %9 %)\n"
                        "  load average %10 over 1 min, %11 cores\n")
         .arg(r.size.width())
@@ -88,7 +91,9 @@ QString describe(const UiBenchmarkResult &r)
         .arg(r.guiThreadCpuPercent, 0, 'f', 1)
         .arg(std::max(0.0, r.processCpuPercent - r.guiThreadCpuPercent), 0, 'f', 1)
         .arg(r.loadAverage1Min, 0, 'f', 2)
-        .arg(QThread::idealThreadCount());
+        .arg(QThread::idealThreadCount())
+        .arg(r.scrolledPaneFrames)
+        .arg(r.wholePaneFrames);
 }
 
 } // namespace sare::ui

@@ -27,7 +27,9 @@ struct UiBenchmarkOptions {
 struct UiBenchmarkResult {
     QString error; // empty on success
     double seconds = 0.0;
-    int frames = 0; // replots of the live charts
+    int frames = 0;             // replots of the live charts
+    int scrolledPaneFrames = 0; // pane frames drawn by shifting the last one (ScrollingCanvas)
+    int wholePaneFrames = 0;    // pane frames drawn whole
     double fps = 0.0;
     double processCpuPercent = 0.0;   // of one core, every thread (GUI, link, writer, simulated suit)
     double guiThreadCpuPercent = 0.0; // of one core, the GUI thread alone

@@ -23,7 +23,6 @@
 #include <QStandardPaths>
 #include <QTest>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 using namespace sare;
 using ui::LiveChannel;
@@ -61,7 +60,8 @@ struct Rig {
         }
         history.drain();
     }
-    QCustomPlot *plot() const { return screen->plot()->findChild<QCustomPlot *>(); }
+    // The top pane's canvas: where the mouse zooms, pans and points.
+    QWidget *canvas() const { return screen->plot()->canvas(0); }
     bool showAndWait()
     {
         window.show();

@@ -6,6 +6,13 @@
 
 #include "LiveScreenRig.h"
 
+#include <qwt_interval.h>
+#include <qwt_plot.h>
+#include <qwt_scale_div.h>
+#include <qwt_scale_draw.h>
+#include <qwt_scale_widget.h>
+#include <qwt_text.h>
+
 class TestLiveScreen : public QObject {
     Q_OBJECT
 private Q_SLOTS:
@@ -18,33 +25,37 @@ private Q_SLOTS:
         rig.push(0.0, 4.0, 200.0);
         rig.screen->refresh();
         rig.settle();
-        const QList<QCPAxisRect *> rects = rig.plot()->axisRects();
-        QCOMPARE(rects.size(), rig.screen->plot()->paneCount());
-        QVERIFY(rects.size() >= 5);
+        const ui::TimePlotStack *stack = rig.screen->plot();
+        const QList<QwtPlot *> panes = stack->findChildren<QwtPlot *>();
+        QCOMPARE(panes.size(), stack->paneCount());
+        QVERIFY(panes.size() >= 5);
         int timeLabels = 0;
-        for (QCPAxisRect *r : rects) {
-            QCOMPARE(r->left(), rects.front()->left());
-            QCOMPARE(r->right(), rects.front()->right());
-            QCOMPARE(r->axis(QCPAxis::atBottom)->range(), rects.front()->axis(QCPAxis::atBottom)->range());
-            timeLabels += r->axis(QCPAxis::atBottom)->label().isEmpty() ? 0 : 1;
+        for (int i = 0; i < stack->paneCount(); ++i) {
+            QCOMPARE(stack->plotAreaLeft(i), stack->plotAreaLeft(0));
+            QCOMPARE(stack->plotAreaRight(i), stack->plotAreaRight(0));
+            QCOMPARE(panes[i]->axisScaleDiv(QwtAxis::XBottom).interval(),
+                     panes[0]->axisScaleDiv(QwtAxis::XBottom).interval());
+            timeLabels +=
+                panes[i]->isAxisVisible(QwtAxis::XBottom) && !panes[i]->axisTitle(QwtAxis::XBottom).isEmpty()
+                    ? 1
+                    : 0;
         }
         QCOMPARE(timeLabels, 1);
         // % and ° on separate axes of the strain pane; one trace, the right axis reads it as flexion
         // (20 % is 57° for the default sensor), so no second line hides the strain.
         const int strainPane = rig.screen->charts()->strainPane();
-        QCOMPARE(rig.screen->plot()->paneLabel(strainPane, ui::TimePlotStack::Side::Left),
-                 QStringLiteral("strain (%)"));
-        QCOMPARE(rig.screen->plot()->paneLabel(strainPane, ui::TimePlotStack::Side::Right),
-                 QStringLiteral("flexion (°)"));
-        QCPAxis *percent = rects[strainPane]->axis(QCPAxis::atLeft);
-        QCPAxis *degrees = rects[strainPane]->axis(QCPAxis::atRight);
-        QVERIFY(degrees->visible());
-        QVERIFY(qAbs(degrees->range().upper - percent->range().upper * 57.2958 / 20.0) < 0.01);
+        QCOMPARE(stack->paneLabel(strainPane, ui::TimePlotStack::Side::Left), QStringLiteral("strain (%)"));
+        QCOMPARE(stack->paneLabel(strainPane, ui::TimePlotStack::Side::Right), QStringLiteral("flexion (°)"));
+        QVERIFY(panes[strainPane]->isAxisVisible(QwtAxis::YRight));
+        QVERIFY(
+            panes[strainPane]->axisScaleDraw(QwtAxis::YRight)->hasComponent(QwtAbstractScaleDraw::Labels));
+        QVERIFY(qAbs(stack->valueUpper(strainPane, ui::TimePlotStack::Side::Right) -
+                     stack->valueUpper(strainPane, ui::TimePlotStack::Side::Left) * 57.2958 / 20.0) < 0.01);
         QCOMPARE(rig.screen->charts()->seriesOf(LiveChannel::LumbarFlexionDeg), -1);
         QCOMPARE(rig.screen->charts()->seriesOf(LiveChannel::CurvaturePerM), -1);
         // No rotated axis titles: they ran into each other in short panes.
-        for (QCPAxisRect *r : rects)
-            QVERIFY(r->axis(QCPAxis::atLeft)->label().isEmpty());
+        for (QwtPlot *p : panes)
+            QVERIFY(p->axisTitle(QwtAxis::YLeft).isEmpty());
         // Every other live signal is drawn, thrust and line pressure included.
         for (LiveChannel c :
              {LiveChannel::PressureKpa, LiveChannel::StrainPct, LiveChannel::StrokeMm,
@@ -141,9 +152,9 @@ private Q_SLOTS:
         rig.push(0.0, 60.0, 50.0);
         rig.screen->refresh();
         rig.settle();
-        QCustomPlot *plot = rig.plot();
-        QCPAxisRect *rect = plot->axisRects().front();
-        const QPoint at = rect->center();
+        QWidget *plot = rig.canvas();
+        const QRect rect = plot->rect();
+        const QPoint at = rect.center();
         QWheelEvent wheel(QPointF(at), plot->mapToGlobal(QPointF(at)), QPoint(), QPoint(0, 120), Qt::NoButton,
                           Qt::NoModifier, Qt::NoScrollPhase, false);
         QCoreApplication::sendEvent(plot, &wheel);
@@ -160,10 +171,10 @@ private Q_SLOTS:
         rig.push(0.0, 60.0, 50.0);
         rig.screen->refresh();
         rig.settle();
-        QCustomPlot *plot = rig.plot();
-        QCPAxisRect *rect = plot->axisRects().front();
-        const QPoint from = rect->center();
-        const QPoint to = from + QPoint(rect->width() / 4, 0); // drag right: earlier data come into view
+        QWidget *plot = rig.canvas();
+        const QRect rect = plot->rect();
+        const QPoint from = rect.center();
+        const QPoint to = from + QPoint(rect.width() / 4, 0); // drag right: earlier data come into view
         QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, from);
         QMouseEvent move(QEvent::MouseMove, QPointF(to), plot->mapToGlobal(QPointF(to)), Qt::NoButton,
                          Qt::LeftButton, Qt::NoModifier);
@@ -182,11 +193,11 @@ private Q_SLOTS:
         rig.push(0.0, 30.0, 100.0);
         rig.screen->refresh();
         rig.settle();
-        QCustomPlot *plot = rig.plot();
-        QCPAxisRect *rect = plot->axisRects().front();
-        const QPoint at(rect->left() + rect->width() / 4, rect->center().y());
+        QWidget *plot = rig.canvas();
+        const QRect rect = plot->rect();
+        const QPoint at(rect.left() + rect.width() / 4, rect.center().y());
         QTest::mouseMove(plot, at);
-        const double t = rect->axis(QCPAxis::atBottom)->pixelToCoord(at.x());
+        const double t = rig.screen->plot()->canvasXToTime(0, at.x());
         QVERIFY(std::abs(rig.screen->plot()->cursorTime() - t) < 1e-9);
         QVERIFY(t > 20.0 && t < 25.0);
         // The newest sample at or before t (pressure = 300 − t/10), not the newest of all.
@@ -329,15 +340,16 @@ private Q_SLOTS:
         rig.push(0.0, 2.0, 100.0);
         rig.screen->refresh();
         rig.settle();
-        const QImage image = rig.plot()->grab().toImage();
-        QCPAxisRect *rect = rig.plot()->axisRects().front();
+        const QImage image = rig.canvas()->grab().toImage();
+        const QRect rect = rig.canvas()->rect();
         int base = 0, all = 0; // most of a plot area is background: the palette's base
-        for (int y = rect->top() + 2; y < rect->bottom() - 2; y += 3)
-            for (int x = rect->left() + 2; x < rect->right() - 2; x += 3, ++all)
+        for (int y = rect.top() + 2; y < rect.bottom() - 2; y += 3)
+            for (int x = rect.left() + 2; x < rect.right() - 2; x += 3, ++all)
                 base += QColor(image.pixel(x, y)) == QColor(30, 30, 34);
         QVERIFY2(base > all * 3 / 4, qPrintable(QStringLiteral("%1 of %2").arg(base).arg(all)));
         QTRY_VERIFY(rig.screen->readout(LiveChannel::ThrustN)->valueText() == QStringLiteral("500"));
-        QCOMPARE(rect->axis(QCPAxis::atLeft)->tickLabelColor(), QColor(230, 230, 230));
+        const auto *pane = rig.screen->plot()->findChild<QwtPlot *>();
+        QCOMPARE(pane->axisWidget(QwtAxis::YLeft)->palette().color(QPalette::Text), QColor(230, 230, 230));
         QVERIFY(
             sare::ui::captureWidgetToPng(&rig.window, screenshotPath(QStringLiteral("live_dark_1024x640")))
                 .isEmpty());

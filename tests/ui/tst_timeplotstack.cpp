@@ -5,7 +5,8 @@
 
 #include <QTest>
 #include <cmath>
-#include <qcustomplot.h>
+#include <qwt_plot.h>
+#include <qwt_text.h>
 #include <vector>
 
 using sare::devices::LiveSample;
@@ -49,16 +50,16 @@ private Q_SLOTS:
         QVERIFY(QTest::qWaitForWindowExposed(&plot));
         plot.redraw();
         QTRY_VERIFY(plot.replotCount() > 0);
-        auto *qcp = plot.findChild<QCustomPlot *>();
-        QCPAxis *left = qcp->axisRect(0)->axis(QCPAxis::atLeft);
-        QCPAxis *right = qcp->axisRect(0)->axis(QCPAxis::atRight);
-        QVERIFY(left->range().contains(0.0) && left->range().contains(20.0));
-        QVERIFY(qAbs(right->range().lower - (1.0 + 2.865 * left->range().lower)) < 1e-9);
-        QVERIFY(qAbs(right->range().upper - (1.0 + 2.865 * left->range().upper)) < 1e-9);
+        using Side = TimePlotStack::Side;
+        const double lower = plot.valueLower(pane, Side::Left), upper = plot.valueUpper(pane, Side::Left);
+        QVERIFY(lower <= 0.0 && upper >= 20.0);
+        QVERIFY(qAbs(plot.valueLower(pane, Side::Right) - (1.0 + 2.865 * lower)) < 1e-9);
+        QVERIFY(qAbs(plot.valueUpper(pane, Side::Right) - (1.0 + 2.865 * upper)) < 1e-9);
         // The titles sit inside the pane, level, over room the data leave free at the top.
-        QVERIFY(left->label().isEmpty());
+        auto *qwt = plot.findChild<QwtPlot *>();
+        QVERIFY(qwt->axisTitle(QwtAxis::YLeft).isEmpty());
         QCOMPARE(plot.paneLabel(pane, TimePlotStack::Side::Left), QStringLiteral("strain (%)"));
-        QVERIFY(left->coordToPixel(20.0) > qcp->axisRect(0)->top() + plot.fontMetrics().height());
+        QVERIFY(plot.valueToCanvasY(pane, Side::Left, 20.0) > plot.fontMetrics().height());
     }
 
     void dataInAndOut()

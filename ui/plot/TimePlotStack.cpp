@@ -1,10 +1,29 @@
 #include "ui/plot/TimePlotStack.h"
 
+#include "ui/plot/SampleSeriesData.h"
+#include "ui/plot/ScrollingCanvas.h"
+#include "ui/plot/TimeScaleDraw.h"
+
+#include <QEvent>
+#include <QMouseEvent>
+#include <QPen>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <qcustomplot.h>
+#include <qwt_picker_machine.h>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_layout.h>
+#include <qwt_plot_magnifier.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_picker.h>
+#include <qwt_plot_textlabel.h>
+#include <qwt_scale_map.h>
+#include <qwt_scale_widget.h>
 
 namespace sare::ui {
 
@@ -14,97 +33,112 @@ int sideIndex(TimePlotStack::Side side)
 {
     return side == TimePlotStack::Side::Left ? 0 : 1;
 }
+QwtAxisId axisOf(TimePlotStack::Side side)
+{
+    return side == TimePlotStack::Side::Left ? QwtAxis::YLeft : QwtAxis::YRight;
+}
+
+// The picker's tracker: the time and the left axis's value under the mouse, in the pane's unit.
+class TimeValuePicker final : public QwtPlotPicker {
+public:
+    TimeValuePicker(QWidget *canvas, QString unit)
+        : QwtPlotPicker(QwtAxis::XBottom, QwtAxis::YLeft, QwtPicker::NoRubberBand, QwtPicker::AlwaysOn,
+                        canvas),
+          m_unit(std::move(unit))
+    {
+        setStateMachine(new QwtPickerTrackerMachine);
+    }
+
+protected:
+    QwtText trackerTextF(const QPointF &pos) const override
+    {
+        const QString value =
+            m_unit.isEmpty() ? QString() : QStringLiteral(", %1 %2").arg(pos.y(), 0, 'f', 1).arg(m_unit);
+        QwtText text(QStringLiteral("%1 s%2").arg(pos.x(), 0, 'f', 2).arg(value));
+        text.setBackgroundBrush(parentWidget()->palette().brush(QPalette::ToolTipBase));
+        text.setColor(parentWidget()->palette().color(QPalette::ToolTipText));
+        return text;
+    }
+
+private:
+    QString m_unit;
+};
+
+// "pressure (kPa)" → "kPa": what the tracker appends to a value.
+QString unitOf(const QString &label)
+{
+    const qsizetype open = label.lastIndexOf(QLatin1Char('(')), close = label.lastIndexOf(QLatin1Char(')'));
+    return open >= 0 && close > open ? label.mid(open + 1, close - open - 1) : QString();
+}
 } // namespace
 
 TimePlotStack::TimePlotStack(QWidget *parent) : QWidget(parent), m_cursorS(kNaN)
 {
     setObjectName(QStringLiteral("timePlotStack"));
-    m_plot = new QCustomPlot(this);
-    m_plot->setObjectName(QStringLiteral("timePlotStackPlot"));
-    m_plot->plotLayout()->clear();
-    m_plot->plotLayout()->setRowSpacing(0);
-    // Thin lines without antialiasing: 60 fps with every signal of a 10 s window on screen.
-    m_plot->setNotAntialiasedElements(QCP::aeAll);
-    m_plot->setNoAntialiasingOnDrag(true);
-    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    // One paint buffer, not two: the overlay layer would cost a second clear and blend per frame.
-    m_plot->layer(QStringLiteral("overlay"))->setMode(QCPLayer::lmLogical);
-    // Its buffer covers the whole area in the base colour (m_background): nothing beneath it needs
-    // painting first.
-    m_plot->setAttribute(Qt::WA_OpaquePaintEvent);
-    m_plot->setMouseTracking(true);
-    m_plot->installEventFilter(this);
-    m_margins = new QCPMarginGroup(m_plot);
-    m_plot->setBackground(Qt::NoBrush); // see addPane: the background is an item in the buffer
-    connect(m_plot, &QCustomPlot::afterReplot, this, [this] { ++m_replots; });
-    connect(m_plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent *event) {
-        if (m_panes.empty())
-            return;
-        const QCPAxisRect *rect = m_panes.front().rect;
-        const double x = event->position().x();
-        const double t =
-            (x >= rect->left() && x <= rect->right()) ? rect->axis(QCPAxis::atBottom)->pixelToCoord(x) : kNaN;
-        setCursorTime(t);
-        Q_EMIT cursorMoved(t);
-    });
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(m_plot);
+    layout->setSpacing(0);
 }
+
+TimePlotStack::~TimePlotStack() = default;
 
 int TimePlotStack::addPane(const QString &leftLabel, const QString &rightLabel, int stretch)
 {
-    auto *rect = new QCPAxisRect(m_plot, true);
-    const int row = m_plot->plotLayout()->rowCount();
-    m_plot->plotLayout()->addElement(row, 0, rect);
-    m_plot->plotLayout()->setRowStretchFactor(row, std::max(1, stretch));
-    rect->setMarginGroup(QCP::msLeft | QCP::msRight, m_margins);
-    if (!m_background) { // once the plot has an axis rect, which every item wants
-        // The base colour painted into the plot's buffer rather than under it: the buffer is then
-        // opaque, so showing it is a copy rather than a blend, and the widget needs no fill first.
-        m_background = new QCPItemRect(m_plot);
-        m_background->setLayer(QStringLiteral("background"));
-        m_background->setClipToAxisRect(false);
-        m_background->setPen(Qt::NoPen);
-        m_background->setSelectable(false);
-        for (QCPItemPosition *p : {m_background->topLeft, m_background->bottomRight})
-            p->setType(QCPItemPosition::ptViewportRatio);
-        m_background->topLeft->setCoords(0.0, 0.0);
-        m_background->bottomRight->setCoords(1.0, 1.0);
-    }
-    rect->setRangeDrag(Qt::Horizontal);
-    rect->setRangeZoom(Qt::Horizontal);
-    rect->axis(QCPAxis::atTop)->setVisible(false);
-    rect->axis(QCPAxis::atRight)->setVisible(!rightLabel.isEmpty());
-    QCPAxis *time = rect->axis(QCPAxis::atBottom);
-    connect(time, qOverload<const QCPRange &>(&QCPAxis::rangeChanged), this, [this, time](const QCPRange &r) {
-        if (m_settingRange)
-            return;
-        m_settingRange = true;
-        for (const Pane &p : m_panes)
-            if (p.rect->axis(QCPAxis::atBottom) != time)
-                p.rect->axis(QCPAxis::atBottom)->setRange(r);
-        m_settingRange = false;
-        Q_EMIT timeRangeChangedByUser(r.lower, r.upper);
-    });
-
     Pane pane;
-    pane.rect = rect;
+    pane.plot = new QwtPlot(this);
+    pane.plot->setObjectName(QStringLiteral("timePlotStackPane%1").arg(m_panes.size()));
+    pane.plot->setAutoReplot(false);
+    // A QwtPlot asks for room for every tick label of its axes; the stack decides instead.
+    pane.plot->setMinimumSize(4 * fontMetrics().height(), 2 * fontMetrics().height());
+    // Heights by stretch alone: a size hint that follows the tick labels would move the panes'
+    // borders from frame to frame (and every pixel with them).
+    pane.plot->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
+    auto *canvas = new ScrollingCanvas; // paints only the newest strip while the view follows
+    canvas->setFrameStyle(QFrame::NoFrame);
+    canvas->setMouseTracking(true);
+    canvas->installEventFilter(this);
+    pane.plot->setCanvas(canvas);
+    pane.plot->plotLayout()->setCanvasMargin(0);
+    pane.plot->plotLayout()->setAlignCanvasToScales(true);
+    pane.plot->setAxisVisible(QwtAxis::YRight, true); // always: its width lines the panes up
+    pane.plot->setAxisScaleDraw(QwtAxis::XBottom, new TimeScaleDraw);
+    for (int axis = 0; axis < QwtAxis::AxisPositions; ++axis)
+        pane.plot->setAxisAutoScale(axis, false);
     pane.hasRight = !rightLabel.isEmpty();
     pane.label[0] = leftLabel;
     pane.label[1] = rightLabel;
-    addTitles(pane);
-    pane.cursor = new QCPItemStraightLine(m_plot);
-    pane.cursor->setClipAxisRect(rect);
-    for (QCPItemPosition *p : {pane.cursor->point1, pane.cursor->point2})
-        p->setAxes(time, rect->axis(QCPAxis::atLeft));
+    pane.grid = new QwtPlotGrid;
+    pane.grid->attach(pane.plot);
+    addTitle(pane);
+    pane.cursor = new QwtPlotMarker;
+    pane.cursor->setLineStyle(QwtPlotMarker::VLine);
+    pane.cursor->setZ(50.0);
     pane.cursor->setVisible(false);
-    if (!m_panes.empty()) // continue the time range of the panes above
-        time->setRange(m_panes.front().rect->axis(QCPAxis::atBottom)->range());
+    pane.cursor->attach(pane.plot);
+
+    // The time axis only: a drag pans it, the wheel zooms it (forward zooms in).
+    auto *panner = new QwtPlotPanner(canvas);
+    panner->setOrientations(Qt::Horizontal);
+    panner->setAxisEnabled(QwtAxis::YLeft, false);
+    panner->setAxisEnabled(QwtAxis::YRight, false);
+    auto *magnifier = new QwtPlotMagnifier(canvas);
+    for (QwtAxisId axis : {QwtAxis::YLeft, QwtAxis::YRight, QwtAxis::XTop})
+        magnifier->setAxisEnabled(axis, false);
+    magnifier->setMouseButton(Qt::NoButton);
+    magnifier->setZoomInKey(Qt::Key_unknown, Qt::NoModifier); // + and − stay the window's
+    magnifier->setZoomOutKey(Qt::Key_unknown, Qt::NoModifier);
+    magnifier->setWheelFactor(1.25);
+    new TimeValuePicker(canvas, pane.band ? QString() : unitOf(leftLabel));
+
+    const int index = int(m_panes.size());
+    connect(pane.plot->axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
+            [this, index] { userChangedTime(index); });
+    static_cast<QVBoxLayout *>(layout())->addWidget(pane.plot, std::max(1, stretch));
     m_panes.push_back(pane);
+    setPaneTimeRange(m_panes.back());
     relabelTimeAxes();
     applyLook();
-    return int(m_panes.size()) - 1;
+    return index;
 }
 
 int TimePlotStack::addBandPane(const QString &label)
@@ -113,29 +147,31 @@ int TimePlotStack::addBandPane(const QString &label)
     Pane &p = m_panes[std::size_t(pane)];
     p.band = true;
     p.fixed[0] = true;
-    p.title[0]->setVisible(false); // the intervals name themselves
-    QCPAxis *left = p.rect->axis(QCPAxis::atLeft);
-    left->setRange(0.0, 1.0);
-    left->setTicks(false);
-    left->setTickLabels(false);
-    left->grid()->setVisible(false);
+    relabelTimeAxes();          // its minimum height
+    p.title->setVisible(false); // the intervals name themselves
+    p.grid->enableY(false);
+    setValueAxis(p, Side::Left, 0.0, 1.0);
+    applyLook();
     return pane;
-}
-
-QCPAxis *TimePlotStack::valueAxis(int pane, Side side) const
-{
-    return m_panes[std::size_t(pane)].rect->axis(side == Side::Left ? QCPAxis::atLeft : QCPAxis::atRight);
 }
 
 int TimePlotStack::addSeries(int pane, Side side, const QString &name, const QColor &color,
                              Qt::PenStyle style)
 {
-    QCPGraph *graph =
-        m_plot->addGraph(m_panes[std::size_t(pane)].rect->axis(QCPAxis::atBottom), valueAxis(pane, side));
-    graph->setName(name);
-    graph->setPen(QPen(color, 1, style));
-    graph->setAdaptiveSampling(true);
-    m_series.push_back({graph, pane, side});
+    auto *curve = new QwtPlotCurve(name);
+    auto *data = new SampleSeriesData;
+    curve->setData(data);
+    curve->setPen(QPen(color, 1, style));
+    curve->setYAxis(axisOf(side));
+    // Consecutive samples on one pixel column drawn as first, min, max, last: a 10 s window of
+    // 500 Hz samples is at most 4 points per column, however many samples it holds.
+    curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+    curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
+    curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+    curve->setZ(20.0);
+    curve->attach(m_panes[std::size_t(pane)].plot);
+    data->setView(m_fromS, m_toS);
+    m_series.push_back({curve, data, pane, side});
     applyLook();
     return int(m_series.size()) - 1;
 }
@@ -143,7 +179,14 @@ int TimePlotStack::addSeries(int pane, Side side, const QString &name, const QCo
 void TimePlotStack::setValueRange(int pane, Side side, double lower, double upper)
 {
     m_panes[std::size_t(pane)].fixed[sideIndex(side)] = true;
-    valueAxis(pane, side)->setRange(lower, upper);
+    setValueAxis(m_panes[std::size_t(pane)], side, lower, upper);
+}
+
+void TimePlotStack::setValueAxis(Pane &pane, Side side, double lower, double upper)
+{
+    pane.lower[sideIndex(side)] = lower;
+    pane.upper[sideIndex(side)] = upper;
+    pane.plot->setAxisScale(axisOf(side), lower, upper);
 }
 
 void TimePlotStack::setMinimumSpan(int pane, Side side, double span)
@@ -154,25 +197,22 @@ void TimePlotStack::setMinimumSpan(int pane, Side side, double span)
 int TimePlotStack::addLevel(int pane, const QString &label, const QColor &color, Qt::PenStyle style,
                             bool below)
 {
-    const Pane &p = m_panes[std::size_t(pane)];
     Level level;
-    level.line = new QCPItemStraightLine(m_plot);
-    level.line->setClipAxisRect(p.rect);
-    level.line->setPen(QPen(color, 2, style));
-    level.text = new QCPItemText(m_plot);
-    level.text->setClipAxisRect(p.rect);
-    level.text->setColor(color);
-    level.text->setPositionAlignment(Qt::AlignLeft | (below ? Qt::AlignTop : Qt::AlignBottom));
-    for (QCPItemPosition *pos : {level.line->point1, level.line->point2, level.text->position})
-        pos->setAxes(p.rect->axis(QCPAxis::atBottom), p.rect->axis(QCPAxis::atLeft));
-    // Just right of the pane's titles, so the two never cover each other.
-    level.text->position->setTypeX(QCPItemPosition::ptAbsolute);
-    level.text->position->setParentAnchorX((p.hasRight ? p.title[1] : p.title[0])->topRight);
+    level.line = new QwtPlotMarker;
+    level.line->setLineStyle(QwtPlotMarker::HLine);
+    level.line->setLinePen(QPen(color, 2, style));
+    level.line->setZ(30.0);
+    level.text = new QwtPlotMarker; // the label on its own: it sits just right of the titles
+    level.text->setLineStyle(QwtPlotMarker::NoLine);
+    level.text->setZ(ScrollingCanvas::kOverlayZ + 1.0); // stays put while the traces scroll
+    for (QwtPlotMarker *m : {level.line, level.text})
+        m->attach(m_panes[std::size_t(pane)].plot);
     level.pane = pane;
     level.below = below;
     m_levels.push_back(level);
     const int id = int(m_levels.size()) - 1;
     setLevel(id, kNaN, label);
+    applyLook();
     return id;
 }
 
@@ -181,16 +221,17 @@ void TimePlotStack::setLevel(int id, double value, const QString &label)
     if (id < 0 || id >= int(m_levels.size()))
         return;
     Level &level = m_levels[std::size_t(id)];
-    level.value = value;
     const bool shown = std::isfinite(value);
+    if (!(value == level.value) || shown != level.line->isVisible())
+        invalidateCanvases();
+    level.value = value;
     level.line->setVisible(shown);
     level.text->setVisible(shown);
-    level.text->setText(label);
-    if (shown) {
-        level.line->point1->setCoords(0.0, value);
-        level.line->point2->setCoords(1.0, value);
-        level.text->position->setCoords(fontMetrics().averageCharWidth(), value);
-    }
+    QwtText text = level.text->label();
+    text.setText(label);
+    level.text->setLabel(text);
+    if (shown)
+        level.line->setYValue(value);
 }
 
 double TimePlotStack::levelValue(int id) const
@@ -200,67 +241,105 @@ double TimePlotStack::levelValue(int id) const
 
 bool TimePlotStack::isLevelShown(int id) const
 {
-    return id >= 0 && id < int(m_levels.size()) && m_levels[std::size_t(id)].line->visible();
+    return id >= 0 && id < int(m_levels.size()) && m_levels[std::size_t(id)].line->isVisible();
+}
+
+void TimePlotStack::setSource(int series, SampleSource source)
+{
+    if (validSeries(series))
+        m_series[std::size_t(series)].data->setSource(std::move(source));
+    invalidateCanvases();
 }
 
 void TimePlotStack::appendData(int series, std::span<const devices::LiveSample> samples)
 {
-    if (series < 0 || series >= int(m_series.size()))
+    if (!validSeries(series))
         return;
-    QCPGraph *graph = m_series[std::size_t(series)].graph;
-    for (const devices::LiveSample &s : samples)
-        graph->addData(s.timeS, s.value);
+    SampleSeriesData *data = m_series[std::size_t(series)].data;
+    data->held().insert(data->held().end(), samples.begin(), samples.end());
 }
 
 void TimePlotStack::replaceData(int series, std::span<const devices::LiveSample> samples)
 {
-    if (series < 0 || series >= int(m_series.size()))
-        return;
-    QVector<QCPGraphData> data;
-    data.reserve(qsizetype(samples.size()));
-    for (const devices::LiveSample &s : samples)
-        data.push_back(QCPGraphData(s.timeS, s.value));
-    m_series[std::size_t(series)].graph->data()->set(data, true);
+    if (validSeries(series))
+        m_series[std::size_t(series)].data->held().assign(samples.begin(), samples.end());
+    invalidateCanvases();
 }
 
 void TimePlotStack::removeDataBefore(int series, double timeS)
 {
-    if (series >= 0 && series < int(m_series.size()))
-        m_series[std::size_t(series)].graph->data()->removeBefore(timeS);
+    if (!validSeries(series))
+        return;
+    auto &held = m_series[std::size_t(series)].data->held();
+    held.erase(held.begin(),
+               std::lower_bound(held.begin(), held.end(), timeS,
+                                [](const devices::LiveSample &s, double t) { return s.timeS < t; }));
+    invalidateCanvases();
+}
+
+void TimePlotStack::invalidateCanvases()
+{
+    for (Pane &p : m_panes)
+        static_cast<ScrollingCanvas *>(p.plot->canvas())->invalidate();
+}
+
+int TimePlotStack::scrolledFrames() const
+{
+    int n = 0;
+    for (const Pane &p : m_panes)
+        n += static_cast<const ScrollingCanvas *>(p.plot->canvas())->scrolledFrames();
+    return n;
+}
+
+int TimePlotStack::wholeFrames() const
+{
+    int n = 0;
+    for (const Pane &p : m_panes)
+        n += static_cast<const ScrollingCanvas *>(p.plot->canvas())->wholeFrames();
+    return n;
 }
 
 int TimePlotStack::pointCount(int series) const
 {
-    return series >= 0 && series < int(m_series.size()) ? m_series[std::size_t(series)].graph->dataCount()
-                                                        : 0;
+    if (!validSeries(series))
+        return 0;
+    const SampleSeriesData *data = m_series[std::size_t(series)].data;
+    return data->hasSource() ? int(data->size()) : data->heldCount();
 }
 
 double TimePlotStack::valueAt(int series, double timeS) const
 {
-    if (series < 0 || series >= int(m_series.size()) || !std::isfinite(timeS))
-        return kNaN;
-    const QSharedPointer<QCPGraphDataContainer> data = m_series[std::size_t(series)].graph->data();
-    const auto after = std::upper_bound(data->constBegin(), data->constEnd(), timeS,
-                                        [](double t, const QCPGraphData &d) { return t < d.key; });
-    return after == data->constBegin() ? kNaN : (after - 1)->value;
+    return validSeries(series) ? m_series[std::size_t(series)].data->valueAt(timeS) : kNaN;
 }
 
 void TimePlotStack::setTimeRange(double t0S, double t1S)
 {
-    m_settingRange = true;
-    for (const Pane &p : m_panes)
-        p.rect->axis(QCPAxis::atBottom)->setRange(t0S, t1S);
-    m_settingRange = false;
+    m_fromS = t0S;
+    m_toS = t1S;
+    for (Pane &p : m_panes)
+        setPaneTimeRange(p);
+    for (Series &s : m_series)
+        s.data->setView(t0S, t1S);
 }
 
-double TimePlotStack::timeFromS() const
+void TimePlotStack::setPaneTimeRange(Pane &pane)
 {
-    return m_panes.empty() ? 0.0 : m_panes.front().rect->axis(QCPAxis::atBottom)->range().lower;
+    auto *draw = static_cast<TimeScaleDraw *>(pane.plot->axisScaleDraw(QwtAxis::XBottom));
+    if (draw->setRange(m_fromS, m_toS))
+        relabelTimeAxes();
+    pane.plot->setAxisScale(QwtAxis::XBottom, m_fromS, m_toS);
 }
 
-double TimePlotStack::timeToS() const
+void TimePlotStack::userChangedTime(int index)
 {
-    return m_panes.empty() ? 0.0 : m_panes.front().rect->axis(QCPAxis::atBottom)->range().upper;
+    // Qwt says a scale changed at every replot that changes it; only a range this class did not
+    // set (the panner's or the magnifier's) is the operator's.
+    const QwtInterval shown = m_panes[std::size_t(index)].plot->axisScaleDiv(QwtAxis::XBottom).interval();
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(m_toS - m_fromS));
+    if (std::abs(shown.minValue() - m_fromS) <= tolerance && std::abs(shown.maxValue() - m_toS) <= tolerance)
+        return;
+    setTimeRange(shown.minValue(), shown.maxValue());
+    Q_EMIT timeRangeChangedByUser(m_fromS, m_toS);
 }
 
 void TimePlotStack::setCursorTime(double timeS)
@@ -268,87 +347,145 @@ void TimePlotStack::setCursorTime(double timeS)
     m_cursorS = timeS;
     for (const Pane &p : m_panes) {
         p.cursor->setVisible(std::isfinite(timeS));
-        if (std::isfinite(timeS)) {
-            p.cursor->point1->setCoords(timeS, 0.0);
-            p.cursor->point2->setCoords(timeS, 1.0);
-        }
+        if (std::isfinite(timeS))
+            p.cursor->setXValue(timeS);
+        if (isVisible())
+            p.plot->replot();
     }
-    if (isVisible())
-        m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TimePlotStack::rescale(int pane, Side side)
 {
-    const Pane &p = m_panes[std::size_t(pane)];
-    if (p.fixed[sideIndex(side)])
+    Pane &p = m_panes[std::size_t(pane)];
+    const int i = sideIndex(side);
+    if (p.fixed[i])
         return;
-    const QCPRange keys(timeFromS(), timeToS());
     bool found = false;
-    QCPRange data;
+    double lower = 0.0, upper = 0.0;
     for (const Series &s : m_series) {
-        if (s.pane != pane || s.side != side)
+        double lo = 0.0, hi = 0.0;
+        if (s.pane != pane || s.side != side || !s.data->valueRange(m_fromS, m_toS, lo, hi))
             continue;
-        bool ok = false;
-        const QCPRange r = s.graph->getValueRange(ok, QCP::sdBoth, keys);
-        if (!ok)
-            continue;
-        data = found ? QCPRange(std::min(data.lower, r.lower), std::max(data.upper, r.upper)) : r;
+        lower = found ? std::min(lower, lo) : lo;
+        upper = found ? std::max(upper, hi) : hi;
         found = true;
     }
     if (!found)
         return;
-    QCPAxis *axis = valueAxis(pane, side);
-    const QCPRange current = axis->range();
-    const double wanted = std::max(p.minSpan[sideIndex(side)], data.size() * 1.16);
+    const QwtInterval current(p.lower[i], p.upper[i]);
+    const double wanted = std::max(p.minSpan[i], (upper - lower) * 1.16);
     // The titles take the top of the pane: the data stay below them.
-    const double titled = p.title[0]->visible() && p.rect->height() > 0
-                              ? std::min(0.35, 1.2 * fontMetrics().height() / double(p.rect->height()))
+    const int height = p.plot->canvas()->height();
+    const double titled = p.title->isVisible() && height > 0
+                              ? std::min(0.35, 1.2 * fontMetrics().height() / double(height))
                               : 0.0;
-    const QCPRange usable(current.lower, current.upper - titled * current.size());
+    const double usableUpper = current.maxValue() - titled * current.width();
     // Hysteresis: keep the axis while the data fit and fill a fair part of it, so ticks
     // (and the tick labels' width) do not change every frame.
-    if (usable.contains(data.lower) && usable.contains(data.upper) &&
-        current.size() <= 2.5 * wanted / (1 - titled))
+    if (lower >= current.minValue() && upper <= usableUpper && current.width() <= 2.5 * wanted / (1 - titled))
         return;
-    const double lower = data.center() - wanted / 2;
-    axis->setRange(lower, lower + wanted / (1.0 - titled));
+    const double from = 0.5 * (lower + upper) - wanted / 2;
+    setValueAxis(p, side, from, from + wanted / (1.0 - titled));
 }
 
 void TimePlotStack::redraw()
 {
-    const int tickSpacing = 2 * fontMetrics().height(); // value labels never crowd a short pane
+    // Value labels never crowd a short pane, and a short pane still gets three of them: Qwt's
+    // step is the first 1, 2 or 5 that makes at most this many intervals.
+    const double tickSpacing = 1.6 * fontMetrics().height();
     for (int pane = 0; pane < paneCount(); ++pane) {
-        const Pane &p = m_panes[std::size_t(pane)];
+        Pane &p = m_panes[std::size_t(pane)];
+        const int ticks = std::clamp(int(p.plot->canvas()->height() / tickSpacing), 3, 8);
         if (!p.band)
-            for (QCPAxis *axis : {p.rect->axis(QCPAxis::atLeft), p.rect->axis(QCPAxis::atRight)})
-                axis->ticker()->setTickCount(std::clamp(p.rect->height() / tickSpacing, 2, 6));
+            for (QwtAxisId axis : {QwtAxis::YLeft, QwtAxis::YRight})
+                if (p.plot->axisMaxMajor(axis) != ticks)
+                    p.plot->setAxisMaxMajor(axis, ticks);
         rescale(pane, Side::Left);
         if (p.linked) {
-            const QCPRange left = p.rect->axis(QCPAxis::atLeft)->range();
-            p.rect->axis(QCPAxis::atRight)
-                ->setRange(p.linkOffset + p.linkFactor * left.lower,
-                           p.linkOffset + p.linkFactor * left.upper);
+            setValueAxis(p, Side::Right, p.linkOffset + p.linkFactor * p.lower[0],
+                         p.linkOffset + p.linkFactor * p.upper[0]);
         } else if (p.hasRight) {
             rescale(pane, Side::Right);
         }
     }
+    alignCanvases();
     placeLevelLabels();
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
+    for (Pane &p : m_panes)
+        p.plot->replot();
+}
+
+void TimePlotStack::alignCanvases()
+{
+    // The value axes' extents are fixed (applyLook), but Qwt's layout also gives the bottom pane's
+    // time labels and an axis's wider labels their room: widen the narrower axes until every
+    // canvas starts and ends at the same x. Extents only grow, so this settles at once.
+    if (m_panes.size() < 2 || !isVisible())
+        return;
+    int left = std::numeric_limits<int>::min(), right = std::numeric_limits<int>::max();
+    for (int i = 0; i < paneCount(); ++i) {
+        left = std::max(left, plotAreaLeft(i));
+        right = std::min(right, plotAreaRight(i));
+    }
+    for (int i = 0; i < paneCount(); ++i) {
+        QwtPlot *plot = m_panes[std::size_t(i)].plot;
+        const int grow[2] = {left - plotAreaLeft(i), plotAreaRight(i) - right};
+        bool changed = false;
+        for (Side side : {Side::Left, Side::Right}) {
+            if (grow[sideIndex(side)] <= 0)
+                continue;
+            QwtScaleDraw *draw = plot->axisScaleDraw(axisOf(side));
+            draw->setMinimumExtent(draw->minimumExtent() + grow[sideIndex(side)]);
+            changed = true;
+        }
+        if (changed)
+            plot->updateLayout();
+    }
+}
+
+QRect TimePlotStack::plotArea(int pane) const
+{
+    const QWidget *c = m_panes[std::size_t(pane)].plot->canvas();
+    return QRect(c->mapTo(this, QPoint(0, 0)), c->size());
 }
 
 int TimePlotStack::plotAreaLeft(int pane) const
 {
-    return m_plot->mapTo(this, QPoint(m_panes[std::size_t(pane)].rect->left(), 0)).x();
+    return plotArea(pane).left();
 }
 
 int TimePlotStack::plotAreaRight(int pane) const
 {
-    return m_plot->mapTo(this, QPoint(m_panes[std::size_t(pane)].rect->right(), 0)).x();
+    return plotArea(pane).right();
+}
+
+QWidget *TimePlotStack::canvas(int pane) const
+{
+    return m_panes[std::size_t(pane)].plot->canvas();
 }
 
 QString TimePlotStack::paneLabel(int pane, Side side) const
 {
     return m_panes[std::size_t(pane)].label[sideIndex(side)];
+}
+
+double TimePlotStack::valueLower(int pane, Side side) const
+{
+    return m_panes[std::size_t(pane)].lower[sideIndex(side)];
+}
+
+double TimePlotStack::valueUpper(int pane, Side side) const
+{
+    return m_panes[std::size_t(pane)].upper[sideIndex(side)];
+}
+
+double TimePlotStack::valueToCanvasY(int pane, Side side, double value) const
+{
+    return m_panes[std::size_t(pane)].plot->canvasMap(axisOf(side)).transform(value);
+}
+
+double TimePlotStack::canvasXToTime(int pane, double x) const
+{
+    return m_panes[std::size_t(pane)].plot->canvasMap(QwtAxis::XBottom).invTransform(x);
 }
 
 void TimePlotStack::linkRightAxis(int pane, double offset, double factor)
@@ -357,6 +494,25 @@ void TimePlotStack::linkRightAxis(int pane, double offset, double factor)
     p.linked = std::isfinite(offset) && std::isfinite(factor) && factor != 0.0;
     p.linkOffset = offset;
     p.linkFactor = factor;
+}
+
+bool TimePlotStack::eventFilter(QObject *watched, QEvent *event)
+{
+    if (!m_panes.empty() && watched == m_panes.back().plot->canvas() && event->type() == QEvent::Paint)
+        ++m_replots;
+    for (std::size_t i = 0; i < m_panes.size(); ++i) {
+        if (watched != m_panes[i].plot->canvas())
+            continue;
+        if (event->type() == QEvent::MouseMove) {
+            const double t = canvasXToTime(int(i), static_cast<QMouseEvent *>(event)->position().x());
+            setCursorTime(t);
+            Q_EMIT cursorMoved(t);
+        } else if (event->type() == QEvent::Leave && std::isfinite(m_cursorS)) {
+            setCursorTime(kNaN);
+            Q_EMIT cursorMoved(kNaN);
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 } // namespace sare::ui

@@ -1,50 +1,75 @@
 // TimePlotStack's band panes: labelled intervals (the controller state) drawn
-// as coloured rectangles, each named where it is wide enough; the rest of the
-// class is in TimePlotStack.cpp.
+// as coloured zones (QwtPlotZoneItem), each named by a marker where it is wide
+// enough; the rest of the class is in TimePlotStack.cpp.
 
 #include "ui/plot/TimePlotStack.h"
 
+#include "ui/plot/ScrollingCanvas.h"
+
+#include <QFontMetrics>
 #include <algorithm>
-#include <qcustomplot.h>
+#include <qwt_plot.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_zoneitem.h>
+#include <qwt_text.h>
 
 namespace sare::ui {
 
 void TimePlotStack::setBand(int pane, const std::vector<BandSegment> &segments)
 {
     Pane &p = m_panes[std::size_t(pane)];
-    QCPAxis *time = p.rect->axis(QCPAxis::atBottom);
-    QCPAxis *value = p.rect->axis(QCPAxis::atLeft);
-    while (p.bandRects.size() < segments.size()) {
-        auto *rect = new QCPItemRect(m_plot);
-        rect->setClipAxisRect(p.rect);
-        rect->setPen(Qt::NoPen);
-        auto *text = new QCPItemText(m_plot);
-        text->setClipAxisRect(p.rect);
-        text->setFont(font());
-        for (QCPItemPosition *pos : {rect->topLeft, rect->bottomRight, text->position})
-            pos->setAxes(time, value);
-        p.bandRects.push_back(rect);
+    while (p.bandZones.size() < segments.size()) {
+        auto *zone = new QwtPlotZoneItem;
+        zone->setOrientation(Qt::Vertical); // an interval of time, the pane's full height
+        zone->setPen(Qt::NoPen);
+        zone->setZ(10.0);
+        zone->attach(p.plot);
+        auto *text = new QwtPlotMarker;
+        text->setLineStyle(QwtPlotMarker::NoLine);
+        text->setLabelAlignment(Qt::AlignCenter);
+        text->setZ(ScrollingCanvas::kOverlayZ + 1.0); // centred on what is shown: drawn every frame
+        text->attach(p.plot);
+        QwtText label;
+        label.setFont(font());
+        text->setLabel(label);
+        p.bandZones.push_back(zone);
         p.bandTexts.push_back(text);
     }
-    const double span = std::max(1e-9, time->range().size());
-    const double pxPerS = p.rect->width() > 0 ? p.rect->width() / span : 0.0;
-    for (std::size_t i = 0; i < p.bandRects.size(); ++i) {
+    // A change before the newest interval (one scrolled out, a new session) is drawn again whole;
+    // the newest one grows at the right, where the canvas draws anyway, and the oldest one starts
+    // wherever the window cuts it, left of the view.
+    const std::size_t common = std::min(segments.size(), p.bandSegments.size());
+    bool changed = segments.size() < p.bandSegments.size();
+    for (std::size_t i = 0; i < common && !changed; ++i) {
+        const BandSegment &a = segments[i], &b = p.bandSegments[i];
+        const bool startsInView = a.t0S > m_fromS || b.t0S > m_fromS;
+        const bool newest = i + 1 == segments.size();
+        changed = (startsInView && a.t0S != b.t0S) || a.color != b.color || (!newest && a.t1S != b.t1S);
+    }
+    if (changed)
+        invalidateCanvases();
+    p.bandSegments = segments;
+    const double span = std::max(1e-9, m_toS - m_fromS);
+    const int width = p.plot->canvas()->width();
+    const double pxPerS = width > 0 ? width / span : 0.0;
+    for (std::size_t i = 0; i < p.bandZones.size(); ++i) {
         const bool used = i < segments.size();
-        p.bandRects[i]->setVisible(used);
+        p.bandZones[i]->setVisible(used);
         p.bandTexts[i]->setVisible(false);
         if (!used)
             continue;
         const BandSegment &s = segments[i];
-        p.bandRects[i]->topLeft->setCoords(s.t0S, 1.0);
-        p.bandRects[i]->bottomRight->setCoords(s.t1S, 0.0);
-        p.bandRects[i]->setBrush(s.color);
+        p.bandZones[i]->setInterval(s.t0S, s.t1S);
+        p.bandZones[i]->setBrush(s.color);
         // The state's name where the interval is wide enough to hold it.
-        const double t0 = std::max(s.t0S, time->range().lower), t1 = std::min(s.t1S, time->range().upper);
+        const double t0 = std::max(s.t0S, m_fromS), t1 = std::min(s.t1S, m_toS);
         if ((t1 - t0) * pxPerS > textWidth(s.text)) {
-            QCPItemText *text = p.bandTexts[i];
-            text->setText(s.text);
-            text->setColor(s.color.lightnessF() > 0.55 ? Qt::black : Qt::white);
-            text->position->setCoords(0.5 * (t0 + t1), 0.5);
+            QwtPlotMarker *text = p.bandTexts[i];
+            QwtText label = text->label();
+            label.setText(s.text);
+            label.setColor(s.color.lightnessF() > 0.55 ? Qt::black : Qt::white);
+            text->setLabel(label);
+            text->setValue(0.5 * (t0 + t1), 0.5);
             text->setVisible(true);
         }
     }

@@ -87,42 +87,25 @@ void LiveScreenCharts::setThresholds(double activationKpa, double releaseKpa)
 
 void LiveScreenCharts::invalidate()
 {
-    for (Feed &f : m_feeds)
-        f.loaded = false;
+    m_history = nullptr;
+    m_plot.invalidateCanvases(); // the history was cleared: what was drawn is gone
 }
 
 void LiveScreenCharts::show(const LiveHistory &history, TimeSpan span)
 {
+    if (m_history != &history) {
+        // Every trace reads the history where it is: nothing is copied per frame.
+        for (const Feed &f : m_feeds) {
+            const LiveChannel channel = f.channel;
+            m_plot.setSource(f.series, {[&history, channel](double t0, double t1) {
+                                            return history.window(channel, t0, t1);
+                                        },
+                                        [&history] { return history.revision(); }});
+        }
+        m_history = &history;
+    }
     m_plot.setTimeRange(span.fromS, span.toS);
-    for (Feed &f : m_feeds)
-        load(f, history, span);
     showStates(history, span);
-}
-
-void LiveScreenCharts::load(Feed &f, const LiveHistory &history, TimeSpan span)
-{
-    const double from = span.fromS - kLeadS;
-    const double window = span.toS - span.fromS;
-    // Reload on a jump: the span starts before what is loaded, after its end, or ends before it.
-    if (!f.loaded || from < f.fromS || span.fromS > f.toS || span.toS < f.toS) {
-        const auto samples = history.window(f.channel, from, span.toS);
-        m_plot.replaceData(f.series, samples);
-        f.loaded = true;
-        f.fromS = from;
-        f.toS = samples.empty() ? from : samples.back().timeS;
-        return;
-    }
-    auto fresh = history.window(f.channel, f.toS, span.toS);
-    while (!fresh.empty() && fresh.front().timeS <= f.toS)
-        fresh = fresh.subspan(1);
-    if (!fresh.empty()) {
-        m_plot.appendData(f.series, fresh);
-        f.toS = fresh.back().timeS;
-    }
-    if (from > f.fromS + 0.5 * window) { // drop in steps, not every frame
-        m_plot.removeDataBefore(f.series, from);
-        f.fromS = from;
-    }
 }
 
 void LiveScreenCharts::showStates(const LiveHistory &history, TimeSpan span)

@@ -1,8 +1,7 @@
 #pragma once
-// The live view's charts: which signal goes in which pane on which axis, and
-// keeping each pane's data in step with the span shown. Data come from the
-// LiveHistory; a following view only appends what is new and drops what
-// scrolled out, a jump (pause, scroll back, zoom) reloads the span.
+// The live view's charts: which signal goes in which pane on which axis, each
+// trace reading the LiveHistory where it is (TimePlotStack::setSource: no
+// copy per frame), and the controller state as a band.
 //
 //   pressure (kPa)       SKS pressure, activation and release thresholds
 //   strain (%) | (°)     strain; the right axis reads it as lumbar flexion
@@ -37,9 +36,9 @@ class LiveScreenCharts {
 public:
     explicit LiveScreenCharts(TimePlotStack &plot);
 
-    // Loads what the span needs from the history into the plot and sets its time range.
+    // Points the traces at the history (once) and shows the span.
     void show(const LiveHistory &history, TimeSpan span);
-    // Forget what is loaded (the history was cleared: a new session, a new time base).
+    // Points the traces at the history again at the next show().
     void invalidate();
     void setThresholds(double activationKpa, double releaseKpa);
     // The subject's sensor geometry, which turns strain into flexion (the strain pane's right axis).
@@ -61,16 +60,13 @@ private:
     struct Feed {
         LiveChannel channel;
         int series = -1;
-        bool loaded = false;
-        double fromS = 0.0; // loaded from here...
-        double toS = 0.0;   // ...through the newest sample loaded
     };
-    void load(Feed &feed, const LiveHistory &history, TimeSpan span);
     void showStates(const LiveHistory &history, TimeSpan span);
 
     TimePlotStack &m_plot;
     std::vector<LiveTrace> m_traces;
     std::vector<Feed> m_feeds;
+    const LiveHistory *m_history = nullptr; // the one the traces read
     std::array<int, kLiveChannelCount> m_seriesOf{};
     int m_statePane = -1;
     int m_strainPane = -1;

@@ -29,21 +29,12 @@ public:
     void refresh(); // the history's newest span (the history calls it as it drains)
 
 private:
-    struct Feed {
-        int channel = 0; // LiveChannel
-        int series = -1;
-        double toS = -1.0; // newest sample loaded; < 0: load the span afresh
-    };
-    void load(Feed &feed, double fromS, double toS);
-
     LiveHistory &m_history;
     TimePlotStack *m_plot = nullptr;
     int m_strain = -1;
     int m_thrust = -1;
     int m_upperLevel = -1;
     int m_lowerLevel = -1;
-    Feed m_feeds[2];
-    double m_loadedFromS = 0.0;
 };
 
 } // namespace sare::ui
