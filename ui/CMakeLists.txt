@@ -18,6 +18,9 @@ add_library(sare_ui STATIC
 target_sources(sare_ui PRIVATE
   screens/FittingScreen.h screens/FittingScreen.cpp screens/FittingScreenPages.cpp screens/FittingScreenSave.cpp
   fitting/CalibrationPlot.h fitting/CalibrationPlot.cpp
+  plot/PlotTrackerPicker.h plot/PlotTrackerPicker.cpp
+  plot/PlotWidgetLook.h plot/PlotWidgetLook.cpp
+  plot/CategoryScaleDraw.h plot/CategoryScaleDraw.cpp
   fitting/WorkerPicker.h fitting/WorkerPicker.cpp
   fitting/SuggestionTable.h fitting/SuggestionTable.cpp
   screens/ParameterEditor.h screens/ParameterEditor.cpp
