@@ -19,6 +19,8 @@ sare_add_qtest(tst_timeplotstack SOURCES tst_timeplotstack.cpp LIBS sare_ui LABE
 # Trial report (issue 11, report helper's lines)
 sare_add_qtest(tst_efficiencyreportpdf SOURCES tst_efficiencyreportpdf.cpp LIBS sare_report_pdf LABEL ui)
 sare_add_qtest(tst_reportsscreen SOURCES tst_reportsscreen.cpp LIBS sare_ui LABEL ui)
+# The fitting's calibration plot on Qwt (issue 20)
+sare_add_qtest(tst_calibrationplot SOURCES tst_calibrationplot.cpp PlotDarkPalette.h LIBS sare_ui LABEL ui)
 # The sham control tab of a trial `sare trial run --protocol sham` ran (issue 19)
 sare_add_qtest(tst_reportsscreensham SOURCES tst_reportsscreensham.cpp LIBS sare_ui LABEL ui TIMEOUT 900 NEEDS_CLI)
 # Per-lift analyses (issue 19): the report's phase / strain-bin / flag tables and the Reports tab
