@@ -21,7 +21,8 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <qcustomplot.h>
+#include <qwt_plot_barchart.h>
+#include <qwt_plot_curve.h>
 
 using namespace sare;
 using namespace sare::report;
@@ -141,15 +142,15 @@ private slots:
                  QStringLiteral("Exclusions (%1)").arg(m_expected.exclusions.size()));
 
         // The bar chart: this trial's group means and the paper's, in percent.
-        QCPBars *trial = screen.barPlot()->trialBars();
-        QCPBars *paper = screen.barPlot()->paperBars();
-        QCOMPARE(trial->data()->size(), 4);
-        QCOMPARE(paper->data()->size(), 4);
-        QCOMPARE(trial->data()->at(0)->value, g.peakLoaded.efficiency.mean * 100.0);
-        QCOMPARE(trial->data()->at(3)->value, g.iemgUnloaded.efficiency.mean * 100.0);
-        QCOMPARE(paper->data()->at(0)->value, 32.0);
-        QCOMPARE(paper->data()->at(2)->value, 24.2);
-        QCOMPARE(screen.barPlot()->subjectPoints()->data()->size(), 16);
+        QwtPlotBarChart *trial = screen.barPlot()->trialBars();
+        QwtPlotBarChart *paper = screen.barPlot()->paperBars();
+        QCOMPARE(int(trial->dataSize()), 4);
+        QCOMPARE(int(paper->dataSize()), 4);
+        QCOMPARE(trial->sample(0).y(), g.peakLoaded.efficiency.mean * 100.0);
+        QCOMPARE(trial->sample(3).y(), g.iemgUnloaded.efficiency.mean * 100.0);
+        QCOMPARE(paper->sample(0).y(), 32.0);
+        QCOMPARE(paper->sample(2).y(), 24.2);
+        QCOMPARE(int(screen.barPlot()->subjectPoints()->dataSize()), 16);
 
         for (const QSize size : {QSize(1024, 640), QSize(1920, 1080)}) {
             screen.resize(size);

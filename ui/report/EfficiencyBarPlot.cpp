@@ -1,25 +1,63 @@
 #include "ui/report/EfficiencyBarPlot.h"
 
+#include "ui/plot/CategoryScaleDraw.h"
+#include "ui/plot/PlotTrackerPicker.h"
+#include "ui/plot/PlotWidgetLook.h"
 #include "ui/report/ReportPainting.h"
 
+#include <QEvent>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
+#include <qwt_column_symbol.h>
+#include <qwt_interval_symbol.h>
+#include <qwt_legend.h>
+#include <qwt_plot.h>
+#include <qwt_plot_barchart.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_symbol.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace sare::ui {
 
 namespace {
 constexpr double kOffset = 0.18; // the trial's bar left of the slot centre, the paper's right
-constexpr double kWidth = 0.34;
+constexpr double kWidth = 0.34;  // in slots
 
-QCPErrorBars *errorBarsOn(QCPBars *bars)
+QwtPlotBarChart *barChart(QwtPlot *plot, const QColor &colour)
 {
-    auto *e = new QCPErrorBars(bars->keyAxis(), bars->valueAxis());
-    e->setDataPlottable(bars);
-    e->setPen(QPen(Qt::black, 1.2));
-    e->removeFromLegend();
-    return e;
+    auto *bars = new QwtPlotBarChart;
+    // Bar widths in axis units, so the pair fills the same share of a slot at any size.
+    bars->setLayoutPolicy(QwtPlotAbstractBarChart::ScaleSamplesToAxes);
+    bars->setLayoutHint(kWidth);
+    auto *column = new QwtColumnSymbol(QwtColumnSymbol::Box);
+    column->setFrameStyle(QwtColumnSymbol::NoFrame);
+    QPalette fill;
+    fill.setColor(QPalette::Window, colour);
+    column->setPalette(fill);
+    bars->setSymbol(column);
+    bars->attach(plot);
+    return bars;
+}
+
+QwtPlotIntervalCurve *errorBars(QwtPlot *plot)
+{
+    auto *sd = new QwtPlotIntervalCurve;
+    sd->setStyle(QwtPlotIntervalCurve::NoCurve);
+    sd->setItemAttribute(QwtPlotItem::Legend, false);
+    sd->attach(plot);
+    return sd;
+}
+
+QStringList slotNames()
+{
+    QStringList names;
+    for (const report::EfficiencyMeasure m : report::kEfficiencyMeasures)
+        names << report::ReportText::measureName(m) + QLatin1Char('\n') +
+                     report::ReportText::conditionName(m);
+    return names;
 }
 } // namespace
 
@@ -28,81 +66,117 @@ EfficiencyBarPlot::EfficiencyBarPlot(QWidget *parent) : QWidget(parent)
     setObjectName(QStringLiteral("efficiencyBarPlot"));
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    m_plot = new QCustomPlot(this);
-    m_plot->setObjectName(QStringLiteral("efficiencyBarCustomPlot"));
+    m_plot = new QwtPlot(this);
+    m_plot->setObjectName(QStringLiteral("efficiencyBarQwtPlot"));
     layout->addWidget(m_plot);
-    m_trial = new QCPBars(m_plot->xAxis, m_plot->yAxis);
-    m_trial->setBrush(report::kTrialBarColor);
-    m_trial->setPen(Qt::NoPen);
-    m_trial->setWidth(kWidth);
-    m_paper = new QCPBars(m_plot->xAxis, m_plot->yAxis);
-    m_paper->setBrush(report::kPaperBarColor);
-    m_paper->setPen(Qt::NoPen);
-    m_paper->setWidth(kWidth);
-    m_subjects = m_plot->addGraph();
-    m_subjects->setLineStyle(QCPGraph::lsNone);
-    m_subjects->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 1), Qt::white, 6));
-    m_subjects->setName(tr("Subjects"));
-    m_plot->yAxis->setLabel(tr("E (%)"));
+
+    m_grid = new QwtPlotGrid;
+    m_grid->enableX(false);
+    m_grid->attach(m_plot);
+    m_trial = barChart(m_plot, report::kTrialBarColor);
+    m_paper = barChart(m_plot, report::kPaperBarColor);
+    m_trialSd = errorBars(m_plot);
+    m_paperSd = errorBars(m_plot);
+    m_subjects = new QwtPlotCurve(tr("Subjects"));
+    m_subjects->setStyle(QwtPlotCurve::NoCurve);
+    m_subjects->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+    m_subjects->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    m_subjects->attach(m_plot);
+
+    m_plot->setAxisTitle(QwtAxis::YLeft, tr("E (%)"));
+    auto *categories = new CategoryScaleDraw(slotNames());
+    const QwtScaleDiv division = categories->scaleDiv();
+    m_plot->setAxisScaleDraw(QwtAxis::XBottom, categories);
+    m_plot->setAxisScaleDiv(QwtAxis::XBottom, division);
     // The legend in a row of its own above the axes, so it never covers a bar.
-    m_plot->legend->setVisible(true);
-    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-    m_plot->legend->setBorderPen(Qt::NoPen);
-    m_plot->plotLayout()->insertRow(0);
-    m_plot->plotLayout()->addElement(0, 0, m_plot->legend);
-    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
-    auto ticker = QSharedPointer<QCPAxisTickerText>::create();
-    for (int i = 0; i < 4; ++i)
-        ticker->addTick(i + 1, report::ReportText::measureName(report::kEfficiencyMeasures[i]) +
-                                   QLatin1Char('\n') +
-                                   report::ReportText::conditionName(report::kEfficiencyMeasures[i]));
-    m_plot->xAxis->setTicker(ticker);
-    m_plot->xAxis->setRange(0.4, 4.6);
-    m_plot->xAxis->grid()->setVisible(false);
+    m_plot->insertLegend(new QwtLegend, QwtPlot::TopLegend);
+
+    m_picker = new PlotTrackerPicker(m_plot->canvas(), [this](const QPointF &p) { return barTextAt(p.x()); });
+    m_picker->setObjectName(QStringLiteral("efficiencyBarPicker"));
+    restyle();
     setBars({}, 0);
+}
+
+void EfficiencyBarPlot::changeEvent(QEvent *event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange)
+        restyle();
+}
+
+void EfficiencyBarPlot::restyle()
+{
+    const QPalette pal = palette();
+    applyWidgetLook(*m_plot, pal, font());
+    applyWidgetLook(*m_grid, pal);
+    const QColor ink = pal.color(QPalette::WindowText);
+    for (QwtPlotIntervalCurve *sd : {m_trialSd, m_paperSd}) {
+        auto *whisker = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
+        whisker->setWidth(9);
+        whisker->setPen(ink, 1.2);
+        sd->setSymbol(whisker);
+    }
+    m_subjects->setSymbol(
+        new QwtSymbol(QwtSymbol::Ellipse, pal.color(QPalette::Base), QPen(ink, 1), QSize(6, 6)));
+    m_plot->replot();
 }
 
 void EfficiencyBarPlot::setBars(const std::vector<report::EfficiencyBar> &bars, int groupSize)
 {
-    // Error bars belong to their bars: rebuilt with the data.
-    for (int i = m_plot->plottableCount() - 1; i >= 0; --i)
-        if (auto *e = qobject_cast<QCPErrorBars *>(m_plot->plottable(i)))
-            m_plot->removePlottable(e);
-    QVector<double> keys, trial, trialSd, paperKeys, paper, paperSd, subjectKeys, subjectValues;
+    m_bars = bars;
+    m_groupSize = groupSize;
+    QVector<QPointF> trial, paper, subjects;
+    QVector<QwtIntervalSample> trialSd, paperSd;
     double low = 0.0, high = 10.0;
     for (std::size_t i = 0; i < bars.size(); ++i) {
         const report::EfficiencyBar &b = bars[i];
         const double slot = double(i) + 1.0;
-        paperKeys.append(slot + kOffset);
-        paper.append(b.paper.mean * 100.0);
-        paperSd.append(b.paper.sd * 100.0);
-        high = std::max(high, (b.paper.mean + b.paper.sd) * 100.0);
+        const double paperMean = b.paper.mean * 100.0, paperSpread = b.paper.sd * 100.0;
+        paper.append(QPointF(slot + kOffset, paperMean));
+        paperSd.append(QwtIntervalSample(slot + kOffset, paperMean - paperSpread, paperMean + paperSpread));
+        high = std::max(high, paperMean + paperSpread);
         if (b.trial) {
-            keys.append(slot - kOffset);
-            trial.append(b.trial->mean * 100.0);
-            trialSd.append(b.trial->sd.value_or(0.0) * 100.0);
-            high = std::max(high, (b.trial->mean + b.trial->sd.value_or(0.0)) * 100.0);
-            low = std::min(low, (b.trial->mean - b.trial->sd.value_or(0.0)) * 100.0);
+            const double mean = b.trial->mean * 100.0, spread = b.trial->sd.value_or(0.0) * 100.0;
+            trial.append(QPointF(slot - kOffset, mean));
+            trialSd.append(QwtIntervalSample(slot - kOffset, mean - spread, mean + spread));
+            high = std::max(high, mean + spread);
+            low = std::min(low, mean - spread);
         }
         for (std::size_t k = 0; k < b.subjects.size(); ++k) {
             const double spread = b.subjects.size() > 1
                                       ? (double(k) / double(b.subjects.size() - 1) - 0.5) * kWidth * 0.6
                                       : 0.0;
-            subjectKeys.append(slot - kOffset + spread);
-            subjectValues.append(b.subjects[k] * 100.0);
+            subjects.append(QPointF(slot - kOffset + spread, b.subjects[k] * 100.0));
             high = std::max(high, b.subjects[k] * 100.0);
             low = std::min(low, b.subjects[k] * 100.0);
         }
     }
-    m_trial->setData(keys, trial, true);
-    m_paper->setData(paperKeys, paper, true);
-    m_subjects->setData(subjectKeys, subjectValues, true);
-    errorBarsOn(m_trial)->setData(trialSd);
-    errorBarsOn(m_paper)->setData(paperSd);
-    m_trial->setName(tr("This trial, mean ± SD (n = %1)").arg(groupSize));
-    m_paper->setName(tr("Paper, mean ± SD (n = 3), for reference"));
-    m_plot->yAxis->setRange(low * 1.1, high * 1.12);
+    m_trial->setSamples(trial);
+    m_paper->setSamples(paper);
+    m_trialSd->setSamples(trialSd);
+    m_paperSd->setSamples(paperSd);
+    m_subjects->setSamples(subjects);
+    m_trial->setTitle(tr("This trial, mean ± SD (n = %1)").arg(groupSize));
+    m_paper->setTitle(tr("Paper, mean ± SD (n = 3), for reference"));
+    m_plot->setAxisScale(QwtAxis::YLeft, low * 1.1, high * 1.12);
     m_plot->replot();
+}
+
+QString EfficiencyBarPlot::barTextAt(double x) const
+{
+    const double slot = std::round(x);
+    if (slot < 1.0 || slot > double(m_bars.size()))
+        return QString();
+    const report::EfficiencyBar &b = m_bars[std::size_t(slot) - 1];
+    const QString name = tr("%1, %2").arg(report::ReportText::measureName(b.measure),
+                                          report::ReportText::conditionName(b.measure));
+    if (b.trial && std::abs(x - (slot - kOffset)) <= kWidth / 2.0)
+        return tr("%1: this trial %2 (n = %3)")
+            .arg(name, report::ReportText::percentMeanSd(*b.trial))
+            .arg(m_groupSize);
+    if (std::abs(x - (slot + kOffset)) <= kWidth / 2.0)
+        return tr("%1: paper %2").arg(name, report::ReportText::paperMeanSd(b.measure));
+    return QString();
 }
 
 } // namespace sare::ui

@@ -3,7 +3,7 @@
 // measure and condition (this trial's mean +- SD with each subject's value,
 // the paper's beside it for reference; cf. the paper's Fig. 7b) and the
 // envelope over the normalised lift cycle per scenario (Fig. 7a). The PDF
-// painter and the Reports screen's QCustomPlot both plot these.
+// painter and the Reports screen's Qwt chart (EfficiencyBarPlot) both plot these.
 
 #include "ui/report/ReportTables.h"
 
