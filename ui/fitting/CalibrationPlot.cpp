@@ -90,7 +90,8 @@ QString CalibrationPlot::valueText(const QPointF &pressureStrain)
 void CalibrationPlot::changeEvent(QEvent *event)
 {
     QWidget::changeEvent(event);
-    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange)
+    // m_picker is made last: before it, the constructor is still building what restyle() styles.
+    if (m_picker && (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange))
         restyle();
 }
 

@@ -100,7 +100,8 @@ EfficiencyBarPlot::EfficiencyBarPlot(QWidget *parent) : QWidget(parent)
 void EfficiencyBarPlot::changeEvent(QEvent *event)
 {
     QWidget::changeEvent(event);
-    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange)
+    // m_picker is made last: before it, the constructor is still building what restyle() styles.
+    if (m_picker && (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange))
         restyle();
 }
 
