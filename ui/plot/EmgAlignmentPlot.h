@@ -8,6 +8,7 @@
 
 #include "core/storage/Recording.h"
 #include "core/storage/TrialStoreRecords.h"
+#include "ui/plot/EmgDisplayTrace.h"
 
 #include <QWidget>
 
@@ -19,19 +20,6 @@ class QCPItemRect;
 class QCPItemText;
 
 namespace sare::ui {
-
-// A display envelope: mean removed, rectified, a centred 100 ms moving mean, kept at about
-// 200 points per second (the bursts' timing is what the plot shows; the report's measures come
-// from core/emg's pipeline). Times are the channel's own (startOffsetS + i / rate); NaN where the
-// window holds no finite sample.
-struct DisplayTrace {
-    std::vector<double> timesS;
-    std::vector<double> values;
-};
-DisplayTrace displayEnvelope(const storage::Channel &channel);
-// The raw signal at the same density: each stretch's minimum and maximum, so a burst keeps its
-// height however far the plot is zoomed out.
-DisplayTrace displayRaw(const storage::Channel &channel);
 
 class EmgAlignmentPlot : public QWidget {
     Q_OBJECT
