@@ -6,7 +6,8 @@
 // line and nothing is attached; an offset putting no lift inside the EMG is
 // refused with the dialog left open; a missing suit recording is named and
 // leaves the offset to align by; an EDF+ sharing the "trigger" annotation
-// fills the offset. A screenshot goes to /tmp/emgattach-dialog.png.
+// fills the offset. Screenshots go to the test's screenshots/ directory
+// (emgattach-*.png).
 
 #include "tests/ui/EmgAttachFixture.h"
 #include "ui/WindowCapture.h"
@@ -37,6 +38,14 @@ namespace {
 template <typename T> T *child(const QWidget &parent, const char *name)
 {
     return parent.findChild<T *>(QString::fromLatin1(name));
+}
+
+// Under the build tree, not /tmp: a parallel run of this test must not write over it.
+QString capture(QWidget *widget, const QString &name)
+{
+    const QString dir = QCoreApplication::applicationDirPath() + QStringLiteral("/screenshots");
+    QDir().mkpath(dir);
+    return ui::captureWidgetToPng(widget, dir + QStringLiteral("/emgattach-%1.png").arg(name));
 }
 
 } // namespace
@@ -80,12 +89,12 @@ private Q_SLOTS:
         // The plot follows: the envelope starts at the file's start shifted into suit time.
         QCOMPARE(dialog.alignmentPlot()->emgGraph()->data()->begin()->key, kOffsetS);
         QVERIFY(child<QLabel>(dialog, "coverageLabel")->text().startsWith(QStringLiteral("3 of 3 valid")));
-        ui::captureWidgetToPng(&dialog, QStringLiteral("/tmp/emgattach-dialog.png"));
+        QVERIFY(capture(&dialog, QStringLiteral("dialog")).isEmpty());
         child<QCheckBox>(dialog, "rawCheck")->click();
         QVERIFY(dialog.alignmentPlot()->showsRaw());
         QVERIFY(dialog.alignmentPlot()->plot()->yAxis2->range().lower < 0.0); // raw swings both ways
         QCOMPARE(dialog.alignmentPlot()->emgGraph()->data()->begin()->key, kOffsetS);
-        ui::captureWidgetToPng(&dialog, QStringLiteral("/tmp/emgattach-dialog-raw.png"));
+        QVERIFY(capture(&dialog, QStringLiteral("dialog-raw")).isEmpty());
 
         QTest::mouseClick(attach, Qt::LeftButton);
         QCOMPARE(dialog.result(), int(QDialog::Accepted));
@@ -134,7 +143,7 @@ private Q_SLOTS:
         QTest::keyClick(&dialog, Qt::Key_Return);
         QVERIFY(dialog.isVisible());
         QVERIFY(!f.store->emgAttachment(f.run.id));
-        ui::captureWidgetToPng(&dialog, QStringLiteral("/tmp/emgattach-dialog-error.png"));
+        QVERIFY(capture(&dialog, QStringLiteral("dialog-error")).isEmpty());
     }
 
     void aNewFileReplacesOneStillBeingRead()
@@ -191,7 +200,7 @@ private Q_SLOTS:
         QVERIFY(shown->isVisible());
         QVERIFY2(shown->text().startsWith(QStringLiteral("Not attached")), qPrintable(shown->text()));
         QVERIFY(!f.store->emgAttachment(f.run.id));
-        ui::captureWidgetToPng(&dialog, QStringLiteral("/tmp/emgattach-dialog-refused.png"));
+        QVERIFY(capture(&dialog, QStringLiteral("dialog-refused")).isEmpty());
     }
 
     void annotationFillsTheOffsetAndEnterAttaches()
@@ -219,7 +228,7 @@ private Q_SLOTS:
         QVERIFY(std::abs(dialog.alignmentPlot()->offset() - kOffsetS) < 1e-3);
         QVERIFY2(child<QLabel>(dialog, "annotationInfoLabel")->text().contains(QStringLiteral("2.500")),
                  qPrintable(child<QLabel>(dialog, "annotationInfoLabel")->text()));
-        ui::captureWidgetToPng(&dialog, QStringLiteral("/tmp/emgattach-dialog-annotation.png"));
+        QVERIFY(capture(&dialog, QStringLiteral("dialog-annotation")).isEmpty());
 
         offset->setFocus();
         QTest::keyClick(offset, Qt::Key_Return);
