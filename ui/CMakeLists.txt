@@ -73,4 +73,5 @@ target_link_libraries(sare_ui PUBLIC sare_trial sare_trialdb sare_trial_service)
 target_sources(sare_ui PRIVATE
   trial/RecordingLoader.h trial/RecordingLoader.cpp
   trial/EmgAttachDialog.h trial/EmgAttachDialog.cpp trial/EmgAttachDialogUi.cpp
-  plot/EmgAlignmentPlot.h plot/EmgAlignmentPlot.cpp plot/EmgDisplayTrace.h plot/EmgDisplayTrace.cpp)
+  plot/EmgAlignmentPlot.h plot/EmgAlignmentPlot.cpp plot/EmgDisplayTrace.h plot/EmgDisplayTrace.cpp
+  plot/AlignmentPlotItems.h plot/AlignmentPlotItems.cpp plot/AlignmentPlotTools.h plot/AlignmentPlotTools.cpp)

@@ -34,6 +34,7 @@ sare_add_qtest(tst_trialscreenworker SOURCES tst_trialscreenworker.cpp TrialScre
 sare_add_qtest(tst_trialscreenresume SOURCES tst_trialscreenresume.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 240)
 # External EMG attach dialog
 sare_add_qtest(tst_emgattachdialog SOURCES tst_emgattachdialog.cpp EmgAttachFixture.h LIBS sare_ui LABEL ui)
+sare_add_qtest(tst_emgalignmentplot SOURCES tst_emgalignmentplot.cpp EmgAttachFixture.h LIBS sare_ui LABEL ui)
 # The Trials screen and `sare trial run --simulate` store the same trial (one trial service)
 sare_add_qtest(tst_trialfrontends SOURCES tst_trialfrontends.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180 NEEDS_CLI)
 # Issue 18: what a trial records is what the operator meant, and nothing slow on the GUI thread

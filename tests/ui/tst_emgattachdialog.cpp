@@ -7,7 +7,7 @@
 // refused with the dialog left open; a missing suit recording is named and
 // leaves the offset to align by; an EDF+ sharing the "trigger" annotation
 // fills the offset. Screenshots go to the test's screenshots/ directory
-// (emgattach-*.png).
+// (emgattach-*.png), the aligned dialog at 1024x640 and 1600x1000, light and dark.
 
 #include "tests/ui/EmgAttachFixture.h"
 #include "ui/WindowCapture.h"
@@ -25,7 +25,9 @@
 #include <QStandardPaths>
 #include <QWheelEvent>
 #include <QtTest>
-#include <qcustomplot.h>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_scale_div.h>
 
 #include <cmath>
 
@@ -78,7 +80,7 @@ private Q_SLOTS:
         QCOMPARE(channel->currentData().toString(), QStringLiteral("EMG L"));
         QVERIFY(attach->isEnabled());
         QVERIFY(!child<QLabel>(dialog, "errorLabel")->isVisible());
-        QVERIFY(dialog.alignmentPlot()->strainGraph()->dataCount() > 0);
+        QVERIFY(dialog.alignmentPlot()->strainGraph()->dataSize() > 0);
         QCOMPARE(dialog.alignmentPlot()->liftAreaCount(), 3);
 
         auto *offset = child<QDoubleSpinBox>(dialog, "offsetSpin");
@@ -87,13 +89,14 @@ private Q_SLOTS:
         QCOMPARE(offset->minimum(), -3600.0);
         offset->setValue(kOffsetS);
         // The plot follows: the envelope starts at the file's start shifted into suit time.
-        QCOMPARE(dialog.alignmentPlot()->emgGraph()->data()->begin()->key, kOffsetS);
+        QCOMPARE(dialog.alignmentPlot()->emgGraph()->sample(0).x(), kOffsetS);
         QVERIFY(child<QLabel>(dialog, "coverageLabel")->text().startsWith(QStringLiteral("3 of 3 valid")));
         QVERIFY(capture(&dialog, QStringLiteral("dialog")).isEmpty());
         child<QCheckBox>(dialog, "rawCheck")->click();
         QVERIFY(dialog.alignmentPlot()->showsRaw());
-        QVERIFY(dialog.alignmentPlot()->plot()->yAxis2->range().lower < 0.0); // raw swings both ways
-        QCOMPARE(dialog.alignmentPlot()->emgGraph()->data()->begin()->key, kOffsetS);
+        QVERIFY(dialog.alignmentPlot()->plot()->axisInterval(QwtAxis::YRight).minValue() <
+                0.0); // raw swings both ways
+        QCOMPARE(dialog.alignmentPlot()->emgGraph()->sample(0).x(), kOffsetS);
         QVERIFY(capture(&dialog, QStringLiteral("dialog-raw")).isEmpty());
 
         QTest::mouseClick(attach, Qt::LeftButton);
@@ -179,7 +182,7 @@ private Q_SLOTS:
         QVERIFY2(shown->text().contains(QStringLiteral("gone.edf")), qPrintable(shown->text()));
         QVERIFY(!child<QRadioButton>(dialog, "annotationRadio")->isEnabled());
         QVERIFY(child<QPushButton>(dialog, "attachButton")->isEnabled());
-        QCOMPARE(dialog.alignmentPlot()->strainGraph()->dataCount(), 0);
+        QCOMPARE(dialog.alignmentPlot()->strainGraph()->dataSize(), size_t(0));
     }
 
     void offsetMissingTheLiftsIsRefusedAndTheDialogStays()
@@ -241,6 +244,53 @@ private Q_SLOTS:
         QCOMPARE(stored->second.kind, TrialFileKind::Edf);
     }
 
+    void alignedDialogFollowsThePaletteAtBothSizes_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<bool>("dark");
+        for (const QSize size : {QSize(1024, 640), QSize(1600, 1000)})
+            for (const bool dark : {false, true})
+                QTest::addRow("%s-%dx%d", dark ? "dark" : "light", size.width(), size.height())
+                    << size << dark;
+    }
+
+    void alignedDialogFollowsThePaletteAtBothSizes()
+    {
+        QFETCH(QSize, size);
+        QFETCH(bool, dark);
+        Fixture f;
+        QString error;
+        QVERIFY2(f.setUp(&error), qPrintable(error));
+        ui::EmgAttachDialog dialog(*f.store, f.run, f.suitPath, QStringLiteral("Operator A"));
+        const QColor base = dark ? QColor(30, 30, 34) : dialog.palette().color(QPalette::Base);
+        if (dark) {
+            QPalette palette;
+            palette.setColor(QPalette::Base, base);
+            palette.setColor(QPalette::Window, QColor(40, 40, 44));
+            palette.setColor(QPalette::WindowText, QColor(230, 230, 230));
+            palette.setColor(QPalette::Text, QColor(230, 230, 230));
+            dialog.setPalette(palette);
+        }
+        dialog.resize(size);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        dialog.setExternalPath(f.csvPath);
+        QTRY_VERIFY(!dialog.isReading());
+        child<QDoubleSpinBox>(dialog, "offsetSpin")->setValue(kOffsetS);
+        QVERIFY(capture(&dialog, QStringLiteral("aligned-%1%2x%3")
+                                     .arg(dark ? QStringLiteral("dark-") : QString())
+                                     .arg(size.width())
+                                     .arg(size.height()))
+                    .isEmpty());
+        // Most of the plot's middle is background, and that background is the palette's base.
+        const QImage image = dialog.alignmentPlot()->grab().toImage();
+        int onBase = 0, all = 0;
+        for (int y = image.height() / 4; y < image.height() * 3 / 4; y += 3)
+            for (int x = image.width() / 4; x < image.width() * 3 / 4; x += 3, ++all)
+                onBase += QColor(image.pixel(x, y)) == base;
+        QVERIFY2(onBase > all / 2, qPrintable(QStringLiteral("%1 of %2 on the base").arg(onBase).arg(all)));
+    }
+
     void wheelZoomsTheTimeAxisOnly()
     {
         ui::EmgAlignmentPlot plot;
@@ -252,16 +302,18 @@ private Q_SLOTS:
         plot.resize(800, 300);
         plot.show();
         QVERIFY(QTest::qWaitForWindowExposed(&plot));
-        QCustomPlot *p = plot.plot();
-        const QCPRange time = p->xAxis->range();
-        const QCPRange value = p->yAxis->range();
-        const QPointF centre = p->axisRect()->rect().center();
-        QWheelEvent wheel(centre, p->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton,
+        QwtPlot *p = plot.plot();
+        const QwtInterval time = p->axisInterval(QwtAxis::XBottom);
+        const QwtInterval value = p->axisInterval(QwtAxis::YLeft);
+        const QwtInterval emg = p->axisInterval(QwtAxis::YRight);
+        const QPointF centre = QRectF(p->canvas()->rect()).center();
+        QWheelEvent wheel(centre, p->canvas()->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton,
                           Qt::NoModifier, Qt::NoScrollPhase, false);
-        QApplication::sendEvent(p, &wheel);
-        QVERIFY(p->xAxis->range().size() < time.size());
-        QCOMPARE(p->yAxis->range().lower, value.lower);
-        QCOMPARE(p->yAxis->range().upper, value.upper);
+        QApplication::sendEvent(p->canvas(), &wheel);
+        QVERIFY(p->axisInterval(QwtAxis::XBottom).width() < time.width());
+        QCOMPARE(p->axisInterval(QwtAxis::YLeft).minValue(), value.minValue());
+        QCOMPARE(p->axisInterval(QwtAxis::YLeft).maxValue(), value.maxValue());
+        QCOMPARE(p->axisInterval(QwtAxis::YRight), emg);
     }
 
     void displayEnvelopeFollowsTheBursts()
