@@ -1,4 +1,4 @@
-# ui: Qt Widgets + QCustomPlot. Windows, plots, editors, report rendering.
+# ui: Qt Widgets + Qwt. Windows, plots, editors, report rendering.
 # Every plot lives behind ui/plot/ so the plotting library stays swappable.
 add_library(sare_ui STATIC
   MainWindow.h MainWindow.cpp MainWindowBusy.cpp
@@ -31,15 +31,16 @@ target_sources(sare_ui PRIVATE
   screens/PendingChangesPanel.h screens/PendingChangesPanel.cpp
   screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp screens/ThresholdsScreenApply.cpp
   plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp plot/TimePlotStackBand.cpp
-  plot/SampleSeriesData.h plot/SampleSeriesData.cpp plot/TimeScaleDraw.h plot/ScrollingCanvas.h plot/ScrollingCanvas.cpp
+  plot/SampleSeriesData.h plot/SampleSeriesData.cpp plot/TimeScaleDraw.h plot/ScrollingCanvas.h plot/ScrollingCanvas.cpp plot/LiveTraceCurve.h
   screens/LiveScreenTimeline.h screens/LiveScreenTimeline.cpp
   screens/LiveScreenCharts.h screens/LiveScreenCharts.cpp
   widgets/NumericReadout.h widgets/NumericReadout.cpp
   widgets/ReservedLines.h
   widgets/SpineGauge.h widgets/SpineGauge.cpp
+  widgets/LinePressureThermo.h widgets/LinePressureThermo.cpp
   UiBenchmark.h UiBenchmark.cpp)
 target_include_directories(sare_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sare_ui PUBLIC sare_runtime sare_devices Eigen3::Eigen edflib::edflib Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 Qwt::Qwt
+target_link_libraries(sare_ui PUBLIC sare_runtime sare_devices Eigen3::Eigen edflib::edflib Qt6::Widgets Qt6::PrintSupport Qwt::Qwt
                               PRIVATE sare_build_flags)
 target_link_libraries(sare_ui PUBLIC sare_fitting sare_fitting_store)
 # The trial report (issue 11): tables, figures and the PDF from core/report's TrialResult.

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_zoneitem.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_map.h>
 #include <qwt_series_data.h>
@@ -67,8 +69,14 @@ void ScrollingCanvas::paintEvent(QPaintEvent *)
             }
             m_layerOriginS += shift / pxPerS;
         }
-        const double redrawn = shift + std::ceil(kLateS * pxPerS) + 2.0;
-        const QRectF strip(std::max(0.0, now.size.width() - redrawn), 0.0, redrawn, now.size.height());
+        // From just before the newest sample drawn last time (the newest 0.3 s may still fill in)
+        // to the right edge: in a following view that is the few pixels time moved; in a view
+        // that stands still while data arrive inside it (the first seconds, a pause) it is what
+        // the new samples cover.
+        const double fromX = std::min((m_layerNewestS - kLateS - m_layerOriginS) * pxPerS,
+                                      now.size.width() - shift - kLateS * pxPerS);
+        const double left = std::clamp(std::floor(fromX) - 2.0, 0.0, double(now.size.width()));
+        const QRectF strip(left, 0.0, now.size.width() - left, now.size.height());
         QPainter layer(&m_layer);
         layer.setClipRect(strip);
         drawLayer(layer, strip, m_layerOriginS, false);
@@ -83,9 +91,22 @@ void ScrollingCanvas::paintEvent(QPaintEvent *)
         ++m_whole;
     }
     m_layerView = now;
+    m_layerNewestS = newestS();
     QPainter painter(this);
     painter.drawImage(QPointF(0.0, 0.0), m_layer);
     drawLayer(painter, QRectF(rect()), now.t0S, true);
+}
+
+double ScrollingCanvas::newestS() const
+{
+    double newest = -std::numeric_limits<double>::infinity();
+    for (const QwtPlotItem *item : plot()->itemList()) {
+        if (auto *curve = dynamic_cast<const QwtPlotCurve *>(item); curve && curve->dataSize() > 0)
+            newest = std::max(newest, curve->sample(curve->dataSize() - 1).x());
+        else if (auto *zone = dynamic_cast<const QwtPlotZoneItem *>(item); zone && zone->isVisible())
+            newest = std::max(newest, zone->interval().maxValue());
+    }
+    return newest;
 }
 
 void ScrollingCanvas::drawLayer(QPainter &painter, const QRectF &strip, double originS, bool overlay) const

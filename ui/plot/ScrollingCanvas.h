@@ -3,11 +3,11 @@
 // (docs/architecture.md, "Live view"). The plot's scrolling layer (grid,
 // zones, curves, level lines: items below kOverlayZ) is kept in an image;
 // when the next frame shows the same span moved on by a few pixels, the image
-// is shifted and only the strip at the right, where new samples arrive, is
-// drawn again from the data. Anything else (another size, value range or
-// span, a jump back, invalidate()) repaints the layer whole. The overlay
-// (titles, labels, the cursor: items at kOverlayZ and above) is drawn over
-// the image every frame, so it never moves with the traces.
+// is shifted and only the strip where new samples arrived (from shortly before
+// the newest one drawn last time to the right edge) is drawn again from the data. Anything else (another
+// size, value range or span, a jump back, invalidate()) repaints the layer whole. The overlay (titles,
+// labels, the cursor: items at kOverlayZ and above) is drawn over the image every frame, so it never moves
+// with the traces.
 
 #include <QImage>
 #include <qwt_plot_canvas.h>
@@ -44,10 +44,13 @@ private:
     View currentView() const;
     bool canScroll(const View &now, int &shiftPx) const;
     void drawLayer(QPainter &painter, const QRectF &strip, double originS, bool overlay) const;
+    // The newest time any curve or zone reaches.
+    double newestS() const;
 
     QImage m_layer;
     View m_layerView;
     double m_layerOriginS = 0.0; // the time at the layer's left edge
+    double m_layerNewestS = 0.0; // the newest sample the layer holds
     bool m_valid = false;
     int m_scrolled = 0;
     int m_whole = 0;

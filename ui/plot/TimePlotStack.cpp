@@ -1,5 +1,6 @@
 #include "ui/plot/TimePlotStack.h"
 
+#include "ui/plot/LiveTraceCurve.h"
 #include "ui/plot/SampleSeriesData.h"
 #include "ui/plot/ScrollingCanvas.h"
 #include "ui/plot/TimeScaleDraw.h"
@@ -158,7 +159,7 @@ int TimePlotStack::addBandPane(const QString &label)
 int TimePlotStack::addSeries(int pane, Side side, const QString &name, const QColor &color,
                              Qt::PenStyle style)
 {
-    auto *curve = new QwtPlotCurve(name);
+    auto *curve = new LiveTraceCurve(name);
     auto *data = new SampleSeriesData;
     curve->setData(data);
     curve->setPen(QPen(color, 1, style));

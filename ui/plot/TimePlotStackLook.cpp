@@ -116,6 +116,12 @@ void TimePlotStack::applyLook()
             draw->setTickLength(QwtScaleDiv::MinorTick, metrics.height() / 8.0);
             if (axis != QwtAxis::XBottom)
                 draw->setMinimumExtent(axis == QwtAxis::YLeft ? m_leftExtent : m_rightExtent);
+            // Room at both ends for half a label, always: Qwt otherwise reserves it only while a
+            // tick label sits at the end, and the canvas grew and shrank by it from frame to frame.
+            const int half = axis == QwtAxis::XBottom
+                                 ? metrics.horizontalAdvance(QStringLiteral("00:00.0")) / 2 + 1
+                                 : metrics.height() / 2 + 1;
+            scale->setMinBorderDist(half, half);
         }
         // A pane without a right axis keeps the axis's width, without its scale.
         QwtScaleDraw *right = p.plot->axisScaleDraw(QwtAxis::YRight);

@@ -5,6 +5,7 @@
 #include "ui/SuitConnection.h"
 #include "ui/plot/TimePlotStack.h"
 #include "ui/screens/LiveScreenCharts.h"
+#include "ui/widgets/LinePressureThermo.h"
 #include "ui/widgets/NumericReadout.h"
 #include "ui/widgets/SpineGauge.h"
 
@@ -179,6 +180,8 @@ QWidget *LiveScreen::buildReadouts()
         ++i;
     }
     layout->addLayout(grid);
+    m_linePressure = new LinePressureThermo(column);
+    layout->addWidget(m_linePressure);
     return column;
 }
 
@@ -203,6 +206,7 @@ void LiveScreen::updateThresholds()
     const runtime::SuitSession *session = m_connection.session();
     const control::ControllerSettings &s = session ? session->activeSettings() : m_connection.settings();
     m_charts->setThresholds(s.activationPressureKpa, s.activationPressureKpa + s.activationHysteresisKpa);
+    m_linePressure->setLimit(s.linePressureLimitMpa);
     m_charts->setSpine(session ? session->recordingSetup().spine : model::SpineCurvatureParameters{});
     refresh();
 }
@@ -311,6 +315,7 @@ void LiveScreen::updateReadouts()
     for (const Readout &r : m_readouts)
         r.widget->setValue(valueAt(r.channel));
     m_spine->setFlexionDeg(valueAt(LiveChannel::LumbarFlexionDeg));
+    m_linePressure->setValue(valueAt(LiveChannel::LinePressureMpa));
     const double state = valueAt(LiveChannel::ControllerState);
     const QString stateText = std::isfinite(state) ? LiveScreenCharts::stateName(int(state)) : tr("No data");
     if (m_state->text() != stateText) {

@@ -30,6 +30,7 @@ class LiveHistory;
 class LiveScreenCharts;
 class NumericReadout;
 class SpineGauge;
+class LinePressureThermo;
 class SuitConnection;
 class TimePlotStack;
 enum class LiveChannel : int;
@@ -55,6 +56,7 @@ public:
     TimePlotStack *plot() const { return m_plot; }
     LiveScreenCharts *charts() const { return m_charts.get(); }
     SpineGauge *spineGauge() const { return m_spine; }
+    LinePressureThermo *linePressureThermo() const { return m_linePressure; }
     NumericReadout *readout(LiveChannel channel) const;
     int refreshCount() const { return m_refreshes; }
 
@@ -85,6 +87,7 @@ private:
     std::unique_ptr<LiveScreenCharts> m_charts;
     TimePlotStack *m_plot = nullptr;
     SpineGauge *m_spine = nullptr;
+    LinePressureThermo *m_linePressure = nullptr;
     QPushButton *m_follow = nullptr;
     QComboBox *m_window = nullptr;
     QLabel *m_viewText = nullptr;
