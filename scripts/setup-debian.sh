@@ -8,7 +8,6 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format ccache
   qt6-base-dev qt6-base-dev-tools qt6-serialbus-dev
   libqt6sql6-sqlite libsocketcan2
-  libqcustomplot-dev libqcustomplot2.1-qt6
   libeigen3-dev libedf-dev libboost-dev
   xvfb xauth poppler-utils fonts-dejavu-core
   help2man librsvg2-bin lintian desktop-file-utils appstream

@@ -18,21 +18,24 @@ AboutDialog::AboutDialog(QWidget *parent) : QDialog(parent)
     auto *title = new QLabel(tr("<h2>SARE Studio %1</h2>"
                                 "<p>Operator, trial and analysis software for the SARE soft spine-assist "
                                 "exosuit: live SKS pressure and strain, the assist controller, suit fitting, "
-                                "lifting trials and EMG efficiency reports.</p>")
+                                "lifting trials and EMG efficiency reports.</p>"
+                                "<p>SARE Studio is based in part on the work of the Qwt project "
+                                "(https://qwt.sourceforge.io).</p>")
                                  .arg(QStringLiteral(SARE_VERSION)));
     title->setWordWrap(true);
     layout->addWidget(title);
 
     const auto versions = buildLibraryVersions();
-    auto *table = new QTableWidget(int(versions.size()), 2, this);
+    auto *table = new QTableWidget(int(versions.size()), 3, this);
     table->setObjectName(QStringLiteral("libraryVersions"));
-    table->setHorizontalHeaderLabels({tr("Library"), tr("Version")});
+    table->setHorizontalHeaderLabels({tr("Library"), tr("Version"), tr("Licence")});
     table->verticalHeader()->hide();
     table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table->setSelectionMode(QAbstractItemView::NoSelection);
     for (int row = 0; row < versions.size(); ++row) {
         table->setItem(row, 0, new QTableWidgetItem(versions[row].library));
         table->setItem(row, 1, new QTableWidgetItem(versions[row].version));
+        table->setItem(row, 2, new QTableWidgetItem(versions[row].licence));
     }
     table->horizontalHeader()->setStretchLastSection(true);
     table->resizeColumnsToContents();
@@ -41,7 +44,7 @@ AboutDialog::AboutDialog(QWidget *parent) : QDialog(parent)
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
-    resize(460, 340);
+    resize(620, 380);
 }
 
 } // namespace sare::ui

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 #include <edflib.h>
-#include <qcustomplot.h>
+#include <qwt_global.h>
 
 namespace sare::ui {
 
@@ -17,15 +17,21 @@ QList<LibraryVersion> buildLibraryVersions()
     // here so a new commit does not relink this library and everything linking it.
     const QString app = QCoreApplication::applicationVersion();
     return {
-        {QStringLiteral("SARE Studio"), app.isEmpty() ? QStringLiteral(SARE_VERSION) : app},
-        {QStringLiteral("Qt"), qt},
-        {QStringLiteral("QCustomPlot"), QStringLiteral(QCUSTOMPLOT_VERSION_STR)},
-        {QStringLiteral("Eigen"), QStringLiteral("%1.%2.%3")
-                                      .arg(EIGEN_WORLD_VERSION)
-                                      .arg(EIGEN_MAJOR_VERSION)
-                                      .arg(EIGEN_MINOR_VERSION)},
+        {QStringLiteral("SARE Studio"), app.isEmpty() ? QStringLiteral(SARE_VERSION) : app,
+         QStringLiteral("MIT (Expat)")},
+        {QStringLiteral("Qt"), qt, QStringLiteral("LGPL-3")},
+        // Static: the Qwt licence's exceptions keep the program under its own licence.
+        {QStringLiteral("Qwt"), QStringLiteral(QWT_VERSION_STR),
+         QStringLiteral("Qwt licence 1.0 (LGPL-2.1 with exceptions)")},
+        {QStringLiteral("Eigen"),
+         QStringLiteral("%1.%2.%3")
+             .arg(EIGEN_WORLD_VERSION)
+             .arg(EIGEN_MAJOR_VERSION)
+             .arg(EIGEN_MINOR_VERSION),
+         QStringLiteral("MPL-2.0")},
         {QStringLiteral("EDFlib"),
-         QStringLiteral("%1.%2").arg(edf / 100).arg(edf % 100, 2, 10, QLatin1Char('0'))},
+         QStringLiteral("%1.%2").arg(edf / 100).arg(edf % 100, 2, 10, QLatin1Char('0')),
+         QStringLiteral("BSD-2-clause")},
     };
 }
 

@@ -10,6 +10,7 @@ namespace sare::ui {
 struct LibraryVersion {
     QString library;
     QString version;
+    QString licence; // as packaging/copyright names it
 };
 
 QList<LibraryVersion> buildLibraryVersions();

@@ -55,14 +55,16 @@ private Q_SLOTS:
             libs << table->item(r, 0)->text();
             QVERIFY2(!table->item(r, 1)->text().isEmpty(), qPrintable(libs.last()));
         }
-        for (const char *lib : {"Qt", "QCustomPlot", "Eigen", "EDFlib"})
+        for (const char *lib : {"Qt", "Qwt", "Eigen", "EDFlib"})
             QVERIFY2(libs.contains(QString::fromLatin1(lib)), lib);
         const auto versions = sare::ui::buildLibraryVersions();
         for (const auto &v : versions) {
             if (v.library == "Eigen")
                 QVERIFY(v.version.startsWith("3."));
-            if (v.library == "QCustomPlot")
-                QVERIFY(v.version.startsWith("2.1"));
+            if (v.library == "Qwt") {
+                QVERIFY(v.version.startsWith("6."));
+                QVERIFY(v.licence.contains("Qwt licence"));
+            }
         }
     }
     void testShowScreenById()
