@@ -65,27 +65,38 @@ int pixelsOf(const QImage &image, const QColor &color, int fromX, int toX)
 class TestScrollingCanvas : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void aFollowingViewLooksAsIfDrawnWhole_data()
+    {
+        QTest::addColumn<int>("width");
+        QTest::addColumn<double>("spanS");
+        QTest::newRow("the Live screen's 10 s") << 800 << 10.0;
+        QTest::newRow("the Trials screen's 20 s, narrow: under a pixel a frame") << 380 << 20.0;
+    }
     void aFollowingViewLooksAsIfDrawnWhole()
     {
+        QFETCH(int, width);
+        QFETCH(double, spanS);
         TimePlotStack plot;
         const int pane = plot.addPane(QStringLiteral("kPa"));
         const int s = plot.addSeries(pane, TimePlotStack::Side::Left, QStringLiteral("p"), Qt::blue);
         plot.setValueRange(pane, TimePlotStack::Side::Left, 0.0, 100.0);
+        const int level = plot.addLevel(pane, QStringLiteral("lift"), Qt::red, Qt::DashLine);
+        plot.setLevel(level, 20.0, QStringLiteral("lift 20"));
         plot.addBandPane(QStringLiteral("state"));
-        plot.resize(800, 400);
+        plot.resize(width, 400);
         plot.show();
         QVERIFY(QTest::qWaitForWindowExposed(&plot));
-        // 3 s of a 10 s window following the newest sample, 60 frames a second.
-        double newest = 12.0;
+        // 3 s of a window following the newest sample, 60 frames a second.
+        double newest = spanS + 2.0;
         plot.replaceData(s, wave(0.0, newest));
-        plot.setTimeRange(newest - 10.0, newest);
+        plot.setTimeRange(newest - spanS, newest);
         paintedCanvas(plot, pane);
         const int whole0 = plot.wholeFrames(), scrolled0 = plot.scrolledFrames();
         for (int frame = 0; frame < 180; ++frame) {
             const double next = newest + 1.0 / 60.0;
             plot.appendData(s, wave(newest, next));
             newest = next;
-            plot.setTimeRange(newest - 10.0, newest);
+            plot.setTimeRange(newest - spanS, newest);
             paintedCanvas(plot, pane);
         }
         QVERIFY2(plot.scrolledFrames() - scrolled0 >= 170, // the pane rendered here
@@ -95,9 +106,24 @@ private Q_SLOTS:
         const QImage scrolled = paintedCanvas(plot, pane);
         plot.invalidateCanvases();
         const QImage whole = paintedCanvas(plot, pane);
+        // Nothing missing or left behind: at most a grid line a pixel or two over here and there.
         const int off = differing(scrolled, whole);
-        QVERIFY2(off < 20, qPrintable(QStringLiteral("%1 pixels differ").arg(off)));
-        QVERIFY(pixelsOf(whole, Qt::blue, 0, whole.width()) > whole.width() / 2);
+        QVERIFY2(off < scrolled.width() * scrolled.height() / 500,
+                 qPrintable(QStringLiteral("%1 pixels differ").arg(off)));
+        // The trace as whole as a whole repaint draws it (a steep line's columns lost their ends:
+        // it looked dashed), and a dashed threshold still dashed (shifted a pixel at a time, it
+        // smeared solid).
+        const int blue = pixelsOf(whole, Qt::blue, 0, whole.width());
+        QVERIFY(blue > whole.width() / 2);
+        QVERIFY2(std::abs(pixelsOf(scrolled, Qt::blue, 0, scrolled.width()) - blue) * 50 < blue,
+                 qPrintable(QStringLiteral("%1 trace pixels, %2 drawn whole")
+                                .arg(pixelsOf(scrolled, Qt::blue, 0, scrolled.width()))
+                                .arg(blue)));
+        const int red = pixelsOf(whole, Qt::red, 0, whole.width());
+        QVERIFY2(std::abs(pixelsOf(scrolled, Qt::red, 0, scrolled.width()) - red) * 20 < red,
+                 qPrintable(QStringLiteral("%1 threshold pixels, %2 drawn whole")
+                                .arg(pixelsOf(scrolled, Qt::red, 0, scrolled.width()))
+                                .arg(red)));
     }
 
     void samplesArrivingInsideAStillViewAreDrawn()

@@ -119,7 +119,9 @@ void ScrollingCanvas::drawLayer(QPainter &painter, const QRectF &strip, double o
     maps[QwtAxis::XBottom].setScaleInterval(originS, originS + (time.s2() - time.s1()));
     if (!overlay)
         painter.fillRect(strip, p->canvasBackground());
-    const double fromS = maps[QwtAxis::XBottom].invTransform(strip.left());
+    // Samples from a pixel left of the strip: a steep line's samples that round into the strip's
+    // first column lie up to half a pixel before it, and that column was cleared.
+    const double fromS = maps[QwtAxis::XBottom].invTransform(strip.left() - 1.5);
     const QRectF whole(rect());
     for (QwtPlotItem *item : p->itemList()) {
         if (!item->isVisible() || (item->z() >= kOverlayZ) != overlay)

@@ -202,7 +202,9 @@ int TimePlotStack::addLevel(int pane, const QString &label, const QColor &color,
     level.line = new QwtPlotMarker;
     level.line->setLineStyle(QwtPlotMarker::HLine);
     level.line->setLinePen(QPen(color, 2, style));
-    level.line->setZ(30.0);
+    // Over the traces, and drawn every frame rather than shifted with them: a dashed line that
+    // moved a pixel at a time would smear solid.
+    level.line->setZ(ScrollingCanvas::kOverlayZ);
     level.text = new QwtPlotMarker; // the label on its own: it sits just right of the titles
     level.text->setLineStyle(QwtPlotMarker::NoLine);
     level.text->setZ(ScrollingCanvas::kOverlayZ + 1.0); // stays put while the traces scroll

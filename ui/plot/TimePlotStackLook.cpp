@@ -3,6 +3,7 @@
 
 #include "ui/plot/TimePlotStack.h"
 
+#include "ui/plot/ScrollingCanvas.h"
 #include "ui/plot/TimeScaleDraw.h"
 
 #include <QEvent>
@@ -45,7 +46,7 @@ void TimePlotStack::addTitle(Pane &pane)
     QwtText title(text);
     title.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
     pane.title->setText(title);
-    pane.title->setZ(40.0); // above the traces
+    pane.title->setZ(ScrollingCanvas::kOverlayZ + 2.0); // above the traces and the levels
     pane.title->setVisible(!text.isEmpty());
     pane.title->attach(pane.plot);
 }
