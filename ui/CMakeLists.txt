@@ -31,6 +31,7 @@ target_sources(sare_ui PRIVATE
   screens/PendingChangesPanel.h screens/PendingChangesPanel.cpp
   screens/ThresholdsScreen.h screens/ThresholdsScreen.cpp screens/ThresholdsScreenApply.cpp
   plot/TimePlotStack.h plot/TimePlotStack.cpp plot/TimePlotStackLook.cpp plot/TimePlotStackBand.cpp
+  plot/TimePlotStackAxes.cpp plot/TimePlotStackSides.h
   plot/SampleSeriesData.h plot/SampleSeriesData.cpp plot/TimeScaleDraw.h plot/ScrollingCanvas.h plot/ScrollingCanvas.cpp plot/LiveTraceCurve.h
   screens/LiveScreenTimeline.h screens/LiveScreenTimeline.cpp
   screens/LiveScreenCharts.h screens/LiveScreenCharts.cpp
