@@ -62,7 +62,7 @@ bool EdfAnnotationJournal::create(const QString &journalPath, const QByteArray &
     m_identity = FileIdentity::ofDescriptor(m_fd);
     const QByteArray opening =
         kJournalHeader + (edfHeader.isEmpty() ? QByteArray() : "H " + edfHeader.toHex() + '\n');
-    if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0 || !writeAll(m_fd, opening)) {
+    if (!lockExclusively(m_fd, kLockWaitMs) || !writeAll(m_fd, opening)) {
         m_error = QStringLiteral("%1: cannot write annotation journal: %2").arg(journalPath, systemError());
         close();
         return false;
@@ -100,6 +100,20 @@ void EdfAnnotationJournal::close()
     if (m_fd >= 0)
         ::close(m_fd);
     m_fd = -1;
+}
+
+bool EdfAnnotationJournal::lockExclusively(int fd, int waitMs)
+{
+    // The file is this run's (O_EXCL), but another run that lost the race to create it may be
+    // asking isHeldByRecorder() at this moment, which holds a shared lock for a few microseconds:
+    // wait that out instead of failing, or both runs lose (issue 23's race test, 1 pair in ~700).
+    for (int waited = 0;; ++waited) {
+        if (::flock(fd, LOCK_EX | LOCK_NB) == 0)
+            return true;
+        if (errno != EWOULDBLOCK || waited >= waitMs)
+            return false;
+        ::usleep(1000);
+    }
 }
 
 bool EdfAnnotationJournal::isHeldByRecorder(const QString &journalPath)

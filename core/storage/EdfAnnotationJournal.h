@@ -59,6 +59,10 @@ public:
     };
     // True while a live recorder holds the journal: its EDF file must not be repaired.
     static bool isHeldByRecorder(const QString &journalPath);
+    // The recorder's exclusive lock on its new journal, waiting up to waitMs for a prober's
+    // shared one to go (errno EWOULDBLOCK when it does not).
+    static bool lockExclusively(int fd, int waitMs);
+    static constexpr int kLockWaitMs = 1000;
     // Throws EdfFileError when the journal cannot be read.
     static Contents read(const QString &journalPath);
 

@@ -31,6 +31,7 @@ sare_add_qtest(tst_studiodatabase SOURCES tst_studiodatabase.cpp LIBS sare_stora
 sare_add_qtest(tst_edfannotationcapacity SOURCES tst_edfannotationcapacity.cpp EdfReadBack.h LIBS sare_storage)
 sare_add_qtest(tst_edfrecoverynorecord SOURCES tst_edfrecoverynorecord.cpp EdfReadBack.h KilledRecording.h
   LIBS sare_storage)
+sare_add_qtest(tst_edfannotationjournallock SOURCES tst_edfannotationjournallock.cpp LIBS sare_storage)
 # Output names claimed with O_EXCL, removed only while still ours (issue 23)
 sare_add_qtest(tst_createdfile SOURCES tst_createdfile.cpp LIBS sare_storage)
 # A damaged header replaced by the journal's copy, the data kept; onsets outside the recording (issue 23).
