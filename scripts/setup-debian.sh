@@ -6,6 +6,8 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format ccache
+  # scripts/build-qwt.sh unpacks Debian's qwt upstream tarball (.tar.bz2 today, .xz possible)
+  bzip2 xz-utils
   qt6-base-dev qt6-base-dev-tools qt6-serialbus-dev
   libqt6sql6-sqlite libsocketcan2
   libeigen3-dev libedf-dev libboost-dev
