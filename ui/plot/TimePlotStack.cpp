@@ -1,6 +1,7 @@
 #include "ui/plot/TimePlotStack.h"
 
 #include "ui/plot/LiveTraceCurve.h"
+#include "ui/plot/PlotTrackerPicker.h"
 #include "ui/plot/SampleSeriesData.h"
 #include "ui/plot/ScrollingCanvas.h"
 #include "ui/plot/TimePlotStackSides.h"
@@ -13,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <qwt_picker_machine.h>
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
@@ -22,7 +22,6 @@
 #include <qwt_plot_magnifier.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_panner.h>
-#include <qwt_plot_picker.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_scale_map.h>
 #include <qwt_scale_widget.h>
@@ -31,32 +30,6 @@ namespace sare::ui {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The picker's tracker: the time and the left axis's value under the mouse, in the pane's unit.
-class TimeValuePicker final : public QwtPlotPicker {
-public:
-    TimeValuePicker(QWidget *canvas, QString unit)
-        : QwtPlotPicker(QwtAxis::XBottom, QwtAxis::YLeft, QwtPicker::NoRubberBand, QwtPicker::AlwaysOn,
-                        canvas),
-          m_unit(std::move(unit))
-    {
-        setStateMachine(new QwtPickerTrackerMachine);
-    }
-
-protected:
-    QwtText trackerTextF(const QPointF &pos) const override
-    {
-        const QString value =
-            m_unit.isEmpty() ? QString() : QStringLiteral(", %1 %2").arg(pos.y(), 0, 'f', 1).arg(m_unit);
-        QwtText text(QStringLiteral("%1 s%2").arg(pos.x(), 0, 'f', 2).arg(value));
-        text.setBackgroundBrush(parentWidget()->palette().brush(QPalette::ToolTipBase));
-        text.setColor(parentWidget()->palette().color(QPalette::ToolTipText));
-        return text;
-    }
-
-private:
-    QString m_unit;
-};
 
 // "pressure (kPa)" → "kPa": what the tracker appends to a value.
 QString unitOf(const QString &label)
@@ -122,7 +95,12 @@ int TimePlotStack::addPane(const QString &leftLabel, const QString &rightLabel, 
     magnifier->setZoomInKey(Qt::Key_unknown, Qt::NoModifier); // + and − stay the window's
     magnifier->setZoomOutKey(Qt::Key_unknown, Qt::NoModifier);
     magnifier->setWheelFactor(1.25);
-    new TimeValuePicker(canvas, pane.band ? QString() : unitOf(leftLabel));
+    // The tracker: the time and the left axis's value under the mouse, in the pane's unit.
+    new PlotTrackerPicker(canvas, [unit = unitOf(leftLabel)](const QPointF &at) {
+        const QString value =
+            unit.isEmpty() ? QString() : QStringLiteral(", %1 %2").arg(at.y(), 0, 'f', 1).arg(unit);
+        return QStringLiteral("%1 s%2").arg(at.x(), 0, 'f', 2).arg(value);
+    });
 
     const int index = int(m_panes.size());
     connect(pane.plot->axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
