@@ -34,7 +34,7 @@ option(SARE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; use with SARE_B
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Network SerialBus Test)
 if(SARE_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets PrintSupport)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets PrintSupport Concurrent)
   # Qwt for Qt 6: the system's, or the static one scripts/build-qwt.sh built (docs/building.md).
   list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
   find_package(Qwt 6.2 REQUIRED)

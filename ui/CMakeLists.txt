@@ -81,3 +81,14 @@ target_sources(sare_ui PRIVATE
   trial/EmgAttachDialog.h trial/EmgAttachDialog.cpp trial/EmgAttachDialogUi.cpp
   plot/EmgAlignmentPlot.h plot/EmgAlignmentPlot.cpp plot/EmgDisplayTrace.h plot/EmgDisplayTrace.cpp
   plot/AlignmentPlotItems.h plot/AlignmentPlotItems.cpp plot/AlignmentPlotTools.h plot/AlignmentPlotTools.cpp)
+# What-if preview of staged or edited parameters over recorded lifts (issue 21, docs/replay.md)
+target_sources(sare_ui PRIVATE
+  preview/LiveHistorySession.h preview/LiveHistorySession.cpp
+  preview/WhatIfComputation.h preview/WhatIfComputation.cpp
+  preview/WhatIfPlot.h preview/WhatIfPlot.cpp
+  preview/WhatIfLiftTable.h preview/WhatIfLiftTable.cpp
+  preview/WhatIfPreview.h preview/WhatIfPreview.cpp
+  preview/ThresholdsPreviewFeed.h preview/ThresholdsPreviewFeed.cpp
+  report/WhatIfParameterFields.h report/WhatIfParameterFields.cpp
+  report/StoredRecordingPreview.h report/StoredRecordingPreview.cpp)
+target_link_libraries(sare_ui PUBLIC Qt6::Concurrent sare_replay)

@@ -55,6 +55,7 @@ void StudioWorkstation::addScreens(storage::StudioDatabase *database, const cont
 
     m_thresholdsScreen = new ui::ThresholdsScreen(m_connection, database);
     m_thresholdsScreen->setOperator(actor);
+    m_thresholdsScreen->setLiveHistory(&m_history); // the what-if preview's lifts
     m_window.addScreen(QStringLiteral("thresholds"), m_thresholdsScreen, QObject::tr("Thresholds"));
     // The chain as verified at open and at every later check, on the strip (docs/architecture.md).
     if (auto *strip = m_window.findChild<ui::SafetyStrip *>()) {

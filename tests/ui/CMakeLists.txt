@@ -52,3 +52,6 @@ sare_add_qtest(tst_operatorday SOURCES tst_operatorday.cpp OperatorDayRig.h Stud
 sare_add_qtest(tst_workstationquitsignal SOURCES tst_workstationquitsignal.cpp StudioTestRig.h TrialScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 120)
 # A broken audit trail refuses Apply and shows on the safety strip (issue 23, audit helper's line)
 sare_add_qtest(tst_auditchainstrip SOURCES tst_auditchainstrip.cpp ThresholdsScreenRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui)
+# What-if preview of parameters over recorded lifts (issue 21, part 2)
+sare_add_qtest(tst_livehistorysession SOURCES tst_livehistorysession.cpp LIBS sare_ui LABEL ui)
+sare_add_qtest(tst_thresholdspreview SOURCES tst_thresholdspreview.cpp OperatorDayRig.h StudioTestRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180)

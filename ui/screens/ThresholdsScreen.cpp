@@ -5,6 +5,8 @@
 #include "devices/runtime/SuitSession.h"
 #include "ui/SuitConnection.h"
 #include "ui/SuitStateText.h"
+#include "ui/preview/ThresholdsPreviewFeed.h"
+#include "ui/preview/WhatIfPreview.h"
 #include "ui/screens/AuditTrailView.h"
 #include "ui/screens/ParameterEditor.h"
 #include "ui/screens/ParameterSetBar.h"
@@ -21,6 +23,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -34,7 +37,8 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
       m_sets(new ParameterSetBar(*m_editor, database, this)), m_audit(new AuditTrailView(database, this)),
       m_table(new QTableView(this)), m_search(new QLineEdit(this)), m_reason(new QLabel(this)),
       m_description(new QLabel(this)), m_controllerState(new QLabel(this)),
-      m_pending(new PendingChangesPanel(*m_editor, this))
+      m_pending(new PendingChangesPanel(*m_editor, this)), m_preview(new WhatIfPreview(this)),
+      m_previewFeed(new ThresholdsPreviewFeed(*m_editor, *m_preview, this))
 {
     setObjectName(QStringLiteral("thresholdsScreen"));
     m_editor->setActor(control::Actor{tr("unnamed operator"), control::ParameterRole::Operator});
@@ -139,12 +143,19 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     top->setStretchFactor(0, 3);
     top->setStretchFactor(1, 1);
     top->setSizes({3000, 1000}); // proportions, scaled to the width when shown
+    // The audit trail and the what-if preview of the staged values share the lower part: a plot
+    // needs the height, and the splitter lets the operator give it (or collapse it).
+    auto *bottom = new QTabWidget(this);
+    bottom->setObjectName(QStringLiteral("thresholdsBottomTabs"));
+    bottom->addTab(m_audit, tr("Audit trail"));
+    bottom->addTab(m_preview, tr("What-if preview"));
     auto *split = new QSplitter(Qt::Vertical, this);
+    split->setObjectName(QStringLiteral("thresholdsSplit"));
     split->addWidget(top);
-    split->addWidget(m_audit);
-    split->setStretchFactor(0, 3);
+    split->addWidget(bottom);
+    split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 1);
-    split->setSizes({3000, 1000});
+    split->setSizes({1000, 1000});
 
     auto *stagedOnly = new QCheckBox(tr("Staged only"), this);
     stagedOnly->setObjectName(QStringLiteral("stagedOnlyCheck"));
@@ -200,6 +211,11 @@ void ThresholdsScreen::setWorker(std::optional<qint64> workerId)
 {
     m_sets->reloadWorkers();
     m_sets->setWorker(workerId);
+}
+
+void ThresholdsScreen::setLiveHistory(LiveHistory *history)
+{
+    m_previewFeed->setLiveHistory(history);
 }
 
 void ThresholdsScreen::showEvent(QShowEvent *event)

@@ -36,6 +36,9 @@ class ParameterFilterModel;
 class ParameterSetBar;
 class AuditTrailView;
 class PendingChangesPanel;
+class LiveHistory;
+class WhatIfPreview;
+class ThresholdsPreviewFeed;
 
 class ThresholdsScreen : public QWidget {
     Q_OBJECT
@@ -50,10 +53,14 @@ public:
     // The fitted worker's baseline, for the cross-checks (the fitting screen's).
     void setSubjectContext(const control::SubjectContext &subject);
     void setWorker(std::optional<qint64> workerId);
+    // The live history whose last lifts the what-if preview replays (the composition root's).
+    void setLiveHistory(LiveHistory *history);
 
     ParameterEditor &editor() { return *m_editor; }
     ParameterSetBar &parameterSets() { return *m_sets; }
     AuditTrailView &auditTrail() { return *m_audit; }
+    WhatIfPreview &preview() { return *m_preview; }
+    ThresholdsPreviewFeed &previewFeed() { return *m_previewFeed; }
 
     // The Apply button: sends the proposed set to the controller. False with *why when it is
     // not sent (nothing staged, not connected, a value or cross-check or role refuses it).
@@ -94,6 +101,8 @@ private:
     QLabel *m_controllerState;
     QPushButton *m_resetDefault = nullptr;
     PendingChangesPanel *m_pending;
+    WhatIfPreview *m_preview;
+    ThresholdsPreviewFeed *m_previewFeed;
     runtime::SuitSession *m_session = nullptr;
     std::optional<std::uint32_t> m_pendingRequest;
     QList<control::ParameterChange> m_sentChanges;
