@@ -8,6 +8,7 @@
 #include "ui/report/LiftDetailPanel.h"
 #include "ui/report/ReportTableModel.h"
 #include "ui/report/StoredLiftExclusionPanel.h"
+#include "ui/report/StoredRecordingPreview.h"
 #include "ui/report/StoredRunEmgPanel.h"
 #include "ui/report/StoredSessionPicker.h"
 
@@ -138,6 +139,13 @@ ReportsScreen::ReportsScreen(QWidget *parent) : QWidget(parent)
     });
 }
 
+void ReportsScreen::setAnalysisPool(QThreadPool *pool)
+{
+    m_analysisPool = pool ? pool : &m_pool;
+    if (m_whatIf)
+        m_whatIf->setReadPool(m_analysisPool); // its recordings are read where the reports read them
+}
+
 QWidget *ReportsScreen::tablePage(ReportTableModel *model, const QString &name, QLabel **note, QWidget *below)
 {
     auto *page = new QWidget(this);
@@ -172,10 +180,20 @@ void ReportsScreen::setDatabase(storage::StudioDatabase *database, const QString
     delete m_runEmg;
     m_picker = nullptr;
     m_runEmg = nullptr;
+    if (m_whatIfTab >= 0)
+        m_tabs->removeTab(m_whatIfTab);
+    delete m_whatIf;
+    m_whatIf = nullptr;
+    m_whatIfTab = -1;
     if (!database)
         return;
     delete m_liftExclusion;
     m_liftExclusion = nullptr;
+    // Shown with a stored session only: a results file names no recording to replay.
+    m_whatIf = new StoredRecordingPreview(*database, this);
+    m_whatIf->setReadPool(m_analysisPool);
+    m_whatIfTab = m_tabs->addTab(m_whatIf, tr("What-if"));
+    m_tabs->setTabVisible(m_whatIfTab, false);
     m_picker = new StoredSessionPicker(*database, this);
     m_runEmg = new StoredRunEmgPanel(*database, operatorName, this);
     m_liftExclusion = new StoredLiftExclusionPanel(*database, operatorName, this);
@@ -217,6 +235,8 @@ bool ReportsScreen::openResults(const QString &path)
         m_source = QFileInfo(file).absoluteFilePath();
         m_exportDir.clear();
         m_storedSession = 0;
+        if (m_whatIfTab >= 0)
+            m_tabs->setTabVisible(m_whatIfTab, false);
         showResult(result);
         return true;
     } catch (const std::invalid_argument &e) {

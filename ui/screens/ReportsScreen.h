@@ -37,6 +37,7 @@ class StoredLiftExclusionPanel;
 class StoredRunEmgPanel;
 struct StoredSessionBuild;
 class StoredSessionPicker;
+class StoredRecordingPreview;
 
 class ReportsScreen : public QWidget {
     Q_OBJECT
@@ -58,11 +59,13 @@ public:
     bool isAnalysing() const { return m_job != 0; }
     // Where results are built: one thread, shared with the trial service by app/studio, because
     // EDFlib refuses a recording opened twice at once; the screen's own when never set.
-    void setAnalysisPool(QThreadPool *pool) { m_analysisPool = pool ? pool : &m_pool; }
+    void setAnalysisPool(QThreadPool *pool);
     void cancelAnalysis(); // the result being built is dropped; the shown one stays
     StoredSessionPicker *sessionPicker() const { return m_picker; }
     StoredRunEmgPanel *runEmgPanel() const { return m_runEmg; }
     StoredLiftExclusionPanel *liftExclusionPanel() const { return m_liftExclusion; }
+    // The "What-if" tab: a stored run's recording replayed with edited parameters (null without a database).
+    StoredRecordingPreview *whatIfPreview() const { return m_whatIf; }
     // Each returns an error text, empty on success.
     QString exportPdf(const QString &path);
     QString exportCsv(const QString &path);
@@ -105,6 +108,8 @@ private:
     StoredSessionPicker *m_picker = nullptr;
     StoredRunEmgPanel *m_runEmg = nullptr;
     StoredLiftExclusionPanel *m_liftExclusion = nullptr;
+    StoredRecordingPreview *m_whatIf = nullptr;
+    int m_whatIfTab = -1;
     QWidget *m_busy = nullptr; // progress and Cancel while a result is built
     QProgressBar *m_progress = nullptr;
     QLabel *m_busyText = nullptr;

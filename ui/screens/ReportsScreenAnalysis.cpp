@@ -12,6 +12,7 @@
 #include "core/storage/TrialStore.h"
 #include "core/trialdb/SessionReanalysis.h"
 #include "ui/report/StoredLiftExclusionPanel.h"
+#include "ui/report/StoredRecordingPreview.h"
 #include "ui/report/StoredRunEmgPanel.h"
 #include "ui/report/StoredSessionPicker.h"
 
@@ -19,6 +20,7 @@
 #include <QJsonDocument>
 #include <QLabel>
 #include <QPromise>
+#include <QTabWidget>
 #include <QThreadPool>
 
 #include <memory>
@@ -165,6 +167,10 @@ void ReportsScreen::analysisDone(qint64 sessionId, const StoredSessionBuild &bui
     m_exportDir = session->outDir;
     m_storedSession = sessionId;
     showResult(*result);
+    if (m_whatIf) {
+        m_whatIf->setSession(sessionId);
+        m_tabs->setTabVisible(m_whatIfTab, true);
+    }
     if (m_picker)
         m_picker->setCurrentSession(sessionId);
     Q_EMIT storedSessionOpened(sessionId, true);
