@@ -6,11 +6,13 @@
 // (storage::StoredSensorSetup, written by the trial service) both come from it, so the two
 // cannot disagree.
 
+#include "core/control/ControllerSettings.h"
 #include "core/control/StrainFunction.h"
 #include "core/model/SpineCurvature.h"
 #include "core/storage/TrialStoreRecords.h"
 
 #include <QString>
+#include <QStringList>
 
 namespace sare::runtime {
 
@@ -25,6 +27,17 @@ struct StrainCalibration {
 
 // "strain: linear, 300 kPa, 4.50 kPa/%" (EDFlib keeps 40 bytes of an annotation).
 QString annotationText(const StrainCalibration &calibration);
+
+// "param activation_pressure_kpa=280": what a recording carries per controller parameter at its
+// zero and per change applied while recording, so `sare replay` knows what it ran with (EDFlib
+// keeps 40 bytes of an annotation; the longest is 36). Values in their shortest exact form.
+QString parameterAnnotation(const QString &key, double value);
+QStringList parameterAnnotations(const control::ControllerSettings &settings);
+// The annotations for the fields that differ between two settings.
+QStringList parameterChangeAnnotations(const control::ControllerSettings &before,
+                                       const control::ControllerSettings &after);
+// Key and value of such an annotation; false for any other text.
+bool parseParameterAnnotation(const QString &text, QString *key, double *value);
 
 struct RecordingSetup {
     model::SpineCurvatureParameters spine;

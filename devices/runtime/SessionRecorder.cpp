@@ -135,6 +135,8 @@ bool SessionRecorder::start(const RecordingRequest &request, QString *error)
              QStringLiteral("h from: %1")
                  .arg(m_spineSource.isEmpty() ? QStringLiteral("not given") : m_spineSource));
     annotate(m_originUs, 0, annotationText(m_strain));
+    for (const QString &text : parameterAnnotations(request.controller))
+        annotate(m_originUs, 0, text);
     for (const QString &text : request.startAnnotations)
         annotate(m_originUs, 0, text);
     return true;

@@ -37,6 +37,8 @@ struct RecordingRequest {
     model::SpineCurvatureParameters spine;
     QString spineSource;
     StrainCalibration strain; // the controller's, in the third annotation
+    // The controller's parameters as the file starts: one "param key=value" annotation each.
+    control::ControllerSettings controller;
     // More annotations at the file's zero, after those: the studio database's audit trail head
     // when a trial records with one (storage::auditHeadAnnotations, docs/architecture.md "Audit trail").
     QStringList startAnnotations;

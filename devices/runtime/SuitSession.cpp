@@ -299,6 +299,9 @@ void SuitSession::handleEvent(const ControlEvent &e)
                 break;
             }
         if (e.kind == ControlEvent::Kind::SettingsApplied) {
+            if (m_recording) // the recording states what it ran with from here (sare replay)
+                for (const QString &text : parameterChangeAnnotations(m_active, settings))
+                    markAt(e.timeUs, text);
             m_active = settings;
             emit settingsApplied(e.requestId, settings);
         } else {

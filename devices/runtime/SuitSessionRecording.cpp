@@ -22,6 +22,7 @@ bool SuitSession::startRecording(const RecordingRequest &request, QString *error
     r.spine = setup.spine;
     r.spineSource = setup.spineSource;
     r.strain = setup.strain;
+    r.controller = m_active;
     if (m_options.clockIsSimulated) {
         // A lockstep suit's streams arrive in bursts: none is silent, however far behind it is in
         // wall time; and the run is reproducible from its seed, so nothing is synced per record.
