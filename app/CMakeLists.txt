@@ -43,9 +43,10 @@ add_executable(sare
   cli/FitOutput.h cli/FitOutput.cpp
   cli/FitCommand.cpp
   cli/DbVerifyCommand.cpp
+  cli/ReplayRun.h cli/ReplayCommand.cpp cli/ReplayOutput.cpp
   cli/TrialWorker.h cli/TrialWorker.cpp
   cli/TrialCuePrinter.h)
-target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_trial_service sare_core sare_sim
+target_link_libraries(sare PRIVATE sare_cli_support sare_session_composition sare_trial_service sare_core sare_sim sare_replay
                            sare_fitting_run sare_build_flags)
 
 if(SARE_BUILD_GUI)

@@ -23,6 +23,7 @@ int runRecover(const QStringList &args);                         // RecoverComma
 int runTrial(const QStringList &args);                           // TrialCommand.cpp: sare trial run
 int runFit(const QStringList &args);                             // FitCommand.cpp: sare fit
 int runDb(const QStringList &args);                              // DbVerifyCommand.cpp: sare db verify
+int runReplay(const QStringList &args); // ReplayCommand.cpp: sare replay RECORDING
 int runReport(const QStringList &args); // ReportCommand.cpp: sare report (needs a QGuiApplication)
 int offscreenMain(int argc,
                   char **argv); // ReportCommand.cpp: `sare report|trial ...` in an offscreen QGuiApplication

@@ -33,6 +33,8 @@ Commands:
                           or from a session in the studio database (--db FILE --session ID)
   db verify --db FILE     verify the studio database's audit trail (keyed MACs, head, triggers),
                           and --against a results.json or recording that it still holds their head
+  replay RECORDING        replay a recorded session through other controller parameters
+                          (--params, --against): activation, release, assist per lift
   can dbc                 print the suit's CAN frame table
   bench emg|import|control
                           measure EMG pipeline, importer and controller speed
@@ -124,6 +126,8 @@ int main(int argc, char **argv)
             return runFit(rest);
         if (command == QLatin1String("db"))
             return runDb(rest);
+        if (command == QLatin1String("replay"))
+            return runReplay(rest);
         if (command == QLatin1String("report"))
             return runtimeFailure(
                 QStringLiteral("this sare was built without the report (SARE_BUILD_GUI=OFF)"));
