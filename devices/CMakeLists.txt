@@ -24,3 +24,4 @@ target_link_libraries(sare_devices PUBLIC sare_core sare_resources Qt6::SerialBu
 
 add_subdirectory(runtime)
 add_subdirectory(sim)
+add_subdirectory(replay)

@@ -89,7 +89,7 @@ void readAnnotations(const storage::Recording &r, RecordedSession &s, const QStr
             s.baselinePressureKpa = m.captured(1).toDouble();
             s.sensitivityKpaPerPct = m.captured(2).toDouble();
         }
-        if (e.text == QLatin1String("recording end")) {
+        if (e.text == QLatin1String("recording end") || e.text == QLatin1String("data end")) {
             // The last data record is padded past the end with held values, which would look
             // like a frozen sensor: the samples stop here.
             const TimeUs end = micros(e.timeS);

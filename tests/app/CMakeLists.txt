@@ -94,3 +94,5 @@ sare_add_qtest(tst_trialresumecli SOURCES tst_trialresumecli.cpp LIBS Qt6::Core 
 sare_add_qtest(tst_benchemgcli SOURCES tst_benchemgcli.cpp LIBS Qt6::Core LABEL app)
 # sare model sensitivity: E over each subject-model parameter's sourced range (issue 19)
 sare_add_qtest(tst_modelsensitivitycli SOURCES tst_modelsensitivitycli.cpp LIBS sare_sim LABEL app)
+# sare replay on recordings of sare simulate: reproduction, what-if sets, bad inputs (issue 21)
+sare_add_qtest(tst_replaycli SOURCES tst_replaycli.cpp LABEL app)

@@ -32,3 +32,6 @@ sare_add_qtest(tst_controlpathallocations SOURCES tst_controlpathallocations.cpp
 sare_add_qtest(tst_realtimescheduling SOURCES tst_realtimescheduling.cpp LIBS sare_runtime LABEL devices)
 # devices/runtime/FittingRun: live pressure into the fitting procedure (sare fit, issue 18)
 sare_add_qtest(tst_fittingrun SOURCES tst_fittingrun.cpp LIBS sare_fitting_run LABEL devices)
+# What-if replay of recorded sessions, on recordings of the real closed loop (issue 21)
+sare_add_qtest(tst_sessionreplay SOURCES tst_sessionreplay.cpp LIBS sare_replay LABEL devices)
+sare_add_qtest(tst_recordedsessionfile SOURCES tst_recordedsessionfile.cpp LIBS sare_replay LABEL devices)
