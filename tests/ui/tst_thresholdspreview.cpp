@@ -86,7 +86,7 @@ struct PreviewDay {
     {
         for (const QSize size : {QSize(1024, 640), QSize(1600, 1000)}) {
             day.studio->window.resize(size);
-            QCoreApplication::processEvents();
+            day.advance(0.1); // the suit answers on (lockstep: only while the test steps it)
             const QString file =
                 screenshotPath(QStringLiteral("%1-%2x%3").arg(name).arg(size.width()).arg(size.height()));
             const QString error = ui::captureWidgetToPng(&day.studio->window, file);

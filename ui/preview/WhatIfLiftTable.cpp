@@ -28,6 +28,8 @@ WhatIfLiftTable::WhatIfLiftTable(QWidget *parent) : QTableWidget(0, ColumnCount,
     horizontalHeaderItem(Assisting)->setToolTip(tr("Time in Assisting within the lift: active → staged"));
     horizontalHeaderItem(Difference)->setToolTip(tr("Staged minus active time assisting"));
     verticalHeader()->hide();
+    // Rows one line high: five lifts fit beside the plot at 1024x640.
+    verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
     setEditTriggers(QAbstractItemView::NoEditTriggers);
     setSelectionBehavior(QAbstractItemView::SelectRows);
     setAlternatingRowColors(true);

@@ -95,7 +95,10 @@ WhatIfPlot::WhatIfPlot(QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot);
-    setMinimumSize(300, 170); // legend, axis labels and a readable trace
+    // Below Qwt's own minimum (legend, axes and canvas, about 160 px): at 1024x640 the Thresholds
+    // screen has about 200 px for the whole preview, and a plot taller than its room is cut off.
+    m_plot->setMinimumSize(300, 130);
+    setMinimumSize(300, 130);
     m_built = true;
     restyle();
 }
