@@ -55,3 +55,4 @@ sare_add_qtest(tst_auditchainstrip SOURCES tst_auditchainstrip.cpp ThresholdsScr
 # What-if preview of parameters over recorded lifts (issue 21, part 2)
 sare_add_qtest(tst_livehistorysession SOURCES tst_livehistorysession.cpp LIBS sare_ui LABEL ui)
 sare_add_qtest(tst_thresholdspreview SOURCES tst_thresholdspreview.cpp OperatorDayRig.h StudioTestRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180)
+sare_add_qtest(tst_reportswhatif SOURCES tst_reportswhatif.cpp LIBS sare_ui Qt6::Sql LABEL ui TIMEOUT 180 NEEDS_CLI)

@@ -90,6 +90,8 @@ void ReportsScreen::startAnalysis(qint64 sessionId, bool storeResult)
         m_runEmg->setSession(sessionId); // even when the result fails: an attachment may be the fix
     if (m_liftExclusion)
         m_liftExclusion->setSession(sessionId);
+    if (m_whatIf)
+        m_whatIf->setSession(sessionId); // read on the same one-thread pool, never beside the build
     const quint64 job = ++m_lastJob;
     m_job = job;
     m_busyText->setText(storeResult ? tr("Building session %1's result again…").arg(sessionId)
@@ -167,10 +169,8 @@ void ReportsScreen::analysisDone(qint64 sessionId, const StoredSessionBuild &bui
     m_exportDir = session->outDir;
     m_storedSession = sessionId;
     showResult(*result);
-    if (m_whatIf) {
-        m_whatIf->setSession(sessionId);
+    if (m_whatIf)
         m_tabs->setTabVisible(m_whatIfTab, true);
-    }
     if (m_picker)
         m_picker->setCurrentSession(sessionId);
     Q_EMIT storedSessionOpened(sessionId, true);
