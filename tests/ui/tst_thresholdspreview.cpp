@@ -18,6 +18,7 @@
 #include "ui/screens/ParameterTableModel.h"
 #include "ui/screens/ThresholdsScreen.h"
 
+#include <QElapsedTimer>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
@@ -191,7 +192,13 @@ private Q_SLOTS:
 
         // Two edits before the preview answers: only the newest one is shown, once.
         QSignalSpy shownSpy(&p.preview(), &ui::WhatIfPreview::outcomeShown);
+        QElapsedTimer typing;
+        typing.start();
         QVERIFY(p.type(kActivation, QStringLiteral("270")));
+        // Debounced: nothing is replayed while the operator may still be typing.
+        QTest::qWait(50);
+        if (typing.elapsed() < ui::WhatIfPreview::kDebounceMs)
+            QCOMPARE(shownSpy.count(), 0);
         QVERIFY(p.type(kActivation, QStringLiteral("255")));
         QCOMPARE(p.screen->editor().changes().staged().value(kActivation), 255.0);
         QVERIFY(p.settled());
