@@ -87,7 +87,12 @@ struct PreviewDay {
     {
         for (const QSize size : {QSize(1024, 640), QSize(1600, 1000)}) {
             day.studio->window.resize(size);
-            day.advance(0.1); // the suit answers on (lockstep: only while the test steps it)
+            // The suit answers on only while the test steps it (lockstep), and the strip and the
+            // status bar judge it on the wall clock: step it for a moment of both.
+            for (int i = 0; i < 15; ++i) {
+                day.step();
+                QTest::qWait(20);
+            }
             const QString file =
                 screenshotPath(QStringLiteral("%1-%2x%3").arg(name).arg(size.width()).arg(size.height()));
             const QString error = ui::captureWidgetToPng(&day.studio->window, file);

@@ -12,6 +12,7 @@
 #include <qwt_plot_grid.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_panner.h>
+#include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoneitem.h>
 #include <qwt_symbol.h>
 #include <qwt_text.h>
@@ -78,6 +79,9 @@ WhatIfPlot::WhatIfPlot(QWidget *parent)
     m_activeRelease = markCurve(m_plot, QString(), false);
     m_stagedActivation = markCurve(m_plot, QString(), true);
     m_stagedRelease = markCurve(m_plot, QString(), false);
+    m_empty = new QwtPlotTextLabel;
+    m_empty->setItemAttribute(QwtPlotItem::Legend, false);
+    m_empty->attach(m_plot);
     nameSets(WhatIfOutcome{});
     m_plot->insertLegend(new QwtLegend, QwtPlot::TopLegend); // a row of its own: never over a lift
 
@@ -128,6 +132,11 @@ void WhatIfPlot::restyle()
     // The staged marks a little smaller, so an active mark at the same place still shows round them.
     styleSet(active, m_activeActivation, m_activeRelease, m_activeOn, m_activeOff, 13);
     styleSet(staged, m_stagedActivation, m_stagedRelease, m_stagedOn, m_stagedOff, 9);
+    QwtText hint = m_empty->text();
+    hint.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+    hint.setColor(pal.color(QPalette::PlaceholderText));
+    hint.setFont(font());
+    m_empty->setText(hint);
     const QColor span = pal.color(QPalette::AlternateBase);
     for (QwtPlotZoneItem *zone : m_spans)
         zone->setBrush(span);
@@ -169,6 +178,14 @@ void WhatIfPlot::setSetNames(const QString &reference, const QString &changed)
     m_referenceName = reference;
     m_changedName = changed;
     nameSets(WhatIfOutcome{});
+}
+
+void WhatIfPlot::setEmptyText(const QString &text)
+{
+    QwtText hint = m_empty->text();
+    hint.setText(text);
+    m_empty->setText(hint);
+    m_plot->replot();
 }
 
 void WhatIfPlot::clear()
@@ -227,6 +244,11 @@ void WhatIfPlot::setOutcome(const WhatIfOutcome &outcome)
         label->attach(m_plot);
         m_spanLabels.push_back(label);
     }
+    // No lift: no axes of nothing, the reason in the canvas' middle.
+    m_empty->setVisible(!any);
+    m_grid->setVisible(any);
+    m_plot->setAxisVisible(QwtAxis::YLeft, any);
+    m_plot->setAxisVisible(QwtAxis::XBottom, any);
     if (any) {
         double lo = outcome.active.activationKpa, hi = outcome.active.releaseKpa;
         if (outcome.staged) {

@@ -16,6 +16,7 @@ class QwtPlot;
 class QwtPlotCurve;
 class QwtPlotGrid;
 class QwtPlotMarker;
+class QwtPlotTextLabel;
 class QwtPlotZoneItem;
 
 namespace sare::ui {
@@ -27,6 +28,8 @@ public:
 
     void setOutcome(const WhatIfOutcome &outcome);
     void clear();
+    // Shown in the canvas' middle, axes hidden, while the outcome has no lift.
+    void setEmptyText(const QString &text);
     // The legend's names of the two sets ("active", "staged" until told).
     void setSetNames(const QString &reference, const QString &changed);
 
@@ -48,6 +51,7 @@ private:
     QwtPlotCurve *m_pressure;
     QwtPlotCurve *m_activeActivation, *m_activeRelease, *m_stagedActivation, *m_stagedRelease;
     QwtPlotMarker *m_activeOn, *m_activeOff, *m_stagedOn, *m_stagedOff;
+    QwtPlotTextLabel *m_empty;
     std::vector<QwtPlotZoneItem *> m_spans;
     std::vector<QwtPlotMarker *> m_spanLabels;
     QString m_referenceName, m_changedName;

@@ -124,6 +124,7 @@ void WhatIfPreview::start()
 void WhatIfPreview::say(const QString &text, bool isError)
 {
     m_status->setText(text);
+    m_plot->setEmptyText(text); // shown only while there is no lift to draw
     m_status->setStyleSheet(isError ? QStringLiteral("color: #c62828;") : QString());
 }
 
