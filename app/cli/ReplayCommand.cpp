@@ -9,7 +9,13 @@
 
 #include "core/control/ParameterSetJson.h"
 #include "core/storage/LocalFile.h"
+#include "devices/replay/LesForceEstimate.h"
 #include "devices/replay/RecordedSessionFile.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <memory>
 
 #include <QFile>
 #include <QJsonDocument>
@@ -19,7 +25,9 @@ namespace sare::cli {
 
 namespace {
 
-const char *const kUsage = R"(usage: sare replay RECORDING [--params FILE.json] [--against FILE.json] [--json]
+const char *const kUsage = R"(usage: sare replay RECORDING [--params FILE.json] [--against FILE.json]
+                          [--subject-model FILE|builtin --mass KG --height M [--load KG]
+                           [--unassisted FILE.edf]...] [--json]
 
 Replays a recorded session offline: the recorded SKS pressure, at its recorded
 times, drives the assist controller with the given parameters; the operator's
@@ -36,8 +44,22 @@ RECORDING                 an EDF+ the program recorded (its "SKS pressure" and
                           in the file; a frame log records none: defaults)
 --against FILE.json       a second set, replayed beside the first, lift by lift,
                           with the difference
+--subject-model FILE|builtin  the worker's physiology (the format of
+                          resources/subjects/subject-model.json); with it each
+                          lift gets its LES force by eq. 1 from the recorded
+                          strain (the model's stoop gives the hip), with the
+                          replayed MSAM force and without the suit
+--mass KG, --height M     the worker (required with --subject-model)
+--load KG                 load in the hands (default: 5 in a loaded scenario,
+                          0 in an unloaded one, as the trial protocol)
+--unassisted FILE.edf     the same worker's unassisted runs, repeatable; the
+                          what-if E = 1 - assisted / unassisted (mean over
+                          lifts of the peak and of the impulse of LES force).
+                          Default: the EDF+ files beside RECORDING that a
+                          trial named for the same subject and the unassisted
+                          scenario of the same load (S01-loaded-unassisted-*.edf)
 --json                    one JSON object (file, validation, sets[].lifts[],
-                          difference[])
+                          difference[], unassisted)
 
 A parameter file is a saved parameter set ({"format": "sare-parameter-set",
 ..., "values": {...}}) or a plain object of values ({"activation_pressure_kpa":
@@ -98,7 +120,7 @@ control::ParameterValues readParameterFile(const QString &path, const control::P
 
 ReplaySet replayWith(const replay::RecordedSession &session, const QString &setName, const QString &source,
                      const control::ParameterValues &values, const QStringList &changed, bool recorded,
-                     const control::ControllerParameters &meta)
+                     const control::ControllerParameters &meta, const replay::LesForceEstimate *les)
 {
     control::SubjectContext subject;
     subject.baselinePressureKpa = session.baselinePressureKpa;
@@ -113,8 +135,81 @@ ReplaySet replayWith(const replay::RecordedSession &session, const QString &setN
     set.changedKeys = changed;
     replay::ReplayOptions options;
     options.applyRecordedChanges = recorded; // a what-if holds its own values throughout
+    options.les = les;
     set.result = replay::replaySession(session, control::ControllerParameters::toSettings(values), options);
     return set;
+}
+
+struct SubjectOptions {
+    QString modelPath; // empty: no LES force
+    double massKg = 0.0, heightM = 0.0;
+    std::optional<double> loadKg;
+    QStringList unassisted;
+};
+
+// The trial's file names: SUBJECT-SCENARIO-ATTEMPT.edf (TrialService).
+QStringList siblingUnassistedRuns(const replay::RecordedSession &session)
+{
+    const QFileInfo file(session.path);
+    static const QRegularExpression name(
+        QStringLiteral("^(.+)-((?:un)?loaded)-(?:assisted|sham)-[0-9]+\\.edf$"));
+    const QRegularExpressionMatch m = name.match(file.fileName());
+    if (!m.hasMatch())
+        return {};
+    QStringList out;
+    const QString pattern = QStringLiteral("%1-%2-unassisted-*.edf").arg(m.captured(1), m.captured(2));
+    for (const QFileInfo &f : file.dir().entryInfoList({pattern}, QDir::Files, QDir::Name))
+        out << f.filePath();
+    return out;
+}
+
+UnassistedBaseline unassistedBaseline(const QStringList &files, const replay::LesForceEstimate &les)
+{
+    UnassistedBaseline b;
+    double peaks = 0.0, impulses = 0.0;
+    for (const QString &path : files) {
+        const replay::RecordedSession s = replay::readEdfSession(path);
+        replay::ReplayOptions options;
+        options.les = &les;
+        options.msamWorn = false;
+        const replay::ReplayResult r =
+            replay::replaySession(s, control::ControllerParameters::toSettings(s.parameters), options);
+        for (const replay::ReplayLift &l : r.lifts)
+            if (l.les) {
+                peaks += l.les->peakN;
+                impulses += l.les->impulseNs;
+                ++b.lifts;
+            }
+        b.files << storage::printableFileName(path);
+    }
+    if (b.lifts == 0)
+        throw std::runtime_error(QStringLiteral("--unassisted: no lifts in %1")
+                                     .arg(b.files.join(QStringLiteral(", ")))
+                                     .toStdString());
+    b.meanPeakN = peaks / b.lifts;
+    b.meanImpulseNs = impulses / b.lifts;
+    return b;
+}
+
+std::unique_ptr<replay::LesForceEstimate> lesEstimate(const SubjectOptions &o,
+                                                      const replay::RecordedSession &s)
+{
+    if (o.modelPath.isEmpty())
+        return nullptr;
+    const sim::SubjectModel model = o.modelPath == QLatin1String("builtin")
+                                        ? sim::SubjectModel::builtIn()
+                                        : sim::SubjectModel::fromFile(o.modelPath);
+    double load = 0.0;
+    if (o.loadKg)
+        load = *o.loadKg;
+    else if (s.scenario.startsWith(QLatin1String("loaded")))
+        load = 5.0;
+    else if (!s.scenario.startsWith(QLatin1String("unloaded")))
+        throw std::runtime_error(QStringLiteral("%1: the recording names no scenario: give --load KG")
+                                     .arg(storage::printableFileName(s.path))
+                                     .toStdString());
+    return std::make_unique<replay::LesForceEstimate>(model, replay::WorkerBody{o.massKg, o.heightM, load},
+                                                      s.sensorHeightMm, s.sensorLengthMm);
 }
 
 } // namespace
@@ -122,9 +217,13 @@ ReplaySet replayWith(const replay::RecordedSession &session, const QString &setN
 int runReplay(const QStringList &args)
 {
     QString path, paramsPath, againstPath;
+    SubjectOptions subject;
     bool json = false;
     try {
-        const CommandLine cl(args, {QStringLiteral("params"), QStringLiteral("against")},
+        const CommandLine cl(args,
+                             {QStringLiteral("params"), QStringLiteral("against"),
+                              QStringLiteral("subject-model"), QStringLiteral("mass"),
+                              QStringLiteral("height"), QStringLiteral("load"), QStringLiteral("unassisted")},
                              {QStringLiteral("json"), QStringLiteral("help")});
         if (cl.flag(QStringLiteral("help"))) {
             printText(QString::fromLatin1(kUsage));
@@ -136,6 +235,18 @@ int runReplay(const QStringList &args)
         paramsPath = cl.text(QStringLiteral("params"));
         againstPath = cl.text(QStringLiteral("against"));
         json = cl.flag(QStringLiteral("json"));
+        subject.modelPath = cl.text(QStringLiteral("subject-model"));
+        if (!subject.modelPath.isEmpty()) {
+            subject.massKg = cl.number(QStringLiteral("mass"), 20.0, 250.0);
+            subject.heightM = cl.number(QStringLiteral("height"), 1.0, 2.5);
+            if (cl.has(QStringLiteral("load")))
+                subject.loadKg = cl.number(QStringLiteral("load"), 0.0, 0.0, 50.0);
+            subject.unassisted = cl.values(QStringLiteral("unassisted"));
+        } else {
+            for (const char *option : {"mass", "height", "load", "unassisted"})
+                if (cl.has(QLatin1String(option)))
+                    throw UsageError(QStringLiteral("--%1 needs --subject-model").arg(QLatin1String(option)));
+        }
     } catch (const UsageError &e) {
         return usageFailure(e.message(), QString::fromLatin1(kUsage));
     }
@@ -154,23 +265,27 @@ int runReplay(const QStringList &args)
             againstPath.isEmpty()
                 ? control::ParameterValues{}
                 : readParameterFile(againstPath, run.session.parameters, meta, &againstChanged);
+        const std::unique_ptr<replay::LesForceEstimate> les = lesEstimate(subject, run.session);
+        run.lesForce = les != nullptr;
+        if (les) {
+            const QStringList files =
+                subject.unassisted.isEmpty() ? siblingUnassistedRuns(run.session) : subject.unassisted;
+            if (!files.isEmpty())
+                run.unassisted = unassistedBaseline(files, *les);
+        }
         run.sets.push_back(replayWith(run.session,
                                       recorded ? recordedName : storage::printableFileName(paramsPath),
                                       recorded ? run.session.parametersSource : QStringLiteral("--params"),
-                                      first, changed, recorded, meta));
+                                      first, changed, recorded, meta, les.get()));
         if (!againstPath.isEmpty())
             run.sets.push_back(replayWith(run.session, storage::printableFileName(againstPath),
-                                          QStringLiteral("--against"), second, againstChanged, false, meta));
-        if (recorded && !run.session.states.empty()) {
-            const replay::ReplayResult &r = run.sets.front().result;
-            run.check =
-                run.session.statesExact
-                    ? replay::compareTransitions(run.session.states, r.stateChanges, run.session.framePeriodS)
-                    : replay::compareTransitions(run.session.states,
-                                                 replay::asHeartbeatStates(r.stateChanges),
-                                                 0.1 + run.session.framePeriodS);
-        }
+                                          QStringLiteral("--against"), second, againstChanged, false, meta,
+                                          les.get()));
+        if (recorded && !run.session.states.empty())
+            run.check = replay::compareWithRecording(run.session, run.sets.front().result);
     } catch (const replay::ReplayInputError &e) {
+        return runtimeFailure(e.message());
+    } catch (const sim::SubjectModelError &e) {
         return runtimeFailure(e.message());
     } catch (const std::exception &e) {
         return runtimeFailure(QString::fromUtf8(e.what()));

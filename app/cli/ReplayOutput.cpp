@@ -33,16 +33,66 @@ QString change(const replay::RecordedStateChange &c)
 
 QJsonObject liftJson(const ReplayLift &l)
 {
-    return QJsonObject{{QStringLiteral("index"), l.index},
-                       {QStringLiteral("start_s"), l.startS},
-                       {QStringLiteral("end_s"), l.endS},
-                       {QStringLiteral("peak_strain_pct"), l.peakStrainPct},
-                       {QStringLiteral("activation_s"), optional(l.activationS)},
-                       {QStringLiteral("release_s"), optional(l.releaseS)},
-                       {QStringLiteral("assisting_s"), l.assistingS},
-                       {QStringLiteral("min_stroke_mm"), l.minStrokeMm},
-                       {QStringLiteral("peak_msam_force_n"), l.peakMsamForceN},
-                       {QStringLiteral("mean_msam_force_n"), l.meanMsamForceN}};
+    QJsonObject o{{QStringLiteral("index"), l.index},
+                  {QStringLiteral("start_s"), l.startS},
+                  {QStringLiteral("end_s"), l.endS},
+                  {QStringLiteral("peak_strain_pct"), l.peakStrainPct},
+                  {QStringLiteral("activation_s"), optional(l.activationS)},
+                  {QStringLiteral("release_s"), optional(l.releaseS)},
+                  {QStringLiteral("assisting_s"), l.assistingS},
+                  {QStringLiteral("min_stroke_mm"), l.minStrokeMm},
+                  {QStringLiteral("peak_msam_force_n"), l.peakMsamForceN},
+                  {QStringLiteral("mean_msam_force_n"), l.meanMsamForceN}};
+    if (l.les) {
+        o[QStringLiteral("les_peak_n")] = l.les->peakN;
+        o[QStringLiteral("les_impulse_ns")] = l.les->impulseNs;
+        o[QStringLiteral("les_peak_unassisted_n")] = l.les->peakUnassistedN;
+        o[QStringLiteral("les_impulse_unassisted_ns")] = l.les->impulseUnassistedNs;
+    }
+    return o;
+}
+
+// Means over the lifts of LES peak and impulse, with and without the suit.
+struct LesMeans {
+    int lifts = 0;
+    double peakN = 0, impulseNs = 0, peakUnassistedN = 0, impulseUnassistedNs = 0;
+};
+
+LesMeans lesMeans(const replay::ReplayResult &r)
+{
+    LesMeans m;
+    for (const ReplayLift &l : r.lifts)
+        if (l.les) {
+            ++m.lifts;
+            m.peakN += l.les->peakN;
+            m.impulseNs += l.les->impulseNs;
+            m.peakUnassistedN += l.les->peakUnassistedN;
+            m.impulseUnassistedNs += l.les->impulseUnassistedNs;
+        }
+    if (m.lifts > 0) {
+        m.peakN /= m.lifts;
+        m.impulseNs /= m.lifts;
+        m.peakUnassistedN /= m.lifts;
+        m.impulseUnassistedNs /= m.lifts;
+    }
+    return m;
+}
+
+QJsonObject lesJson(const LesMeans &m, const std::optional<UnassistedBaseline> &base)
+{
+    QJsonObject o{{QStringLiteral("lifts"), m.lifts},
+                  {QStringLiteral("mean_peak_n"), m.peakN},
+                  {QStringLiteral("mean_impulse_ns"), m.impulseNs},
+                  {QStringLiteral("same_lifts_without_suit"),
+                   QJsonObject{{QStringLiteral("mean_peak_n"), m.peakUnassistedN},
+                               {QStringLiteral("mean_impulse_ns"), m.impulseUnassistedNs},
+                               {QStringLiteral("e_peak"), 1.0 - m.peakN / m.peakUnassistedN},
+                               {QStringLiteral("e_impulse"), 1.0 - m.impulseNs / m.impulseUnassistedNs}}}};
+    if (base)
+        o[QStringLiteral("against_unassisted_runs")] =
+            QJsonObject{{QStringLiteral("e_peak"), 1.0 - m.peakN / base->meanPeakN},
+                        {QStringLiteral("e_impulse"), 1.0 - m.impulseNs / base->meanImpulseNs}};
+    return o;
 }
 
 std::optional<double> shift(const std::optional<double> &a, const std::optional<double> &b)
@@ -58,6 +108,31 @@ double totalAssisting(const replay::ReplayResult &r)
     for (const ReplayLift &l : r.lifts)
         s += l.assistingS;
     return s;
+}
+
+QString lesText(const replay::ReplayResult &r, const std::optional<UnassistedBaseline> &base)
+{
+    QString t =
+        QStringLiteral("  LES force (eq. 1)  lift  peak N  without suit N  impulse N s  without suit N s\n");
+    for (const ReplayLift &l : r.lifts)
+        if (l.les)
+            t += QStringLiteral("                     %1 %2 %3 %4 %5\n")
+                     .arg(l.index, 4)
+                     .arg(l.les->peakN, 7, 'f', 1)
+                     .arg(l.les->peakUnassistedN, 15, 'f', 1)
+                     .arg(l.les->impulseNs, 12, 'f', 1)
+                     .arg(l.les->impulseUnassistedNs, 17, 'f', 1);
+    const LesMeans m = lesMeans(r);
+    t += QStringLiteral("  E on the same lifts without the suit: peak %1, impulse %2\n")
+             .arg(1.0 - m.peakN / m.peakUnassistedN, 0, 'f', 3)
+             .arg(1.0 - m.impulseNs / m.impulseUnassistedNs, 0, 'f', 3);
+    if (base)
+        t += QStringLiteral("  E against the unassisted runs (%1 lifts in %2): peak %3, impulse %4\n")
+                 .arg(base->lifts)
+                 .arg(base->files.join(QStringLiteral(", ")))
+                 .arg(1.0 - m.peakN / base->meanPeakN, 0, 'f', 3)
+                 .arg(1.0 - m.impulseNs / base->meanImpulseNs, 0, 'f', 3);
+    return t;
 }
 
 } // namespace
@@ -105,16 +180,25 @@ QJsonObject replayJson(const ReplayRun &run)
         QJsonObject values;
         for (auto it = set.values.begin(); it != set.values.end(); ++it)
             values[it.key()] = it.value();
-        sets.append(QJsonObject{{QStringLiteral("name"), set.name},
-                                {QStringLiteral("source"), set.source},
-                                {QStringLiteral("changed"), QJsonArray::fromStringList(set.changedKeys)},
-                                {QStringLiteral("values"), values},
-                                {QStringLiteral("lifts"), lifts},
-                                {QStringLiteral("assisting_s"), totalAssisting(set.result)},
-                                {QStringLiteral("transitions"), transitions},
-                                {QStringLiteral("notes"), QJsonArray::fromStringList(set.result.notes)}});
+        sets.append(QJsonObject{
+            {QStringLiteral("name"), set.name},
+            {QStringLiteral("source"), set.source},
+            {QStringLiteral("changed"), QJsonArray::fromStringList(set.changedKeys)},
+            {QStringLiteral("values"), values},
+            {QStringLiteral("lifts"), lifts},
+            {QStringLiteral("assisting_s"), totalAssisting(set.result)},
+            {QStringLiteral("transitions"), transitions},
+            {QStringLiteral("les_force"),
+             run.lesForce ? QJsonValue(lesJson(lesMeans(set.result), run.unassisted)) : QJsonValue()},
+            {QStringLiteral("notes"), QJsonArray::fromStringList(set.result.notes)}});
     }
     o[QStringLiteral("sets")] = sets;
+    if (run.unassisted)
+        o[QStringLiteral("unassisted")] =
+            QJsonObject{{QStringLiteral("files"), QJsonArray::fromStringList(run.unassisted->files)},
+                        {QStringLiteral("lifts"), run.unassisted->lifts},
+                        {QStringLiteral("mean_peak_n"), run.unassisted->meanPeakN},
+                        {QStringLiteral("mean_impulse_ns"), run.unassisted->meanImpulseNs}};
     if (run.sets.size() == 2) {
         QJsonArray diff;
         const auto &a = run.sets[0].result.lifts, &b = run.sets[1].result.lifts;
@@ -198,6 +282,8 @@ QString replayText(const ReplayRun &run)
         t += QStringLiteral("  %1 lifts, %2 s assisting\n")
                  .arg(set.result.lifts.size())
                  .arg(totalAssisting(set.result), 0, 'f', 3);
+        if (run.lesForce)
+            t += lesText(set.result, run.unassisted);
     }
     if (run.sets.size() == 2) {
         const auto &a = run.sets[0].result.lifts, &b = run.sets[1].result.lifts;

@@ -22,10 +22,20 @@ struct ReplaySet {
     replay::ReplayResult result;
 };
 
+// The session's unassisted runs, for the what-if E (eq. 9 with LES force for EMG).
+struct UnassistedBaseline {
+    QStringList files;
+    int lifts = 0;
+    double meanPeakN = 0.0;
+    double meanImpulseNs = 0.0;
+};
+
 struct ReplayRun {
     replay::RecordedSession session;
     std::vector<ReplaySet> sets;                       // one, or two with --against
     std::optional<replay::TransitionComparison> check; // the recorded set against the recording
+    bool lesForce = false;                             // --subject-model: lifts carry LES force
+    std::optional<UnassistedBaseline> unassisted;
 };
 
 // Text and JSON of a run (ReplayOutput.cpp).

@@ -7,5 +7,6 @@ add_library(sare_replay STATIC
   FrameLogSessionReader.cpp
   SessionReplay.h SessionReplay.cpp
   ReplayLifts.h ReplayLifts.cpp
+  LesForceEstimate.h LesForceEstimate.cpp
   TransitionComparison.h TransitionComparison.cpp)
 target_link_libraries(sare_replay PUBLIC sare_sim sare_runtime PRIVATE sare_build_flags)

@@ -61,7 +61,7 @@ void readAnnotations(const storage::Recording &r, RecordedSession &s, const QStr
 {
     static const QRegularExpression strain(
         QStringLiteral("^strain: linear, ([0-9.]+) kPa, ([0-9.]+) kPa/%$"));
-    static const QRegularExpression sensor(QStringLiteral("^sensor h [0-9.]+ mm, L ([0-9.]+) mm$"));
+    static const QRegularExpression sensor(QStringLiteral("^sensor h ([0-9.]+) mm, L ([0-9.]+) mm$"));
     static const QRegularExpression scenario(
         QStringLiteral("\\b((?:un)?loaded-(?:un)?assisted|(?:un)?loaded-sham)\\b"));
     const control::ControllerParameters meta = control::ControllerParameters::loadBuiltIn();
@@ -98,8 +98,10 @@ void readAnnotations(const storage::Recording &r, RecordedSession &s, const QStr
             while (!s.states.empty() && s.states.back().timeUs > end)
                 s.states.pop_back();
         }
-        if (const QRegularExpressionMatch m = sensor.match(e.text); m.hasMatch())
-            s.sensorLengthMm = m.captured(1).toDouble();
+        if (const QRegularExpressionMatch m = sensor.match(e.text); m.hasMatch()) {
+            s.sensorHeightMm = m.captured(1).toDouble();
+            s.sensorLengthMm = m.captured(2).toDouble();
+        }
         if (const QRegularExpressionMatch m = scenario.match(e.text); m.hasMatch() && s.scenario.isEmpty())
             s.scenario = m.captured(1);
         if (e.text.contains(QLatin1String("sham"), Qt::CaseInsensitive))
@@ -135,6 +137,15 @@ RecordedSession readEdfSession(const QString &path)
         if (std::isfinite(pressure->samples[k]))
             s.pressure.push_back(
                 {micros(pressure->startOffsetS + double(k) / pressure->sampleRateHz), pressure->samples[k]});
+    // Grid points before the session's first SKS sample hold 0 kPa (the recorder has nothing to
+    // hold yet); no sensor reads 0, so they are left out rather than replayed as a sensor fault.
+    std::size_t leading = 0;
+    while (leading < s.pressure.size() && s.pressure[leading].pressureKpa == 0.0)
+        ++leading;
+    if (leading > 0 && leading < s.pressure.size()) {
+        s.pressure.erase(s.pressure.begin(), s.pressure.begin() + std::ptrdiff_t(leading));
+        s.notes << QStringLiteral("%1 sample(s) of 0 kPa before the first SKS sample left out").arg(leading);
+    }
     if (s.pressure.empty())
         throw ReplayInputError(
             QStringLiteral("%1: channel \"%2\" holds no samples").arg(name, kPressureLabel));
@@ -145,6 +156,13 @@ RecordedSession readEdfSession(const QString &path)
                                   "and there is nothing to validate against")
                        .arg(QLatin1String(kStateLabel));
     readAnnotations(recording, s, name);
+    if (!s.states.empty() && s.states.front().from == ControllerState::Disarmed &&
+        s.states.front().timeUs <= s.pressure.front().timeUs + micros(s.framePeriodS)) {
+        s.armedAtStart = true;
+        s.notes << QStringLiteral(
+            "the arm was under way as the recording started: the first re-pressurisation "
+            "is replayed but not compared");
+    }
     if (s.parameters.isEmpty()) {
         s.parameters = control::ControllerParameters::loadBuiltIn().defaults();
         s.parametersSource = QStringLiteral("defaults: the file records no parameters");

@@ -48,6 +48,9 @@ struct RecordedSession {
     std::vector<PressureSample> pressure;
     std::vector<RecordedStateChange> states; // empty when the source does not carry them
     bool statesExact = true;                 // states at each sample (EDF+); false: from 10 Hz heartbeats
+    // The arm was under way at the first sample (a trial arms as it starts recording): the
+    // actuator's head start is not in the file, so the first re-pressurisation is not compared.
+    bool armedAtStart = false;
     std::vector<OperatorAction> actions;
     // The parameters at the recording's zero, and where they came from ("recorded in the file",
     // "defaults: the file does not record them", a database row, ...).
@@ -57,7 +60,8 @@ struct RecordedSession {
     // The linear strain calibration the recording's strain channel used (its annotation).
     double baselinePressureKpa = control::kDefaultBaselinePressureKpa;
     double sensitivityKpaPerPct = control::kDefaultSensitivityKpaPerPct;
-    double sensorLengthMm = 300.0; // L of the recording's "sensor h, L" annotation (MSAM on the back)
+    double sensorHeightMm = 60.0;  // h of the recording's "sensor h, L" annotation
+    double sensorLengthMm = 300.0; // L of it (the MSAM lies over the sensor)
     QString scenario;              // "loaded-assisted" when annotated, else empty
     QStringList notes;             // what the reader had to assume, for the user
 };

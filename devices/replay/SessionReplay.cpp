@@ -9,6 +9,7 @@
 #include "core/model/MsamModel.h"
 #include "devices/FrameCodec.h"
 #include "devices/SuitMessages.h"
+#include "devices/replay/LesForceEstimate.h"
 #include "devices/replay/ReplayLifts.h"
 #include "devices/sim/ActuatorNode.h"
 
@@ -208,7 +209,7 @@ void Replayer::record(TimeUs t, double pressureKpa)
     f.timeS = double(t) * 1e-6;
     f.strainPct = strain;
     f.strokeMm = m_strokeMm;
-    f.msamForceN = msamForceN(strain);
+    f.msamForceN = m_options.msamWorn ? msamForceN(strain) : 0.0;
     f.state = m_controller.state();
     m_fine.push_back(f);
     if (m_lastTraceUs < 0 || t - m_lastTraceUs >= m_options.traceDecimationUs) {
@@ -262,6 +263,12 @@ ReplayResult Replayer::run()
     m_result.durationS = double(last - first) * 1e-6;
     m_result.stateChanges = stateChangesOf(m_fine);
     m_result.lifts = liftsOf(m_fine);
+    if (m_options.les) {
+        const std::vector<LiftLesForce> les =
+            m_options.les->perLift(m_fine, m_result.lifts, m_options.msamWorn);
+        for (std::size_t i = 0; i < les.size(); ++i)
+            m_result.lifts[i].les = les[i];
+    }
     return m_result;
 }
 

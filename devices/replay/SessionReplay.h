@@ -15,12 +15,25 @@
 
 namespace sare::replay {
 
+class LesForceEstimate;
+
 struct ReplayOptions {
     // Apply the recording's own parameter changes at their times (true for a replay with the
     // recorded parameters; a what-if holds the given set throughout).
     bool applyRecordedChanges = false;
     int msamMuscles = 5;                       // the paper's five in parallel
     control::TimeUs traceDecimationUs = 10000; // stroke/force trace for plots: one point per 10 ms
+    // With a subject model: each lift's LES force (eq. 1) with the replayed MSAM force and without.
+    const LesForceEstimate *les = nullptr;
+    bool msamWorn = true; // false for an unassisted run: no MSAM on the back, no force
+};
+
+// A lift's LES force by eq. 1 (LesForceEstimate.h).
+struct LiftLesForce {
+    double peakN = 0.0;           // with the MSAM force the replay predicts
+    double impulseNs = 0.0;       // ∫ LES force dt over the lift
+    double peakUnassistedN = 0.0; // the same lift without the suit
+    double impulseUnassistedNs = 0.0;
 };
 
 struct ReplayTracePoint {
@@ -43,6 +56,7 @@ struct ReplayLift {
     double minStrokeMm = 0.0;          // stroke reached (release strategy: lower = more released)
     double peakMsamForceN = 0.0;       // eq. 2
     double meanMsamForceN = 0.0;       // over the lift
+    std::optional<LiftLesForce> les;   // with ReplayOptions::les
 };
 
 struct ReplayResult {

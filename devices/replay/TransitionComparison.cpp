@@ -1,5 +1,9 @@
 #include "devices/replay/TransitionComparison.h"
 
+#include "devices/replay/SessionReplay.h"
+
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -70,6 +74,27 @@ TransitionComparison compareTransitions(const std::vector<RecordedStateChange> &
         if (!used[i])
             c.extra.push_back(replayed[i]);
     return c;
+}
+
+TransitionComparison compareWithRecording(const RecordedSession &session, const ReplayResult &replayed)
+{
+    std::vector<RecordedStateChange> recorded = session.states;
+    std::vector<RecordedStateChange> replay =
+        session.statesExact ? replayed.stateChanges : asHeartbeatStates(replayed.stateChanges);
+    if (session.armedAtStart) {
+        const auto firstArmed = [](const std::vector<RecordedStateChange> &v) {
+            const auto it = std::find_if(v.begin(), v.end(), [](const RecordedStateChange &c) {
+                return c.to == ControllerState::Armed;
+            });
+            return it == v.end() ? control::TimeUs(-1) : it->timeUs;
+        };
+        const control::TimeUs cut = std::max(firstArmed(recorded), firstArmed(replay));
+        const auto before = [cut](const RecordedStateChange &c) { return c.timeUs <= cut; };
+        recorded.erase(std::remove_if(recorded.begin(), recorded.end(), before), recorded.end());
+        replay.erase(std::remove_if(replay.begin(), replay.end(), before), replay.end());
+    }
+    const double tolerance = session.statesExact ? session.framePeriodS : 0.1 + session.framePeriodS;
+    return compareTransitions(recorded, replay, tolerance);
 }
 
 std::vector<RecordedStateChange> asHeartbeatStates(const std::vector<RecordedStateChange> &changes)

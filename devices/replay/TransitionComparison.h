@@ -29,6 +29,13 @@ struct TransitionComparison {
 TransitionComparison compareTransitions(const std::vector<RecordedStateChange> &recorded,
                                         const std::vector<RecordedStateChange> &replayed, double toleranceS);
 
+struct ReplayResult;
+
+// The recording's own check: its states against the replay's, at the tolerance its kind allows
+// (one SKS sample for an EDF+, one heartbeat period for a frame log), leaving out the first
+// re-pressurisation of a recording that starts mid-arm (RecordedSession::armedAtStart).
+TransitionComparison compareWithRecording(const RecordedSession &session, const ReplayResult &replayed);
+
 // A frame log's states are the heartbeat's coarse host states (RecordedSession::statesExact):
 // the replay's changes seen the same way, repeats merged.
 std::vector<RecordedStateChange> asHeartbeatStates(const std::vector<RecordedStateChange> &changes);

@@ -132,6 +132,63 @@ private slots:
         }
     }
 
+    // A trial's recording starts as the trial arms: the first re-pressurisation is left out of the
+    // comparison (its head start is not in the file), the rest reproduced; with a subject model
+    // the session's unassisted run beside it is found and the what-if E computed against it.
+    void testTrialRecordingWithSubjectModel()
+    {
+        const QString out = m_dir.filePath(QStringLiteral("trial"));
+        const auto trial =
+            runSare({QStringLiteral("trial"), QStringLiteral("run"), QStringLiteral("--simulate"),
+                     QStringLiteral("--subjects"), QStringLiteral("1"), QStringLiteral("--out"), out},
+                    240000);
+        QCOMPARE(trial.exitCode, 0);
+        const QString slow = m_dir.filePath(QStringLiteral("slow-release.json"));
+        writeText(slow, R"({"release_speed_mm_per_s": 8})");
+        const auto r =
+            runSare({QStringLiteral("replay"), out + QStringLiteral("/S01-loaded-assisted-1.edf"),
+                     QStringLiteral("--subject-model"), QStringLiteral("builtin"), QStringLiteral("--mass"),
+                     QStringLiteral("70"), QStringLiteral("--height"), QStringLiteral("1.75"),
+                     QStringLiteral("--against"), slow, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(
+            o.value(QStringLiteral("validation")).toObject().value(QStringLiteral("reproduced")).toBool());
+        QVERIFY(o.value(QStringLiteral("notes"))
+                    .toArray()
+                    .contains(QStringLiteral(
+                        "the arm was under way as the recording started: the first re-pressurisation is "
+                        "replayed but not compared")));
+        const QJsonObject base = o.value(QStringLiteral("unassisted")).toObject();
+        const QJsonArray files = base.value(QStringLiteral("files")).toArray();
+        QCOMPARE(files.size(), 1);
+        QVERIFY(files[0].toString().endsWith(QLatin1String("/S01-loaded-unassisted-1.edf")));
+        const QJsonArray sets = o.value(QStringLiteral("sets")).toArray();
+        const auto ePeak = [&](int i) {
+            return sets[i]
+                .toObject()
+                .value(QStringLiteral("les_force"))
+                .toObject()
+                .value(QStringLiteral("against_unassisted_runs"))
+                .toObject()
+                .value(QStringLiteral("e_peak"))
+                .toDouble(-1);
+        };
+        QVERIFY2(ePeak(0) > 0.0 && ePeak(0) < 0.5, qPrintable(QString::number(ePeak(0))));
+        QVERIFY(ePeak(1) < ePeak(0)); // fluid left in the syringes: less force, less relief
+        const QJsonObject lift = sets[0].toObject().value(QStringLiteral("lifts")).toArray()[0].toObject();
+        QVERIFY(lift.value(QStringLiteral("les_peak_n")).toDouble() <
+                lift.value(QStringLiteral("les_peak_unassisted_n")).toDouble());
+        // --mass without --subject-model, and --subject-model without --mass, are usage errors.
+        QCOMPARE(runSare({QStringLiteral("replay"), m_edf, QStringLiteral("--mass"), QStringLiteral("70")})
+                     .exitCode,
+                 2);
+        QCOMPARE(runSare({QStringLiteral("replay"), m_edf, QStringLiteral("--subject-model"),
+                          QStringLiteral("builtin")})
+                     .exitCode,
+                 2);
+    }
+
     void testBadRecordingsAndArguments()
     {
         const QString csv = m_dir.filePath(QStringLiteral("emg.csv"));

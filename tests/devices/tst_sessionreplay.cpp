@@ -3,6 +3,8 @@
 // parameters the replay must reproduce the recorded state changes within one frame period;
 // under other parameters it must move the way the physics says.
 #include "core/control/ControllerParameters.h"
+#include "core/storage/EdfReader.h"
+#include "devices/replay/LesForceEstimate.h"
 #include "devices/replay/RecordedSessionFile.h"
 #include "devices/replay/SessionReplay.h"
 #include "devices/replay/TransitionComparison.h"
@@ -85,7 +87,60 @@ private slots:
     void testLowerActivationPressureActivatesLaterAndAssistsLess();
     void testSlowerReleaseLeavesTheStrokeUpAndTheForceDown();
     void testFrameLogReplaysTheSameLiftsAsTheEdf();
+    void testForcesAgreeWithTheSimulatorsTruth();
 };
+
+// The simulator writes its own MSAM and LES forces beside the signals (truth channels): the
+// replay's eq. 2 force from the replayed stroke, and its eq. 1 LES force from the recorded strain
+// alone, must come out near them, lift by lift, for the subject that was simulated.
+void TestSessionReplay::testForcesAgreeWithTheSimulatorsTruth()
+{
+    QTemporaryDir dir;
+    const Recorded r = record(dir, sim::Scenario::LoadedAssisted, 16.0);
+    const storage::Recording truth = storage::EdfReader().read(dir.filePath(QStringLiteral("run.edf")));
+    const storage::Channel *msam = truth.findChannel(QStringLiteral("MSAM force"));
+    const storage::Channel *les = truth.findChannel(QStringLiteral("LES force"));
+    const storage::Channel *demand = truth.findChannel(QStringLiteral("LES demand"));
+    QVERIFY(msam && les && demand);
+    const sim::SubjectProfile profile = sim::SubjectProfile::fromSeed(4);
+    const LesForceEstimate estimate(sim::SubjectModel().individual(4),
+                                    {profile.bodyMassKg, profile.heightM, 5.0}, r.edf.sensorHeightMm,
+                                    r.edf.sensorLengthMm);
+    ReplayOptions options;
+    options.les = &estimate;
+    const ReplayResult replayed =
+        replaySession(r.edf, control::ControllerParameters::toSettings(r.edf.parameters), options);
+    const auto peakIn = [](const storage::Channel &c, double from, double to) {
+        double peak = 0.0;
+        for (std::size_t i = std::size_t(std::max(0.0, from * c.sampleRateHz));
+             i < c.samples.size() && double(i) / c.sampleRateHz <= to; ++i)
+            peak = std::max(peak, c.samples[i]);
+        return peak;
+    };
+    QVERIFY(replayed.lifts.size() >= 3);
+    for (const ReplayLift &l : replayed.lifts) {
+        QVERIFY(l.les);
+        const double msamTruth = peakIn(*msam, l.startS, l.endS);
+        const double lesTruth = peakIn(*les, l.startS, l.endS);
+        const double demandTruth = peakIn(*demand, l.startS, l.endS);
+        const QByteArray what =
+            QStringLiteral("lift %1: MSAM %2 vs %3 N, LES %4 vs %5 N, unassisted %6 vs %7 N")
+                .arg(l.index)
+                .arg(l.peakMsamForceN)
+                .arg(msamTruth)
+                .arg(l.les->peakN)
+                .arg(lesTruth)
+                .arg(l.les->peakUnassistedN)
+                .arg(demandTruth)
+                .toUtf8();
+        // Measured: MSAM within 2.5 %, LES within 4 % (the SKS's noise and its sensor model lie
+        // between the back's strain and the recorded one; the hip comes from the model's stoop).
+        QVERIFY2(std::abs(l.peakMsamForceN - msamTruth) <= 0.05 * msamTruth, what.constData());
+        QVERIFY2(std::abs(l.les->peakN - lesTruth) <= 0.06 * lesTruth, what.constData());
+        QVERIFY2(std::abs(l.les->peakUnassistedN - demandTruth) <= 0.06 * demandTruth, what.constData());
+        QVERIFY(l.les->peakN < l.les->peakUnassistedN); // the assist takes part of the extensor moment
+    }
+}
 
 void TestSessionReplay::testRecordedParametersReproduceTheRecording_data()
 {
@@ -213,8 +268,8 @@ void TestSessionReplay::testFrameLogReplaysTheSameLiftsAsTheEdf()
     QVERIFY(std::abs(double(r.log.pressure.size()) - double(r.edf.pressure.size())) < 10);
     const ReplayResult fromLog = replayRecorded(r.log);
     const ReplayResult fromEdf = replayRecorded(r.edf);
-    const TransitionComparison c =
-        compareTransitions(r.log.states, asHeartbeatStates(fromLog.stateChanges), 0.1 + r.log.framePeriodS);
+    const TransitionComparison c = compareWithRecording(r.log, fromLog);
+    QCOMPARE(c.toleranceMs, 102.0);
     QVERIFY2(c.reproduced(), qPrintable(describe(c)));
     QCOMPARE(fromLog.lifts.size(), fromEdf.lifts.size());
     for (std::size_t i = 0; i < fromLog.lifts.size(); ++i) {
