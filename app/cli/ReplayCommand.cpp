@@ -283,6 +283,8 @@ int runReplay(const QStringList &args)
                                           les.get()));
         if (recorded && !run.session.states.empty())
             run.check = replay::compareWithRecording(run.session, run.sets.front().result);
+        if (recorded && !run.session.commands.empty())
+            run.commands = replay::compareCommands(run.session.commands, run.sets.front().result.commands);
     } catch (const replay::ReplayInputError &e) {
         return runtimeFailure(e.message());
     } catch (const sim::SubjectModelError &e) {

@@ -168,6 +168,13 @@ QJsonObject replayJson(const ReplayRun &run)
                         {QStringLiteral("unmatched"), unmatched},
                         {QStringLiteral("extra"), extra}};
     }
+    if (run.commands)
+        o[QStringLiteral("commands")] = QJsonObject{
+            {QStringLiteral("compared"), qint64(run.commands->compared)},
+            {QStringLiteral("identical"), qint64(run.commands->identical)},
+            {QStringLiteral("first_difference_s"),
+             run.commands->firstDifferenceUs ? QJsonValue(double(*run.commands->firstDifferenceUs) * 1e-6)
+                                             : QJsonValue()}};
     QJsonArray sets;
     for (const ReplaySet &set : run.sets) {
         QJsonArray lifts, transitions;
@@ -254,6 +261,15 @@ QString replayText(const ReplayRun &run)
         for (const replay::RecordedStateChange &x : c.extra)
             t += QStringLiteral("  replayed %1: not in the recording\n").arg(change(x));
     }
+    if (run.commands)
+        t += QStringLiteral(
+                 "commands: %1 of %2 logged commands identical to the replay's at the same instant%3\n")
+                 .arg(run.commands->identical)
+                 .arg(run.commands->compared)
+                 .arg(run.commands->firstDifferenceUs
+                          ? QStringLiteral(" (first difference at %1 s)")
+                                .arg(double(*run.commands->firstDifferenceUs) * 1e-6, 0, 'f', 3)
+                          : QString());
     for (const ReplaySet &set : run.sets) {
         t += QStringLiteral("\n%1 (%2)%3\n")
                  .arg(set.name, set.source)

@@ -34,6 +34,7 @@ struct ReplayRun {
     replay::RecordedSession session;
     std::vector<ReplaySet> sets;                       // one, or two with --against
     std::optional<replay::TransitionComparison> check; // the recorded set against the recording
+    std::optional<replay::CommandComparison> commands; // a frame log's, with the recorded set
     bool lesForce = false;                             // --subject-model: lifts carry LES force
     std::optional<UnassistedBaseline> unassisted;
 };

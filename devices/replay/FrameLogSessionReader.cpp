@@ -36,6 +36,18 @@ ControllerState representative(HostState s)
     return ControllerState::Fault;
 }
 
+// As the control loop maps them (ControlLoop.cpp).
+control::FrameRejectReason rejectReasonOf(devices::RejectReason r)
+{
+    switch (r) {
+    case devices::RejectReason::BadCrc: return control::FrameRejectReason::Crc;
+    case devices::RejectReason::RepeatedCounter:
+    case devices::RejectReason::SkippedCounter: return control::FrameRejectReason::Counter;
+    case devices::RejectReason::WrongLength: return control::FrameRejectReason::Length;
+    default: return control::FrameRejectReason::Other;
+    }
+}
+
 struct LogReading {
     std::optional<HostState> host, hostBefore;
     control::TimeUs hostUs = -1;
@@ -72,7 +84,12 @@ RecordedSession readFrameLogSession(const QString &path)
             r.firstUs = entry->epochUs;
         const devices::DecodeResult d = codec.decode(entry->frame, at(entry->epochUs));
         if (!d.accepted) {
-            ++(d.reason == devices::RejectReason::UnknownId ? r.otherFrames : r.rejected);
+            if (d.reason == devices::RejectReason::UnknownId) {
+                ++r.otherFrames;
+            } else {
+                ++r.rejected;
+                s.rejectedFrames.emplace_back(at(entry->epochUs), rejectReasonOf(d.reason));
+            }
             continue;
         }
         ++r.suitFrames;
@@ -102,6 +119,7 @@ RecordedSession readFrameLogSession(const QString &path)
                     s.actions.push_back({OperatorAction::Kind::Disarm, t});
             }
             r.mode = mode;
+            s.commands.push_back({t, cmd->command});
         } else if (std::get_if<devices::EStop>(&d.message)) {
             if (s.actions.empty() || s.actions.back().kind != OperatorAction::Kind::EStop ||
                 t - s.actions.back().timeUs > 500000)

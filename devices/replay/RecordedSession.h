@@ -8,6 +8,7 @@
 #include "core/control/ControllerParameters.h"
 #include "core/control/ControllerState.h"
 #include "core/control/StrainFunction.h"
+#include "core/control/SuitSignals.h"
 
 #include <QString>
 #include <QStringList>
@@ -41,6 +42,12 @@ struct ParameterChange {
     control::ParameterValues values; // only the keys that changed
 };
 
+// A command the host sent (a frame log's 0x100 frames), as the actuator received it.
+struct RecordedCommand {
+    control::TimeUs timeUs = 0;
+    control::ActuatorCommand command;
+};
+
 struct RecordedSession {
     QString path;                // the file it came from ("live history" for the GUI's)
     QString kind;                // "EDF+", "candump -L frame log", "live history"
@@ -52,6 +59,10 @@ struct RecordedSession {
     // actuator's head start is not in the file, so the first re-pressurisation is not compared.
     bool armedAtStart = false;
     std::vector<OperatorAction> actions;
+    std::vector<RecordedCommand> commands; // a frame log's; empty for an EDF+
+    // A frame log's suit frames the codec refused (CRC, counter, length, range), at their times:
+    // the controller counts them as the control loop did (AssistController::onFrameRejected).
+    std::vector<std::pair<control::TimeUs, control::FrameRejectReason>> rejectedFrames;
     // The parameters at the recording's zero, and where they came from ("recorded in the file",
     // "defaults: the file does not record them", a database row, ...).
     control::ParameterValues parameters;

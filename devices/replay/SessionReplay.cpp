@@ -82,7 +82,7 @@ private:
     sim::ActuatorNode m_node;
     devices::FrameCodec m_host;
     std::vector<QCanBusFrame> m_toNode;
-    std::size_t m_sample = 0, m_action = 0, m_change = 0, m_recordedState = 0;
+    std::size_t m_sample = 0, m_action = 0, m_change = 0, m_recordedState = 0, m_rejected = 0;
     TimeUs m_lastCommandUs = -1, m_lastHeartbeatUs = -1, m_lastTraceUs = -1;
     TimeUs m_armPendingSinceUs = -1;
     control::ArmMode m_armMode = control::ArmMode::Assist;
@@ -111,6 +111,10 @@ void Replayer::send(const control::ActuatorCommand &command, TimeUs t)
     c.targetStrokeMm = std::clamp(c.targetStrokeMm, 0.0, 200.0);
     c.speedLimitMmPerS = std::clamp(c.speedLimitMmPerS, 0.0, 500.0);
     m_toNode.push_back(m_host.encode(c));
+    // As the frame carries it, to compare with a frame log's commands.
+    c.targetStrokeMm = std::round(c.targetStrokeMm * 100.0) / 100.0;
+    c.speedLimitMmPerS = std::round(c.speedLimitMmPerS * 100.0) / 100.0;
+    m_result.commands.push_back({t, c});
     m_lastCommandUs = t;
     if (m_lastHeartbeatUs < 0 || t - m_lastHeartbeatUs >= kHeartbeatUs) {
         m_lastHeartbeatUs = t;
@@ -233,6 +237,9 @@ void Replayer::step(TimeUs t)
                 send(m_controller.tick(t), t);
         }
     }
+    for (; m_rejected < m_session.rejectedFrames.size() && m_session.rejectedFrames[m_rejected].first <= t;
+         ++m_rejected)
+        m_controller.onFrameRejected(m_session.rejectedFrames[m_rejected].second, t);
     applyActions(t);
     applyChanges(t);
     const std::vector<PressureSample> &p = m_session.pressure;

@@ -66,6 +66,7 @@ struct ReplayResult {
     std::vector<RecordedStateChange> stateChanges;
     std::vector<ReplayTracePoint> trace;
     std::vector<ReplayLift> lifts;
+    std::vector<RecordedCommand> commands; // every command sent, as encoded (0.01 mm, 0.01 mm/s)
     double durationS = 0.0;
     QStringList notes; // operator actions the controller refused, faults it raised, ...
 };

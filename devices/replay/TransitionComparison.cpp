@@ -97,6 +97,31 @@ TransitionComparison compareWithRecording(const RecordedSession &session, const 
     return compareTransitions(recorded, replay, tolerance);
 }
 
+CommandComparison compareCommands(const std::vector<RecordedCommand> &recorded,
+                                  const std::vector<RecordedCommand> &replayed)
+{
+    CommandComparison c;
+    std::size_t j = 0;
+    for (const RecordedCommand &r : recorded) {
+        while (j < replayed.size() && replayed[j].timeUs < r.timeUs)
+            ++j;
+        if (j == replayed.size())
+            break;
+        if (replayed[j].timeUs != r.timeUs)
+            continue; // the replay sent nothing at this instant: not a pair
+        ++c.compared;
+        const control::ActuatorCommand &a = r.command, &b = replayed[j].command;
+        const bool same = a.mode == b.mode && std::abs(a.targetStrokeMm - b.targetStrokeMm) < 0.005 &&
+                          std::abs(a.speedLimitMmPerS - b.speedLimitMmPerS) < 0.005;
+        if (same)
+            ++c.identical;
+        else if (!c.firstDifferenceUs)
+            c.firstDifferenceUs = r.timeUs;
+        ++j;
+    }
+    return c;
+}
+
 std::vector<RecordedStateChange> asHeartbeatStates(const std::vector<RecordedStateChange> &changes)
 {
     std::vector<RecordedStateChange> out;

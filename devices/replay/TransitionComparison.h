@@ -36,6 +36,17 @@ struct ReplayResult;
 // re-pressurisation of a recording that starts mid-arm (RecordedSession::armedAtStart).
 TransitionComparison compareWithRecording(const RecordedSession &session, const ReplayResult &replayed);
 
+// A frame log's commands against the replay's at the same instants (the log's 0x100 frames, at
+// the recorded SKS sample that each answered): how many are identical in mode, target and speed
+// limit as the frame carries them, and the first that is not.
+struct CommandComparison {
+    std::size_t compared = 0;
+    std::size_t identical = 0;
+    std::optional<control::TimeUs> firstDifferenceUs;
+};
+CommandComparison compareCommands(const std::vector<RecordedCommand> &recorded,
+                                  const std::vector<RecordedCommand> &replayed);
+
 // A frame log's states are the heartbeat's coarse host states (RecordedSession::statesExact):
 // the replay's changes seen the same way, repeats merged.
 std::vector<RecordedStateChange> asHeartbeatStates(const std::vector<RecordedStateChange> &changes);

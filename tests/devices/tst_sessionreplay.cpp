@@ -270,6 +270,12 @@ void TestSessionReplay::testFrameLogReplaysTheSameLiftsAsTheEdf()
     const ReplayResult fromEdf = replayRecorded(r.edf);
     const TransitionComparison c = compareWithRecording(r.log, fromLog);
     QCOMPARE(c.toleranceMs, 102.0);
+    // The log also holds every command the host sent: the replay sends the same ones, bit for bit
+    // as the frame carries them, at the same instants.
+    const CommandComparison commands = compareCommands(r.log.commands, fromLog.commands);
+    QVERIFY(commands.compared + 2 >= r.log.commands.size());
+    QVERIFY(commands.compared > 5000);
+    QCOMPARE(commands.identical, commands.compared);
     QVERIFY2(c.reproduced(), qPrintable(describe(c)));
     QCOMPARE(fromLog.lifts.size(), fromEdf.lifts.size());
     for (std::size_t i = 0; i < fromLog.lifts.size(); ++i) {
