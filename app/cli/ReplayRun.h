@@ -22,10 +22,21 @@ struct ReplaySet {
     replay::ReplayResult result;
 };
 
+// The session's unassisted runs, for the what-if E (eq. 9 with LES force for EMG).
+struct UnassistedBaseline {
+    QStringList files;
+    int lifts = 0;
+    double meanPeakN = 0.0;
+    double meanImpulseNs = 0.0;
+};
+
 struct ReplayRun {
     replay::RecordedSession session;
     std::vector<ReplaySet> sets;                       // one, or two with --against
     std::optional<replay::TransitionComparison> check; // the recorded set against the recording
+    std::optional<replay::CommandComparison> commands; // a frame log's, with the recorded set
+    bool lesForce = false;                             // --subject-model: lifts carry LES force
+    std::optional<UnassistedBaseline> unassisted;
 };
 
 // Text and JSON of a run (ReplayOutput.cpp).

@@ -8,6 +8,7 @@
 #include "core/control/ControllerParameters.h"
 #include "core/control/ControllerState.h"
 #include "core/control/StrainFunction.h"
+#include "core/control/SuitSignals.h"
 
 #include <QString>
 #include <QStringList>
@@ -41,6 +42,12 @@ struct ParameterChange {
     control::ParameterValues values; // only the keys that changed
 };
 
+// A command the host sent (a frame log's 0x100 frames), as the actuator received it.
+struct RecordedCommand {
+    control::TimeUs timeUs = 0;
+    control::ActuatorCommand command;
+};
+
 struct RecordedSession {
     QString path;                // the file it came from ("live history" for the GUI's)
     QString kind;                // "EDF+", "candump -L frame log", "live history"
@@ -48,7 +55,14 @@ struct RecordedSession {
     std::vector<PressureSample> pressure;
     std::vector<RecordedStateChange> states; // empty when the source does not carry them
     bool statesExact = true;                 // states at each sample (EDF+); false: from 10 Hz heartbeats
+    // The arm was under way at the first sample (a trial arms as it starts recording): the
+    // actuator's head start is not in the file, so the first re-pressurisation is not compared.
+    bool armedAtStart = false;
     std::vector<OperatorAction> actions;
+    std::vector<RecordedCommand> commands; // a frame log's; empty for an EDF+
+    // A frame log's suit frames the codec refused (CRC, counter, length, range), at their times:
+    // the controller counts them as the control loop did (AssistController::onFrameRejected).
+    std::vector<std::pair<control::TimeUs, control::FrameRejectReason>> rejectedFrames;
     // The parameters at the recording's zero, and where they came from ("recorded in the file",
     // "defaults: the file does not record them", a database row, ...).
     control::ParameterValues parameters;
@@ -57,7 +71,8 @@ struct RecordedSession {
     // The linear strain calibration the recording's strain channel used (its annotation).
     double baselinePressureKpa = control::kDefaultBaselinePressureKpa;
     double sensitivityKpaPerPct = control::kDefaultSensitivityKpaPerPct;
-    double sensorLengthMm = 300.0; // L of the recording's "sensor h, L" annotation (MSAM on the back)
+    double sensorHeightMm = 60.0;  // h of the recording's "sensor h, L" annotation
+    double sensorLengthMm = 300.0; // L of it (the MSAM lies over the sensor)
     QString scenario;              // "loaded-assisted" when annotated, else empty
     QStringList notes;             // what the reader had to assume, for the user
 };

@@ -9,6 +9,7 @@
 #include "core/model/MsamModel.h"
 #include "devices/FrameCodec.h"
 #include "devices/SuitMessages.h"
+#include "devices/replay/LesForceEstimate.h"
 #include "devices/replay/ReplayLifts.h"
 #include "devices/sim/ActuatorNode.h"
 
@@ -81,7 +82,7 @@ private:
     sim::ActuatorNode m_node;
     devices::FrameCodec m_host;
     std::vector<QCanBusFrame> m_toNode;
-    std::size_t m_sample = 0, m_action = 0, m_change = 0, m_recordedState = 0;
+    std::size_t m_sample = 0, m_action = 0, m_change = 0, m_recordedState = 0, m_rejected = 0;
     TimeUs m_lastCommandUs = -1, m_lastHeartbeatUs = -1, m_lastTraceUs = -1;
     TimeUs m_armPendingSinceUs = -1;
     control::ArmMode m_armMode = control::ArmMode::Assist;
@@ -110,6 +111,10 @@ void Replayer::send(const control::ActuatorCommand &command, TimeUs t)
     c.targetStrokeMm = std::clamp(c.targetStrokeMm, 0.0, 200.0);
     c.speedLimitMmPerS = std::clamp(c.speedLimitMmPerS, 0.0, 500.0);
     m_toNode.push_back(m_host.encode(c));
+    // As the frame carries it, to compare with a frame log's commands.
+    c.targetStrokeMm = std::round(c.targetStrokeMm * 100.0) / 100.0;
+    c.speedLimitMmPerS = std::round(c.speedLimitMmPerS * 100.0) / 100.0;
+    m_result.commands.push_back({t, c});
     m_lastCommandUs = t;
     if (m_lastHeartbeatUs < 0 || t - m_lastHeartbeatUs >= kHeartbeatUs) {
         m_lastHeartbeatUs = t;
@@ -208,7 +213,7 @@ void Replayer::record(TimeUs t, double pressureKpa)
     f.timeS = double(t) * 1e-6;
     f.strainPct = strain;
     f.strokeMm = m_strokeMm;
-    f.msamForceN = msamForceN(strain);
+    f.msamForceN = m_options.msamWorn ? msamForceN(strain) : 0.0;
     f.state = m_controller.state();
     m_fine.push_back(f);
     if (m_lastTraceUs < 0 || t - m_lastTraceUs >= m_options.traceDecimationUs) {
@@ -232,6 +237,9 @@ void Replayer::step(TimeUs t)
                 send(m_controller.tick(t), t);
         }
     }
+    for (; m_rejected < m_session.rejectedFrames.size() && m_session.rejectedFrames[m_rejected].first <= t;
+         ++m_rejected)
+        m_controller.onFrameRejected(m_session.rejectedFrames[m_rejected].second, t);
     applyActions(t);
     applyChanges(t);
     const std::vector<PressureSample> &p = m_session.pressure;
@@ -262,6 +270,12 @@ ReplayResult Replayer::run()
     m_result.durationS = double(last - first) * 1e-6;
     m_result.stateChanges = stateChangesOf(m_fine);
     m_result.lifts = liftsOf(m_fine);
+    if (m_options.les) {
+        const std::vector<LiftLesForce> les =
+            m_options.les->perLift(m_fine, m_result.lifts, m_options.msamWorn);
+        for (std::size_t i = 0; i < les.size(); ++i)
+            m_result.lifts[i].les = les[i];
+    }
     return m_result;
 }
 

@@ -1,5 +1,9 @@
 #include "devices/replay/TransitionComparison.h"
 
+#include "devices/replay/SessionReplay.h"
+
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -69,6 +73,52 @@ TransitionComparison compareTransitions(const std::vector<RecordedStateChange> &
     for (std::size_t i = 0; i < replayed.size(); ++i)
         if (!used[i])
             c.extra.push_back(replayed[i]);
+    return c;
+}
+
+TransitionComparison compareWithRecording(const RecordedSession &session, const ReplayResult &replayed)
+{
+    std::vector<RecordedStateChange> recorded = session.states;
+    std::vector<RecordedStateChange> replay =
+        session.statesExact ? replayed.stateChanges : asHeartbeatStates(replayed.stateChanges);
+    if (session.armedAtStart) {
+        const auto firstArmed = [](const std::vector<RecordedStateChange> &v) {
+            const auto it = std::find_if(v.begin(), v.end(), [](const RecordedStateChange &c) {
+                return c.to == ControllerState::Armed;
+            });
+            return it == v.end() ? control::TimeUs(-1) : it->timeUs;
+        };
+        const control::TimeUs cut = std::max(firstArmed(recorded), firstArmed(replay));
+        const auto before = [cut](const RecordedStateChange &c) { return c.timeUs <= cut; };
+        recorded.erase(std::remove_if(recorded.begin(), recorded.end(), before), recorded.end());
+        replay.erase(std::remove_if(replay.begin(), replay.end(), before), replay.end());
+    }
+    const double tolerance = session.statesExact ? session.framePeriodS : 0.1 + session.framePeriodS;
+    return compareTransitions(recorded, replay, tolerance);
+}
+
+CommandComparison compareCommands(const std::vector<RecordedCommand> &recorded,
+                                  const std::vector<RecordedCommand> &replayed)
+{
+    CommandComparison c;
+    std::size_t j = 0;
+    for (const RecordedCommand &r : recorded) {
+        while (j < replayed.size() && replayed[j].timeUs < r.timeUs)
+            ++j;
+        if (j == replayed.size())
+            break;
+        if (replayed[j].timeUs != r.timeUs)
+            continue; // the replay sent nothing at this instant: not a pair
+        ++c.compared;
+        const control::ActuatorCommand &a = r.command, &b = replayed[j].command;
+        const bool same = a.mode == b.mode && std::abs(a.targetStrokeMm - b.targetStrokeMm) < 0.005 &&
+                          std::abs(a.speedLimitMmPerS - b.speedLimitMmPerS) < 0.005;
+        if (same)
+            ++c.identical;
+        else if (!c.firstDifferenceUs)
+            c.firstDifferenceUs = r.timeUs;
+        ++j;
+    }
     return c;
 }
 
