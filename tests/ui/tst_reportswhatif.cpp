@@ -4,7 +4,8 @@
 // activation pressure typed lower activates later in every lift, where the engine puts it; a value
 // that is not a number, out of range or failing a cross-check is refused in words naming the field
 // and not previewed. A trial `sare trial run --simulate --db` stored lists its runs with their
-// lifts, and a run whose recording is gone says so, naming the file. Screenshots at 1024x640 and
+// lifts, replayed as recorded and with an edit, and a run whose recording is gone says so, naming
+// the file. Screenshots at 1024x640 and
 // 1600x1000 in the build tree's screenshots/.
 
 #include "core/control/ParameterSetJson.h"
@@ -241,6 +242,15 @@ private Q_SLOTS:
         const replay::ReplayResult asRecorded = engine(path, whatIf->fields().recorded());
         QCOMPARE(whatIf->preview().outcome().lifts.size(), std::min<std::size_t>(5, asRecorded.lifts.size()));
         QVERIFY(!whatIf->preview().outcome().lifts.empty());
+        // The trial armed the run as its recording began: every lift assisted as recorded, and
+        // a lower activation pressure typed in activates later in each.
+        typeInto(whatIf->fields().field(kActivation), QStringLiteral("265"));
+        QVERIFY(settled(whatIf->preview()));
+        for (const ui::WhatIfLift &lift : whatIf->preview().outcome().lifts) {
+            QVERIFY2(lift.active.activationS && lift.staged && lift.staged->activationS,
+                     qPrintable(QStringLiteral("lift %1 never activated").arg(lift.index)));
+            QVERIFY(*lift.staged->activationS > *lift.active.activationS);
+        }
 
         // The other run's recording is gone: its pick says which file and why.
         const int unassisted = runs->findText(QStringLiteral("unloaded-unassisted"), Qt::MatchContains);
