@@ -1,11 +1,11 @@
 // The Thresholds screen's what-if preview (issue 21; docs/replay.md) on the whole workstation over
 // a simulated suit in lockstep: before any lift it says so in words; once the armed worker has
 // lifted, it shows the last N lifts of the live history (N from its spin box), and a value typed
-// into the parameter table is replayed: a lower activation pressure activates later in every lift
-// (the pressure falls as the spine flexes), exactly where the replay engine puts it for the same
-// cut; two edits in quick succession show only the newest; a staged set that fails a cross-check
-// is not replayed and says why. Screenshots of the preview at 1024x640 and 1600x1000 in the build
-// tree's screenshots/.
+// into the parameter table is replayed (as typed, and once staged): a lower activation pressure activates
+// later in every lift (the pressure falls as the spine flexes), exactly where the replay engine puts it for
+// the same cut; two edits in quick succession show only the newest; a staged set that fails a cross-check is
+// not replayed and says why. Screenshots of the preview at 1024x640 and 1600x1000 in the build tree's
+// screenshots/.
 
 #include "OperatorDayRig.h"
 #include "core/control/ControllerParameters.h"
@@ -64,7 +64,7 @@ struct PreviewDay {
         return QTest::qWaitFor([this] { return !preview().isPending(); }, 5000);
     }
     // Types into the parameter table's value editor as the operator would, then Enter.
-    bool type(const QString &key, const QString &text)
+    bool type(const QString &key, const QString &text, bool enter = true)
     {
         auto *table = screen->findChild<QTableView *>(QStringLiteral("parameterTable"));
         auto *proxy = qobject_cast<QSortFilterProxyModel *>(table->model());
@@ -78,6 +78,8 @@ struct PreviewDay {
             return false;
         editor->selectAll();
         QTest::keyClicks(editor, text);
+        if (!enter)
+            return true; // the editor stays open, as while the operator is still typing
         QTest::keyClick(editor, Qt::Key_Return);
         QCoreApplication::processEvents(); // the delegate commits Enter through a queued call
         QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete); // the closed editor goes
@@ -209,6 +211,17 @@ private Q_SLOTS:
         QVERIFY(p.settled());
         QCOMPARE(shownSpy.count(), 1);
         QCOMPARE(p.preview().outcome().staged->activationKpa, 255.0);
+
+        // Previewed as typed, before Enter stages it; a text that cannot be staged previews the
+        // proposed set again, and Enter on it stages nothing.
+        QVERIFY(p.type(kActivation, QStringLiteral("262"), false));
+        QVERIFY(p.settled());
+        QCOMPARE(p.preview().outcome().staged->activationKpa, 262.0);
+        QCOMPARE(p.screen->editor().changes().staged().value(kActivation), 255.0);
+        QVERIFY(p.type(kActivation, QStringLiteral("26x"), true));
+        QVERIFY(p.settled());
+        QCOMPARE(p.preview().outcome().staged->activationKpa, 255.0);
+        QCOMPARE(p.screen->editor().changes().staged().value(kActivation), 255.0);
 
         // A staged set that fails a cross-check (hysteresis above baseline - activation: 10 kPa
         // over 300 - 295) is not replayed, and the preview says why in the controller's words.

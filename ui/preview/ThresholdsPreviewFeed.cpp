@@ -33,9 +33,25 @@ void ThresholdsPreviewFeed::refreshRecording()
     cut(true);
 }
 
+void ThresholdsPreviewFeed::previewTyped(const QString &key, std::optional<double> value)
+{
+    m_typedKey = value ? key : QString();
+    m_typedValue = value.value_or(0.0);
+    showSets();
+}
+
+void ThresholdsPreviewFeed::showSets()
+{
+    control::ParameterValues proposed = m_editor.changes().proposed();
+    if (!m_typedKey.isEmpty())
+        proposed[m_typedKey] = m_typedValue;
+    m_preview.setParameters(m_editor.changes().active(), proposed);
+}
+
 void ThresholdsPreviewFeed::onEditorChanged()
 {
-    m_preview.setParameters(m_editor.changes().active(), m_editor.changes().proposed());
+    m_typedKey.clear(); // staged, reverted or loaded: the table's value is the proposed one again
+    showSets();
     if (m_editor.changes().active() != m_cutActive)
         cut(false); // the recording's own parameters are the active ones
 }

@@ -74,7 +74,12 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
                 m_editor->checkText(key, text, &value);
                 showReason(key, reason.isEmpty() ? std::nullopt : std::optional<QString>(reason), value,
                            tr("OK"));
+                // Previewed as typed; a text that could not be staged previews the proposed set.
+                m_previewFeed->previewTyped(key,
+                                            reason.isEmpty() ? std::optional<double>(value) : std::nullopt);
             });
+    connect(delegate, &QAbstractItemDelegate::closeEditor, m_previewFeed,
+            [this] { m_previewFeed->previewTyped(QString(), std::nullopt); });
     connect(m_model, &ParameterTableModel::editRequested, this, &ThresholdsScreen::onEditRequested);
     connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current) {
