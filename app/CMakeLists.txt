@@ -17,6 +17,12 @@ add_executable(sare
   cli/CohortEfficiency.h cli/CohortEfficiency.cpp
   cli/EmgCommands.cpp
   cli/EmgSummaryCommand.cpp
+  cli/EmgSummaryOptions.h cli/EmgSummaryOptions.cpp
+  cli/EmgFileSummary.h cli/EmgFileSummary.cpp
+  cli/EmgSummaryOutput.h cli/EmgSummaryOutput.cpp
+  cli/EmgSummaryRows.h cli/EmgSummaryRows.cpp
+  cli/EmgSummaryInputs.h cli/EmgSummaryInputs.cpp
+  cli/EmgBatchSummary.h cli/EmgBatchSummary.cpp
   cli/EmgLiftDetailOutput.h cli/EmgLiftDetailOutput.cpp
   cli/BenchEmgCommand.cpp
   cli/SafeOutputFile.h

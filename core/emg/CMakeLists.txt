@@ -28,6 +28,7 @@ sare_core_library(sare_emg
     Efficiency.h Efficiency.cpp
     GroupEfficiency.h GroupEfficiency.cpp
     EmgLiftAnalysis.h EmgLiftAnalysis.cpp
+    ParallelChannelAnalysis.h ParallelChannelAnalysis.cpp
     EmgChannelSelection.h EmgChannelSelection.cpp
     EmgBenchmark.h EmgBenchmark.cpp
     LiftSettingsJson.h LiftSettingsJson.cpp

@@ -12,6 +12,8 @@ sare_add_qtest(tst_safeoutputfile
 sare_add_qtest(tst_safeoutputreplace
   SOURCES tst_safeoutputreplace.cpp ${PROJECT_SOURCE_DIR}/app/cli/SafeOutputFile.cpp LIBS Qt6::Core LABEL app)
 sare_add_qtest(tst_emgsummaryselection SOURCES tst_emgsummaryselection.cpp LIBS Qt6::Core LABEL app)
+# sare emg summary over many files: --input repeated, a directory, stdin; --jobs (issue 21, part 3)
+sare_add_qtest(tst_emgbatchsummarycli SOURCES tst_emgbatchsummarycli.cpp LIBS Qt6::Core LABEL app)
 # Per-lift phases, strain bins, MSAM force at the EMG peak and flags on simulated recordings (issue 19)
 sare_add_qtest(tst_emgliftdetailcli SOURCES tst_emgliftdetailcli.cpp LIBS Qt6::Core LABEL app)
 sare_add_qtest(tst_trialliftdetailcli SOURCES tst_trialliftdetailcli.cpp LIBS Qt6::Core LABEL app)

@@ -1,0 +1,84 @@
+#include "core/emg/ParallelChannelAnalysis.h"
+
+#include <algorithm>
+#include <exception>
+#include <thread>
+#include <tuple>
+
+namespace sare::emg {
+
+namespace {
+
+struct GroupOutcome {
+    std::vector<ChannelLiftAnalysis> results;
+    std::optional<EmgChannelError> error; // its channel() already an index into the whole input
+    std::exception_ptr other;             // anything else, rethrown as is
+};
+
+void analyseGroup(const EmgLiftAnalysis &analysis, const std::vector<EmgChannelBuffer> &channels,
+                  std::size_t first, std::size_t count, const std::optional<std::vector<LiftWindow>> &lifts,
+                  GroupOutcome &out)
+{
+    const std::vector<EmgChannelBuffer> group(channels.begin() + std::ptrdiff_t(first),
+                                              channels.begin() + std::ptrdiff_t(first + count));
+    try {
+        out.results = analysis.analyseInPlace(group, lifts);
+    } catch (const EmgChannelError &e) {
+        out.error.emplace(first + e.channel(), e.what());
+    } catch (...) {
+        out.other = std::current_exception();
+    }
+}
+
+} // namespace
+
+std::vector<ChannelLiftAnalysis> analyseInPlaceOnThreads(const EmgLiftAnalysis &analysis,
+                                                         const std::vector<EmgChannelBuffer> &channels,
+                                                         const std::optional<std::vector<LiftWindow>> &lifts,
+                                                         std::size_t threads)
+{
+    const std::size_t groups = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(channels.size(), 1));
+    if (groups == 1)
+        return analysis.analyseInPlace(channels, lifts);
+
+    // Consecutive groups of near-equal size; the earlier groups take the remainder.
+    std::vector<GroupOutcome> outcomes(groups);
+    std::vector<std::pair<std::size_t, std::size_t>> spans; // first, count
+    const std::size_t base = channels.size() / groups, extra = channels.size() % groups;
+    for (std::size_t g = 0, first = 0; g < groups; ++g) {
+        const std::size_t count = base + (g < extra ? 1 : 0);
+        spans.emplace_back(first, count);
+        first += count;
+    }
+    {
+        std::vector<std::jthread> helpers;
+        for (std::size_t g = 1; g < groups; ++g)
+            helpers.emplace_back([&, g] {
+                analyseGroup(analysis, channels, spans[g].first, spans[g].second, lifts, outcomes[g]);
+            });
+        analyseGroup(analysis, channels, spans[0].first, spans[0].second, lifts, outcomes[0]);
+    } // the jthreads join here
+
+    for (const GroupOutcome &o : outcomes)
+        if (o.other)
+            std::rethrow_exception(o.other);
+    // One thread reports the lowest rate's channels first, each rate in input order.
+    const EmgChannelError *first = nullptr;
+    auto key = [&](const EmgChannelError &e) {
+        return std::make_tuple(channels[e.channel()].sampleRateHz, e.channel());
+    };
+    for (const GroupOutcome &o : outcomes)
+        if (o.error && (!first || key(*o.error) < key(*first)))
+            first = &*o.error;
+    if (first)
+        throw *first;
+
+    std::vector<ChannelLiftAnalysis> out;
+    out.reserve(channels.size());
+    for (GroupOutcome &o : outcomes)
+        for (ChannelLiftAnalysis &r : o.results)
+            out.push_back(std::move(r));
+    return out;
+}
+
+} // namespace sare::emg
