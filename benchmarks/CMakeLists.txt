@@ -19,3 +19,18 @@ if(SARE_BENCH_PYTHON)
     USES_TERMINAL
     COMMENT "sare emg summary vs pandas + SciPy, end to end")
 endif()
+
+# A batch, side by side: `sare emg summary --input DIR --jobs CORES` against the
+# same pandas + SciPy pipeline over 20 two-channel 10 kHz 2-minute recordings,
+# in CSV and in EDF, run one file after another and over every core with
+# concurrent.futures (see the script's header). Needs numpy, python3-scipy and
+# python3-pandas; a target, never a ctest.
+#   cmake --build build/release --target bench_emg_batch_vs_scipy
+if(SARE_BENCH_PYTHON)
+  add_custom_target(bench_emg_batch_vs_scipy
+    COMMAND ${SARE_BENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/emg_batch_vs_scipy.py
+            --sare $<TARGET_FILE:sare> --workdir ${CMAKE_CURRENT_BINARY_DIR}
+    DEPENDS sare
+    USES_TERMINAL
+    COMMENT "sare emg summary on a batch vs pandas + SciPy, one process and a process pool")
+endif()
