@@ -5,10 +5,15 @@
 #include "core/storage/ImportError.h"
 #include "core/storage/LocalFile.h"
 #include "core/storage/SampleMemory.h"
+#include "core/storage/TextFile.h"
 
 #include <QFile>
+#include <QtEndian>
+#include <algorithm>
 #include <charconv>
 #include <edflib.h>
+#include <functional>
+#include <mutex>
 
 namespace sare::storage {
 
@@ -34,6 +39,17 @@ QString edflibErrorText(int code)
     }
 }
 
+// EDFlib keeps its open files in a process-wide table that edfopen_file_readonly
+// and edfclose_file update without a lock, and refuses to open a file that is
+// open already; `sare emg summary` reads several files (possibly one file
+// twice) on as many threads, so one EDFlib session, open to close, at a time.
+// The 16-bit samples are decoded after it (decodeSamples), in parallel.
+std::mutex &edflibSession()
+{
+    static std::mutex m;
+    return m;
+}
+
 class EdfHandle {
 public:
     explicit EdfHandle(int handle) : m_handle(handle) {}
@@ -50,6 +66,75 @@ QString trimmedText(const char *text)
 {
     return QString::fromUtf8(text).trimmed();
 }
+
+// The ordinary signals of the checked header in EDFlib's order (it skips the
+// annotation signals); empty when the two disagree on the layout, so EDFlib reads.
+std::vector<const EdfSignalHeader *> layoutOf(const EdfHeader &checked, const edf_hdr_struct &header)
+{
+    std::vector<const EdfSignalHeader *> out;
+    for (const EdfSignalHeader &s : checked.signalList)
+        if (!s.isAnnotation)
+            out.push_back(&s);
+    if (int(out.size()) != header.edfsignals || checked.records != header.datarecords_in_file)
+        return {};
+    for (int s = 0; s < header.edfsignals; ++s)
+        if (out[std::size_t(s)]->samplesPerRecord != header.signalparam[s].smp_in_datarecord)
+            return {};
+    return out;
+}
+
+// The samples of a continuous 16-bit EDF/EDF+ decoded from the mapped data
+// records, record by record, instead of by EDFlib, which reads them a byte at
+// a time through getc (43 % of `sare emg summary` on an EDF, docs/architecture.md,
+// "Batch EMG summary"). The arithmetic is EDFlib 1.23's, so the values are the
+// same to the bit: the digital value clamped to [dmin, dmax], then
+// bitvalue * (offset + digital) with bitvalue = (pmax - pmin) / (dmax - dmin)
+// and offset = pmax / bitvalue - dmax, from the header fields as EDFlib parsed
+// them (tests/storage/tst_edfdirectsamples.cpp compares the two).
+struct Scaling {
+    double bitValue, offset;
+    int digitalMin, digitalMax;
+};
+
+std::vector<Scaling> scalingOf(const edf_hdr_struct &header)
+{
+    std::vector<Scaling> scaling;
+    for (int s = 0; s < header.edfsignals; ++s) {
+        const edf_param_struct &p = header.signalparam[s];
+        const double bitValue = (p.phys_max - p.phys_min) / double(p.dig_max - p.dig_min);
+        scaling.push_back({bitValue, p.phys_max / bitValue - double(p.dig_max), p.dig_min, p.dig_max});
+    }
+    return scaling;
+}
+
+void decodeSamples(const QString &path, const EdfHeader &checked, const std::vector<Scaling> &scaling,
+                   const std::vector<const EdfSignalHeader *> &layout, std::vector<Channel> &channels)
+{
+    const TextFile file(path);
+    const std::string_view bytes = file.bytes();
+    if (qint64(bytes.size()) < checked.headerBytes + checked.records * checked.recordBytes)
+        throw ImportError::inFile(path,
+                                  QStringLiteral("the file is shorter than its data records; was it cut "
+                                                 "while being read?"));
+    for (qint64 r = 0; r < checked.records; ++r) {
+        const char *record = bytes.data() + checked.headerBytes + r * checked.recordBytes;
+        for (std::size_t s = 0; s < layout.size(); ++s) {
+            const Scaling &k = scaling[s];
+            const char *in = record + layout[s]->offsetInRecord;
+            double *out = channels[s].samples.data() + r * layout[s]->samplesPerRecord;
+            for (int i = 0; i < layout[s]->samplesPerRecord; ++i) {
+                const int digital =
+                    std::clamp(int(qFromLittleEndian<qint16>(in + 2 * i)), k.digitalMin, k.digitalMax);
+                out[i] = k.bitValue * (k.offset + double(digital));
+            }
+        }
+    }
+}
+
+// The EDFlib session: header, annotations, and the samples unless `layout` comes back non-empty.
+void readWithEdflib(const QString &path, const EdfHeader &checked, Recording &rec,
+                    std::vector<const EdfSignalHeader *> &layout, std::vector<Scaling> &scaling,
+                    qint64 &totalSamples, const std::function<void(qint64)> &progress);
 
 } // namespace
 
@@ -78,13 +163,37 @@ Recording EdfReader::readChecked(const QString &path) const
     if (checked.discontinuous)
         return EdfDiscontinuousReader(m_options).read(checked);
 
+    Recording rec;
+    std::vector<const EdfSignalHeader *> layout; // non-empty: decodeSamples after the session
+    std::vector<Scaling> scaling;
+    qint64 totalSamples = 0;
+    const auto progress = [&](qint64 done) {
+        if (m_options.progress && !m_options.progress(done, totalSamples))
+            throw ImportError::cancelled(path);
+    };
+    {
+        const std::lock_guard session(edflibSession());
+        readWithEdflib(path, checked, rec, layout, scaling, totalSamples, progress);
+    }
+    if (!layout.empty()) {
+        decodeSamples(path, checked, scaling, layout, rec.channels);
+        progress(totalSamples);
+    }
+    return rec;
+}
+
+namespace {
+
+void readWithEdflib(const QString &path, const EdfHeader &checked, Recording &rec,
+                    std::vector<const EdfSignalHeader *> &layout, std::vector<Scaling> &scaling,
+                    qint64 &totalSamples, const std::function<void(qint64)> &progress)
+{
     auto header = std::make_unique<edf_hdr_struct>(); // about 250 kB: keep it off the stack
     if (edfopen_file_readonly(nativeFileName(path).constData(), header.get(), EDFLIB_READ_ALL_ANNOTATIONS) <
         0)
         throw ImportError::inFile(path, edflibErrorText(header->filetype));
     const EdfHandle handle(header->handle);
 
-    Recording rec;
     rec.sourcePath = path;
     switch (header->filetype) {
     case EDFLIB_FILETYPE_EDF: rec.format = QStringLiteral("edf"); break;
@@ -103,15 +212,19 @@ Recording EdfReader::readChecked(const QString &path) const
         throw ImportError::inFile(path, QStringLiteral("data records of 0 s cannot hold samples"),
                                   QStringLiteral("duration of a data record"));
 
-    qint64 totalSamples = 0;
     for (int s = 0; s < header->edfsignals; ++s)
         totalSamples += header->signalparam[s].smp_in_file;
     qint64 doneSamples = 0;
-    const auto progress = [&](qint64 done) {
-        if (m_options.progress && !m_options.progress(done, totalSamples))
-            throw ImportError::cancelled(path);
-    };
 
+    // 16-bit files are decoded here from the mapped records; BDF (24-bit) and a
+    // layout the two header readers disagree on go through EDFlib.
+    const bool sixteenBit =
+        header->filetype == EDFLIB_FILETYPE_EDF || header->filetype == EDFLIB_FILETYPE_EDFPLUS;
+    if (sixteenBit && header->edfsignals > 0)
+        layout = layoutOf(checked, *header);
+    const bool direct = !layout.empty();
+    if (direct)
+        scaling = scalingOf(*header);
     for (int s = 0; s < header->edfsignals; ++s) {
         const edf_param_struct &p = header->signalparam[s];
         Channel ch;
@@ -122,7 +235,7 @@ Recording EdfReader::readChecked(const QString &path) const
         ch.physicalMax = p.phys_max;
         reserveSamples(ch.samples, std::size_t(p.smp_in_file));
         ch.samples.resize(std::size_t(p.smp_in_file));
-        for (qint64 at = 0; at < p.smp_in_file; at += kReadChunkSamples) {
+        for (qint64 at = 0; !direct && at < p.smp_in_file; at += kReadChunkSamples) {
             const int n = int(std::min(kReadChunkSamples, p.smp_in_file - at));
             const int got = edfread_physical_samples(handle.get(), s, n, ch.samples.data() + at);
             if (got != n) {
@@ -136,7 +249,6 @@ Recording EdfReader::readChecked(const QString &path) const
         }
         rec.channels.push_back(std::move(ch));
     }
-
     for (long long i = 0; i < header->annotations_in_file; ++i) {
         edf_annotation_struct a{};
         if (edf_get_annotation(handle.get(), int(i), &a) != 0)
@@ -148,9 +260,11 @@ Recording EdfReader::readChecked(const QString &path) const
         e.text = QString::fromUtf8(a.annotation).trimmed();
         rec.events.push_back(std::move(e));
     }
-    progress(totalSamples);
-    return rec;
+    if (!direct)
+        progress(totalSamples);
 }
+
+} // namespace
 
 bool EdfReader::looksLikeEdf(std::string_view head)
 {

@@ -4,6 +4,8 @@
 sare_add_qtest(tst_labcharttextreader SOURCES tst_labcharttextreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_edfreader SOURCES tst_edfreader.cpp LIBS sare_storage)
 sare_add_qtest(tst_edfheaderrules SOURCES tst_edfheaderrules.cpp LIBS sare_storage)
+# 16-bit EDF samples decoded from the mapped records: EDFlib's values to the bit, on many threads (issue 21)
+sare_add_qtest(tst_edfdirectsamples SOURCES tst_edfdirectsamples.cpp EdfBytes.h LIBS sare_storage)
 # Linear-time EDF+D: the timeout is the guard (the quadratic reader took 25 s here, this one 1 s).
 sare_add_qtest(tst_edfdiscontinuous SOURCES tst_edfdiscontinuous.cpp LIBS sare_storage TIMEOUT 15)
 sare_add_qtest(tst_csvreader SOURCES tst_csvreader.cpp LIBS sare_storage)
