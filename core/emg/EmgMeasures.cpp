@@ -8,16 +8,6 @@
 
 namespace sare::emg {
 
-void CompensatedSum::add(double v)
-{
-    const double t = m_sum + v;
-    if (std::fabs(m_sum) >= std::fabs(v))
-        m_compensation += (m_sum - t) + v;
-    else
-        m_compensation += (v - t) + m_sum;
-    m_sum = t;
-}
-
 double trapezoidIntegral(std::span<const double> values, double sampleRateHz)
 {
     if (values.size() < 2)

@@ -4,15 +4,26 @@
 #include "core/emg/EmgChannelResult.h"
 #include "core/emg/SampleVector.h"
 
+#include <cmath>
 #include <span>
 #include <vector>
 
 namespace sare::emg {
 
 // Compensated (Neumaier) sum: the result does not depend on the summation length.
+// add() is inline: every lift's iEMG runs it per sample, and as a call it was
+// 12 % of `sare emg summary` (docs/architecture.md, "Batch EMG summary").
 class CompensatedSum {
 public:
-    void add(double v);
+    void add(double v)
+    {
+        const double t = m_sum + v;
+        if (std::fabs(m_sum) >= std::fabs(v))
+            m_compensation += (m_sum - t) + v;
+        else
+            m_compensation += (v - t) + m_sum;
+        m_sum = t;
+    }
     double value() const { return m_sum + m_compensation; }
 
 private:
