@@ -22,7 +22,9 @@ EDF is read in Python with numpy from the data records (no MNE or pyedflib:
 neither is installed on the build machine), the reading an analyst without
 them would write. It checks that all three give the same peak and iEMG per
 file and channel (relative difference <= 1e-9) and prints the seconds and the
-speed-up ratios (goal: >= 15x the single process, >= 8x the process pool).
+speed-up ratios of wall time (goal: >= 15x the single process, >= 8x the
+process pool), and CPU time (user + system) beside it: on a shared machine
+wall time also counts other processes' turns.
 Speed is never a test (DESIGN §11): this is a custom target, not a ctest.
 """
 
@@ -144,18 +146,26 @@ def write_edf(path, channels):
 
 
 def timed(argv):
-    """Wall seconds and stdout of one child process; exits on failure."""
-    start = time.perf_counter()
-    run = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    seconds = time.perf_counter() - start
-    if run.returncode != 0:
-        sys.exit("%s failed (%d): %s" % (argv[0], run.returncode, run.stderr.decode(errors="replace")))
-    return seconds, run.stdout
+    """Wall seconds, CPU seconds (user + system, with the process pool's
+    workers: wait4 counts waited-for descendants) and stdout of one child."""
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        start = time.perf_counter()
+        child = subprocess.Popen(argv, stdout=out, stderr=err)
+        _, status, usage = os.wait4(child.pid, 0)
+        seconds = time.perf_counter() - start
+        code = os.waitstatus_to_exitcode(status)
+        if code != 0:
+            err.seek(0)
+            sys.exit("%s failed (%d): %s" % (argv[0], code, err.read().decode(errors="replace")))
+        out.seek(0)
+        return seconds, usage.ru_utime + usage.ru_stime, out.read()
 
 
 def best(argvs, repeat):
+    """Best wall and best CPU time of `repeat` runs (each its own minimum: other
+    processes on a shared machine only ever add to them)."""
     runs = [timed(argvs) for _ in range(repeat)]
-    return min(r[0] for r in runs), runs[0][1]
+    return min(r[0] for r in runs), min(r[1] for r in runs), runs[0][2]
 
 
 def sare_results(out):
@@ -223,19 +233,22 @@ def main():
         goals_met = True
         for fmt, d in dirs.items():
             paths = sorted(os.path.join(d, p) for p in os.listdir(d))
-            sare_s, out = best([args.sare, "emg", "summary", "--input", d, "--jobs", str(cores)], args.repeat)
-            one_s, one_out = best([sys.executable, script, "1"] + paths, args.repeat)
-            pool_s, pool_out = best([sys.executable, script, str(cores)] + paths, args.repeat)
+            sare_s, sare_cpu, out = best([args.sare, "emg", "summary", "--input", d, "--jobs", str(cores)],
+                                         args.repeat)
+            one_s, one_cpu, one_out = best([sys.executable, script, "1"] + paths, args.repeat)
+            pool_s, pool_cpu, pool_out = best([sys.executable, script, str(cores)] + paths, args.repeat)
             sare, one, pool = sare_results(out), json.loads(one_out), json.loads(pool_out)
             worst = max(worst_difference(sare, one, fmt + " sare vs Python"),
                         worst_difference(pool, one, fmt + " pool vs Python"))
             if worst > 1e-9:
                 sys.exit("%s: sare and SciPy disagree: relative difference %.3g > 1e-9" % (fmt, worst))
-            print("%s: sare emg summary --jobs %d      %7.2f s wall" % (fmt.upper(), cores, sare_s))
-            print("%s: pandas + SciPy, one process     %7.2f s wall  -> sare %.1fx faster (goal >= 15x)"
-                  % (fmt.upper(), one_s, one_s / sare_s))
-            print("%s: pandas + SciPy, %d-process pool  %7.2f s wall  -> sare %.1fx faster (goal >= 8x)"
-                  % (fmt.upper(), cores, pool_s, pool_s / sare_s))
+            print("%s: sare emg summary --jobs %d      %7.2f s wall %7.2f s CPU"
+                  % (fmt.upper(), cores, sare_s, sare_cpu))
+            print("%s: pandas + SciPy, one process     %7.2f s wall %7.2f s CPU  -> sare %.1fx faster "
+                  "(goal >= 15x; CPU %.1fx)" % (fmt.upper(), one_s, one_cpu, one_s / sare_s, one_cpu / sare_cpu))
+            print("%s: pandas + SciPy, %d-process pool  %7.2f s wall %7.2f s CPU  -> sare %.1fx faster "
+                  "(goal >= 8x; CPU %.1fx)"
+                  % (fmt.upper(), cores, pool_s, pool_cpu, pool_s / sare_s, pool_cpu / sare_cpu))
             print("%s: answers agree, %d files x 2 channels, max relative difference %.2g [load %.1f]"
                   % (fmt.upper(), len(paths), worst, os.getloadavg()[0]))
             goals_met = goals_met and one_s / sare_s >= 15 and pool_s / sare_s >= 8
