@@ -3,6 +3,7 @@
 // and skipped; progress on stderr; one --input printing what it always did; bad --jobs values.
 
 #include "tests/app/SareCli.h"
+#include "tests/storage/EdfBytes.h"
 
 #include <QDir>
 #include <QFile>
@@ -219,6 +220,40 @@ private Q_SLOTS:
         const Run single2 = runSare({"emg", "summary", "--input", m_files[0], "--json", "--jobs", "2"});
         QCOMPARE(single2.exitCode, 0);
         QCOMPARE(single2.out, single1.out);
+    }
+
+    // EDFs read on two threads at once, one of them twice: EDFlib refuses a file it has open, so
+    // without one EDFlib session at a time the second reader of trial.edf failed.
+    void testEdfRecordingsOnSeveralThreads()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QStringList args{"emg", "summary"};
+        for (int k = 0; k < 3; ++k) {
+            std::vector<qint16> a, b;
+            std::uint64_t state = std::uint64_t(100 + k);
+            for (int i = 0; i < 6 * 2000; ++i) {
+                state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+                const double burst = (i / 2000) % 2 == 0 ? 1.0 : 0.02;
+                a.push_back(qint16(burst * double(qint16(state >> 48))));
+                b.push_back(qint16(burst * double(qint16(state >> 32))));
+            }
+            const QString path = dir.filePath(QStringLiteral("trial%1.edf").arg(k));
+            QVERIFY(sare::test::writeBytes(
+                path, sare::test::edfBytes({{"EMG 1", "mV", "-2", "2", -32768, 32767, 2000, a},
+                                            {"EMG 2", "mV", "-2", "2", -32768, 32767, 2000, b}},
+                                           6)));
+            args << "--input" << path << "--input" << path;
+        }
+        const Run one = runSare(args + QStringList{"--jobs", "1"});
+        QVERIFY2(one.exitCode == 0, one.err.constData());
+        QCOMPARE(lines(one.out).size(), 1 + 6 * 2);
+        QVERIFY(one.out.contains(",edf,"));
+        for (int round = 0; round < 3; ++round) {
+            const Run two = runSare(args + QStringList{"--jobs", "2"});
+            QVERIFY2(two.exitCode == 0, two.err.constData());
+            QCOMPARE(two.out, one.out);
+        }
     }
 
     void testBadFileIsReportedAndSkipped()
