@@ -182,6 +182,12 @@ double trapezoid(double sum, std::span<const double> rectified, double sampleRat
     return (sum - 0.5 * (rectified.front() + rectified.back())) / sampleRateHz;
 }
 
+// Longest channel whose envelope processInPlace computes in a pair, with a
+// second buffer: 8 Mi samples (64 MiB), 14 minutes at 10 kHz. The pair halves
+// the envelope's cost (a lone lane costs as much as two); beyond this the
+// second buffer would cost more memory than the time is worth.
+constexpr std::size_t kPairedEnvelopeSamples = std::size_t(8) << 20;
+
 } // namespace
 
 FastEmgPipeline::FastEmgPipeline(const EmgPipelineSettings &settings, double sampleRateHz)
@@ -308,20 +314,37 @@ void FastEmgPipeline::processInPlace(const std::vector<std::span<double>> &chann
         if (partner)
             iemg[*partner] = trapezoid(sum.lane(1), b, m_sampleRateHz);
     }
-    // One channel at a time into one buffer: a pair would need two.
-    SampleVector envelope;
-    for (std::size_t k = 0; k < channels.size(); ++k) {
-        const std::span<const double> rect = channels[k];
-        resizeForOutput(envelope, rect.size());
-        const Lanes best = lowPass(m_envelope, PairInput{rect.data(), rect.data()},
-                                   PairOutput{envelope.data(), envelope.data()}, rect.size());
+    // Envelopes: two consecutive channels of one length share the SIMD lanes
+    // into two buffers while a channel is short enough (kPairedEnvelopeSamples);
+    // a longer recording keeps one buffer for one channel after another, so its
+    // peak stays the samples plus one envelope. A lane computes the same values
+    // alone as in a pair, and the channels are visited in order either way.
+    SampleVector envelope, partnerEnvelope;
+    const auto visitOne = [&](std::size_t k, double best, std::span<const double> rect,
+                              std::span<const double> env) {
         EmgChannelResult summary;
         summary.sampleRateHz = m_sampleRateHz;
         summary.iemg = iemg[k];
-        summary.peak.value = best[0];
-        summary.peak.index = firstIndexOf(envelope, best[0]);
+        summary.peak.value = best;
+        summary.peak.index = firstIndexOf(env, best);
         summary.peak.timeS = double(summary.peak.index) / m_sampleRateHz;
-        visit(k, summary, rect, envelope);
+        visit(k, summary, rect, env);
+    };
+    for (std::size_t k = 0; k < channels.size();) {
+        const std::span<const double> rect = channels[k];
+        const bool pair = k + 1 < channels.size() && channels[k + 1].size() == rect.size() &&
+                          rect.size() <= kPairedEnvelopeSamples;
+        const std::span<const double> partner = pair ? std::span<const double>(channels[k + 1]) : rect;
+        resizeForOutput(envelope, rect.size());
+        if (pair)
+            resizeForOutput(partnerEnvelope, rect.size());
+        double *partnerOut = pair ? partnerEnvelope.data() : envelope.data();
+        const Lanes best = lowPass(m_envelope, PairInput{rect.data(), partner.data()},
+                                   PairOutput{envelope.data(), partnerOut}, rect.size());
+        visitOne(k, best[0], rect, envelope);
+        if (pair)
+            visitOne(k + 1, best[1], partner, partnerEnvelope);
+        k += pair ? 2 : 1;
     }
 }
 

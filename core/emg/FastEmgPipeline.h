@@ -37,10 +37,13 @@ public:
 
     // For callers that keep no whole-signal output (a summary of a long
     // recording): overwrites each channel's samples with its rectified signal,
-    // then computes one channel's envelope at a time into a buffer reused for
-    // the next and calls visit(k, summary, rectified, envelope). `summary` has
-    // the iEMG and peak and no vectors; the spans are valid during the call.
-    // Peak memory beyond the samples: one envelope. The channels must not
+    // then computes the envelopes into buffers reused for the next channels
+    // (two consecutive channels of one length at once, in the SIMD lanes, up
+    // to 8 Mi samples each; longer ones one at a time) and calls visit(k,
+    // summary, rectified, envelope) for k in order. `summary` has the iEMG and
+    // peak and no vectors; the spans are valid during the call. Peak memory
+    // beyond the samples: two envelopes of channels up to 8 Mi samples, one
+    // envelope of longer channels. The channels must not
     // share memory (each is overwritten once). Throws
     // std::invalid_argument, before anything is overwritten, for a channel
     // shorter than minimumSamples().
