@@ -92,6 +92,12 @@ private:
         } catch (const EmgSummaryFailure &e) {
             o.failed = true;
             o.notes = QStringLiteral("  failed: %1\n").arg(failureText(file, e.message())).toUtf8();
+        } catch (const std::exception &e) {
+            // e.g. out of memory while formatting the rows: this file fails, not the run
+            o = FileOutcome{};
+            o.failed = true;
+            o.notes =
+                QStringLiteral("  failed: %1\n").arg(failureText(file, QString::fromUtf8(e.what()))).toUtf8();
         }
         const QString head =
             QStringLiteral("%1: %2, %3 s\n")

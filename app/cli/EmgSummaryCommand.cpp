@@ -38,8 +38,8 @@ Input:
   --input DIR               every *.csv, *.txt (LabChart text) and *.edf in
                             DIR (any case, sorted by name, not recursive)
   --input -                 the paths listed on stdin, one per line
-                            Repeat --input for several; more than one file
-                            is a batch (see Batch below)
+                            Repeat --input for several; several inputs, a
+                            directory or - make a batch (see Batch below)
   --jobs N                  threads, 1 to 1024 (default: the cores, %1):
                             files in parallel, and a file's channels in
                             parallel when fewer files than N are left; at
@@ -84,8 +84,9 @@ Output:
                             statistics across lifts (mean, sd, 95 % CI), and
                             skipped[] (name, reason))
 
-Batch (several files): one row per file and channel on stdout, in input
-order, each file's rows as soon as it and the files before it are done:
+Batch (several inputs, a directory or -): one row per file and channel on
+stdout, in input order, each file's rows as soon as it and the files before
+it are done:
   CSV (default)             a header, then file,channel,fs_hz,samples,peak,
                             iemg,lifts,unit,format,start_offset_s,
                             peak_time_s,lift_peak_mean,lift_peak_sd,
