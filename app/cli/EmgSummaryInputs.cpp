@@ -35,6 +35,27 @@ void addPath(EmgSummaryInputs &out, const QString &path)
         out.files << path; // a missing or unreadable file fails when it is read, with the reason
 }
 
+// `sare emg summary --input -` once read a recording from stdin: piped into
+// the list reading, a CSV would be a million missing files. A first line that
+// names nothing here but holds a NUL, a field delimiter or a LabChart key is a
+// recording.
+bool looksLikeRecording(const QByteArray &text)
+{
+    QByteArray first;
+    for (const QByteArray &line : text.split('\n')) {
+        if (!line.trimmed().isEmpty()) {
+            first = line.trimmed();
+            break;
+        }
+    }
+    if (first.isEmpty() || QFileInfo::exists(QFile::decodeName(first)))
+        return false;
+    for (const char c : {'\0', ',', '\t', ';', '='})
+        if (first.contains(c))
+            return true;
+    return false;
+}
+
 } // namespace
 
 QStringList emgRecordingExtensions()
@@ -53,6 +74,12 @@ EmgSummaryInputs expandEmgSummaryInputs(const QStringList &inputs, const QByteAr
     for (const QString &input : inputs) {
         if (input != kStdin) {
             addPath(out, input);
+            continue;
+        }
+        if (looksLikeRecording(stdinText)) {
+            out.problems << QStringLiteral("<stdin>: holds a recording, not a list of paths (--input - reads "
+                                           "paths, one per line); for a recording on a pipe give "
+                                           "--input /dev/stdin");
             continue;
         }
         int listed = 0, lineNumber = 0;

@@ -196,6 +196,17 @@ private Q_SLOTS:
         QVERIFY2(empty.err.contains("read no paths"), empty.err.constData());
         const Run twice = runSareWithStdin({"emg", "summary", "--input", "-", "--input", "-"}, list);
         QCOMPARE(twice.exitCode, 2);
+        // What --input - used to read, a recording itself, is refused in one sentence saying what
+        // to give instead, not read as a list of a thousand missing files.
+        QFile recording(m_files[0]);
+        QVERIFY(recording.open(QIODevice::ReadOnly));
+        const Run piped = runSareWithStdin({"emg", "summary", "--input", "-"}, recording.readAll());
+        QCOMPARE(piped.exitCode, 1);
+        QVERIFY2(piped.err.startsWith("sare: <stdin>: holds a recording, not a list of paths"),
+                 piped.err.constData());
+        QVERIFY2(piped.err.contains("--input /dev/stdin"), piped.err.constData());
+        QCOMPARE(piped.err.count('\n'), 2); // that sentence and the count line
+        QCOMPARE(piped.out, QByteArray());
     }
 
     void testRowsDoNotDependOnJobs()
