@@ -42,7 +42,8 @@ Input:
                             directory or - make a batch (see Batch below)
   --jobs N                  threads, 1 to 1024 (default: the cores, %1):
                             files in parallel, and a file's channels in
-                            parallel when fewer files than N are left; at
+                            parallel by pairs (3 or more channels) when
+                            fewer files than N are left; at
                             most N recordings in memory. The numbers do not
                             depend on N
   --format auto|csv|labchart|edf   (default auto: from the file's content)

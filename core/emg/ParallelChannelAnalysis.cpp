@@ -37,16 +37,20 @@ std::vector<ChannelLiftAnalysis> analyseInPlaceOnThreads(const EmgLiftAnalysis &
                                                          const std::optional<std::vector<LiftWindow>> &lifts,
                                                          std::size_t threads)
 {
-    const std::size_t groups = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(channels.size(), 1));
+    // Whole pairs per thread: two channels share one thread's SIMD lanes for
+    // the cost of one, so splitting a pair over two threads costs more CPU and
+    // (measured on a 2-channel recording) more wall time too.
+    const std::size_t pairs = (channels.size() + 1) / 2;
+    const std::size_t groups = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(pairs, 1));
     if (groups == 1)
         return analysis.analyseInPlace(channels, lifts);
 
-    // Consecutive groups of near-equal size; the earlier groups take the remainder.
+    // Consecutive groups of near-equal numbers of pairs; the earlier groups take the remainder.
     std::vector<GroupOutcome> outcomes(groups);
     std::vector<std::pair<std::size_t, std::size_t>> spans; // first, count
-    const std::size_t base = channels.size() / groups, extra = channels.size() % groups;
+    const std::size_t base = pairs / groups, extra = pairs % groups;
     for (std::size_t g = 0, first = 0; g < groups; ++g) {
-        const std::size_t count = base + (g < extra ? 1 : 0);
+        const std::size_t count = std::min(2 * (base + (g < extra ? 1 : 0)), channels.size() - first);
         spans.emplace_back(first, count);
         first += count;
     }

@@ -14,8 +14,9 @@
 namespace sare::emg {
 
 // `threads` (>= 1) bounds the threads used, the caller's own included; the
-// channels are split into at most `threads` groups of consecutive channels
-// (pairs kept together when there are more channels than threads). Throws
+// channels are split into at most `threads` groups of consecutive pairs of
+// channels (a pair costs one thread what one channel does, so a two-channel
+// recording stays on one thread). Throws
 // EmgChannelError naming the first failing channel in the order a single
 // thread would have reported it (by sample rate, then input order).
 std::vector<ChannelLiftAnalysis> analyseInPlaceOnThreads(const EmgLiftAnalysis &analysis,

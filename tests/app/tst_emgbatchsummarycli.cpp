@@ -226,7 +226,7 @@ private Q_SLOTS:
             const Run jsonN = runSare(args + QStringList{"--jobs", jobs, "--json"});
             QCOMPARE(jsonN.out, json1.out);
         }
-        // One file, its two channels on two threads: the same output as on one.
+        // One file: --jobs 2 prints what --jobs 1 does.
         const Run single1 = runSare({"emg", "summary", "--input", m_files[0], "--json", "--jobs", "1"});
         const Run single2 = runSare({"emg", "summary", "--input", m_files[0], "--json", "--jobs", "2"});
         QCOMPARE(single2.exitCode, 0);
