@@ -14,6 +14,7 @@ set(SARE_STORAGE_IMPORT_SOURCES
   UniformTimeGrid.h UniformTimeGrid.cpp
   EdfHeader.h EdfHeader.cpp
   EdfReader.h EdfReader.cpp
+  EdfLibTable.h EdfLibTable.cpp
   EdfDiscontinuousReader.h EdfDiscontinuousReader.cpp
   RecordingReader.h RecordingReader.cpp
   ImportBenchmark.h ImportBenchmark.cpp)

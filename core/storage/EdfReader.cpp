@@ -1,5 +1,7 @@
 #include "core/storage/EdfReader.h"
 
+#include "core/storage/EdfLibTable.h"
+
 #include "core/storage/EdfDiscontinuousReader.h"
 #include "core/storage/EdfHeader.h"
 #include "core/storage/ImportError.h"
@@ -37,17 +39,6 @@ QString edflibErrorText(int code)
     case EDFLIB_FILE_IS_DISCONTINUOUS: return QStringLiteral("EDF+D (discontinuous) files are not supported");
     default: return QStringLiteral("EDFlib error %1").arg(code);
     }
-}
-
-// EDFlib keeps its open files in a process-wide table that edfopen_file_readonly
-// and edfclose_file update without a lock, and refuses to open a file that is
-// open already; `sare emg summary` reads several files (possibly one file
-// twice) on as many threads, so one EDFlib session, open to close, at a time.
-// The 16-bit samples are decoded after it (decodeSamples), in parallel.
-std::mutex &edflibSession()
-{
-    static std::mutex m;
-    return m;
 }
 
 class EdfHandle {
@@ -172,7 +163,7 @@ Recording EdfReader::readChecked(const QString &path) const
             throw ImportError::cancelled(path);
     };
     {
-        const std::lock_guard session(edflibSession());
+        const std::lock_guard session(edflibTable()); // open to close (EdfLibTable.h)
         readWithEdflib(path, checked, rec, layout, scaling, totalSamples, progress);
     }
     if (!layout.empty()) {

@@ -7,11 +7,13 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include "core/storage/EdfLibTable.h"
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+
 #include <edflib.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -135,7 +137,10 @@ bool EdfRecorder::open(const QString &path, const std::vector<EdfChannelSpec> &c
         return fail(claimError);
     }
     const QByteArray encoded = QFile::encodeName(path);
-    m_handle = edfopen_file_writeonly(encoded.constData(), EDFLIB_FILETYPE_EDFPLUS, channelCount());
+    {
+        const std::lock_guard table(edflibTable());
+        m_handle = edfopen_file_writeonly(encoded.constData(), EDFLIB_FILETYPE_EDFPLUS, channelCount());
+    }
     if (m_handle < 0) {
         m_handle = -1;
         const QString why = systemError();
@@ -362,7 +367,11 @@ bool EdfRecorder::close()
     }
     const qint64 capacity = m_recordsWritten * m_options.annotationSignals;
     m_annotationsOverCapacity = int(std::max<qint64>(0, m_annotationCount - capacity));
-    const bool closed = edfclose_file(m_handle) == 0;
+    bool closed = false;
+    {
+        const std::lock_guard table(edflibTable());
+        closed = edfclose_file(m_handle) == 0;
+    }
     m_handle = -1;
     if (ok && !closed)
         ok = fail(QStringLiteral("%1: EDFlib could not finalise the file: %2").arg(m_path, systemError()));
@@ -395,8 +404,10 @@ void EdfRecorder::removeOwnFiles()
 
 void EdfRecorder::releaseFile()
 {
-    if (m_handle >= 0)
+    if (m_handle >= 0) {
+        const std::lock_guard table(edflibTable());
         edfclose_file(m_handle);
+    }
     m_handle = -1;
     if (m_syncFd >= 0)
         ::close(m_syncFd);

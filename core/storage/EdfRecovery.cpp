@@ -11,8 +11,10 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include "core/storage/EdfLibTable.h"
 #include <algorithm>
 #include <cmath>
+
 #include <edflib.h>
 #include <memory>
 
@@ -67,6 +69,7 @@ void verifyReadable(const QString &copy, const EdfFileLayout &layout, EdfRepairR
             QStringLiteral("the result does not read back: %1").arg(e.text().replace(copy, original)));
     }
     auto header = std::make_unique<edf_hdr_struct>();
+    std::unique_lock table(edflibTable()); // open to close (EdfLibTable.h)
     if (edfopen_file_readonly(QFile::encodeName(copy).constData(), header.get(),
                               EDFLIB_READ_ALL_ANNOTATIONS) != 0)
         throw EdfFileError(QStringLiteral("EDFlib cannot open the result (error %1)").arg(header->filetype));
@@ -82,6 +85,7 @@ void verifyReadable(const QString &copy, const EdfFileLayout &layout, EdfRepairR
     }
     report.annotationsInFile = int(header->annotations_in_file);
     edfclose_file(header->handle);
+    table.unlock();
     if (!readable)
         throw EdfFileError(QStringLiteral("EDFlib cannot read every signal of the result"));
 }

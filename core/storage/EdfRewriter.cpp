@@ -6,9 +6,11 @@
 
 #include <QFile>
 
+#include "core/storage/EdfLibTable.h"
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+
 #include <edflib.h>
 #include <iterator>
 #include <memory>
@@ -38,12 +40,17 @@ class EdfReadHandle {
 public:
     explicit EdfReadHandle(const QString &path) : m_header(std::make_unique<edf_hdr_struct>())
     {
+        const std::lock_guard table(edflibTable());
         if (edfopen_file_readonly(QFile::encodeName(path).constData(), m_header.get(),
                                   EDFLIB_READ_ALL_ANNOTATIONS) != 0)
             throw EdfFileError(
                 QStringLiteral("%1: EDFlib cannot open it: %2").arg(path, openErrorText(m_header->filetype)));
     }
-    ~EdfReadHandle() { edfclose_file(m_header->handle); }
+    ~EdfReadHandle()
+    {
+        const std::lock_guard table(edflibTable());
+        edfclose_file(m_header->handle);
+    }
     EdfReadHandle(const EdfReadHandle &) = delete;
     EdfReadHandle &operator=(const EdfReadHandle &) = delete;
 

@@ -17,6 +17,8 @@ sare_add_qtest(tst_textfields SOURCES tst_textfields.cpp LIBS sare_storage)
 
 # EDF+ recorder and recovery (recorder helper's lines)
 sare_add_qtest(tst_edfrecorder SOURCES tst_edfrecorder.cpp EdfReadBack.h LIBS sare_storage)
+# Every EDFlib open and close through one mutex: the GUI records and reads on two threads
+sare_add_qtest(tst_edflibtable SOURCES tst_edflibtable.cpp LIBS sare_storage)
 sare_add_qtest(tst_edfrecovery SOURCES tst_edfrecovery.cpp EdfReadBack.h KilledRecording.h LIBS sare_storage)
 # Its CLI case skips when sare is not built (the asan preset builds core tests only), as tst_edfrecovery's do.
 sare_add_qtest(tst_edfrecoverysafety SOURCES tst_edfrecoverysafety.cpp EdfReadBack.h KilledRecording.h
