@@ -37,6 +37,17 @@ QString hexId(std::uint32_t id)
 
 } // namespace
 
+control::FrameRejectReason controllerRejectReason(RejectReason reason)
+{
+    switch (reason) {
+    case RejectReason::BadCrc: return control::FrameRejectReason::Crc;
+    case RejectReason::RepeatedCounter:
+    case RejectReason::SkippedCounter: return control::FrameRejectReason::Counter;
+    case RejectReason::WrongLength: return control::FrameRejectReason::Length;
+    default: return control::FrameRejectReason::Other;
+    }
+}
+
 const char *toString(RejectReason reason)
 {
     switch (reason) {

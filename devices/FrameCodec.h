@@ -20,6 +20,7 @@
 // writes into a payload buffer of the frame ID no one else holds, which the returned frame
 // shares. The first frames of each ID fill the counter tables and the buffers.
 
+#include "core/control/FaultCode.h"
 #include "devices/SuitMessages.h"
 #include "devices/SuitProtocol.h"
 
@@ -44,6 +45,8 @@ enum class RejectReason : std::uint8_t {
 };
 constexpr int kRejectReasonCount = 7;
 const char *toString(RejectReason reason);
+// What the assist controller counts a rejected frame as (AssistController::onFrameRejected).
+control::FrameRejectReason controllerRejectReason(RejectReason reason);
 
 struct CodecCounters {
     std::uint64_t accepted = 0;

@@ -36,18 +36,6 @@ ControllerState representative(HostState s)
     return ControllerState::Fault;
 }
 
-// As the control loop maps them (ControlLoop.cpp).
-control::FrameRejectReason rejectReasonOf(devices::RejectReason r)
-{
-    switch (r) {
-    case devices::RejectReason::BadCrc: return control::FrameRejectReason::Crc;
-    case devices::RejectReason::RepeatedCounter:
-    case devices::RejectReason::SkippedCounter: return control::FrameRejectReason::Counter;
-    case devices::RejectReason::WrongLength: return control::FrameRejectReason::Length;
-    default: return control::FrameRejectReason::Other;
-    }
-}
-
 struct LogReading {
     std::optional<HostState> host, hostBefore;
     control::TimeUs hostUs = -1;
@@ -88,7 +76,7 @@ RecordedSession readFrameLogSession(const QString &path)
                 ++r.otherFrames;
             } else {
                 ++r.rejected;
-                s.rejectedFrames.emplace_back(at(entry->epochUs), rejectReasonOf(d.reason));
+                s.rejectedFrames.emplace_back(at(entry->epochUs), devices::controllerRejectReason(d.reason));
             }
             continue;
         }

@@ -40,17 +40,6 @@ control::EStopSource estopSourceOf(devices::NodeId node)
     return control::EStopSource::External;
 }
 
-control::FrameRejectReason rejectReasonOf(devices::RejectReason r)
-{
-    switch (r) {
-    case devices::RejectReason::BadCrc: return control::FrameRejectReason::Crc;
-    case devices::RejectReason::RepeatedCounter:
-    case devices::RejectReason::SkippedCounter: return control::FrameRejectReason::Counter;
-    case devices::RejectReason::WrongLength: return control::FrameRejectReason::Length;
-    default: return control::FrameRejectReason::Other;
-    }
-}
-
 TimeUs microseconds(double ms)
 {
     return TimeUs(std::llround(ms * 1000.0));
@@ -245,7 +234,7 @@ void ControlLoop::onFrameRejected(devices::RejectReason reason, const QString &)
     if (reason == devices::RejectReason::UnknownId)
         return;
     const TimeUs now = enter(m_link.frameReceivedUs());
-    m_controller.onFrameRejected(rejectReasonOf(reason), now);
+    m_controller.onFrameRejected(devices::controllerRejectReason(reason), now);
     publish(true);
 }
 

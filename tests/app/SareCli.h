@@ -12,11 +12,18 @@ struct CliRun {
     QByteArray err;
 };
 
-inline CliRun runSare(const QStringList &args, int timeoutMs = 120000)
+// stdinBytes, when given, is written to the program's standard input, which is then closed.
+inline CliRun runSare(const QStringList &args, int timeoutMs = 120000, const QByteArray *stdinBytes = nullptr)
 {
     QProcess p;
     p.start(QStringLiteral(SARE_CLI_PATH), args);
     CliRun r;
+    if (stdinBytes) {
+        if (!p.waitForStarted())
+            return r;
+        p.write(*stdinBytes);
+        p.closeWriteChannel();
+    }
     if (!p.waitForFinished(timeoutMs)) {
         p.kill();
         p.waitForFinished();

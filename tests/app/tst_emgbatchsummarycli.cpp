@@ -51,22 +51,7 @@ void writeFile(const QString &path, const QByteArray &content)
 
 Run runSareWithStdin(const QStringList &args, const QByteArray &input)
 {
-    QProcess p;
-    p.start(QStringLiteral(SARE_CLI_PATH), args);
-    Run r;
-    if (!p.waitForStarted())
-        return r;
-    p.write(input);
-    p.closeWriteChannel();
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return runSare(args, 120000, &input);
 }
 
 QList<QByteArray> lines(const QByteArray &text)
