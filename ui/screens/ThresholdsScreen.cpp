@@ -158,9 +158,10 @@ ThresholdsScreen::ThresholdsScreen(SuitConnection &connection, storage::StudioDa
     split->setObjectName(QStringLiteral("thresholdsSplit"));
     split->addWidget(top);
     split->addWidget(bottom);
-    split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 1);
-    split->setSizes({1000, 1000});
+    // The parameter table is the screen's work: it keeps the larger part.
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    split->setSizes({3000, 2000});
 
     auto *stagedOnly = new QCheckBox(tr("Staged only"), this);
     stagedOnly->setObjectName(QStringLiteral("stagedOnlyCheck"));
