@@ -9,6 +9,7 @@
 #include "core/storage/StudioDatabase.h"
 #include "devices/LiveSignals.h"
 #include "devices/runtime/SuitSession.h"
+#include "tests/ui/ParameterTableEditing.h"
 #include "ui/LiveHistory.h"
 #include "ui/SuitConnection.h"
 #include "ui/WindowCapture.h"
@@ -83,17 +84,9 @@ struct Rig {
     // Types into the table's value editor as an operator would, then presses Enter.
     QString typeValue(const QString &key, const QString &typed)
     {
-        auto *table = find<QTableView>("parameterTable");
-        auto *proxy = qobject_cast<QSortFilterProxyModel *>(table->model());
-        auto *model = qobject_cast<ui::ParameterTableModel *>(proxy->sourceModel());
-        const QModelIndex index =
-            proxy->mapFromSource(model->index(model->rowOf(key), ui::ParameterTableModel::Value));
-        table->setCurrentIndex(index);
-        table->edit(index);
-        auto *editor = table->findChild<QLineEdit *>(QStringLiteral("parameterValueEditor"));
+        QLineEdit *editor = test::openValueEditor(find<QTableView>("parameterTable"), key);
         if (!editor)
             return QStringLiteral("no editor");
-        editor->selectAll();
         QTest::keyClicks(editor, typed);
         const QString whileTyping = text("editReason");
         QTest::keyClick(editor, Qt::Key_Return);

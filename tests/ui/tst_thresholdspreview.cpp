@@ -9,6 +9,7 @@
 
 #include "OperatorDayRig.h"
 #include "core/control/ControllerParameters.h"
+#include "tests/ui/ParameterTableEditing.h"
 #include "ui/preview/LiveHistorySession.h"
 #include "ui/preview/ThresholdsPreviewFeed.h"
 #include "ui/preview/WhatIfLiftTable.h"
@@ -66,17 +67,10 @@ struct PreviewDay {
     // Types into the parameter table's value editor as the operator would, then Enter.
     bool type(const QString &key, const QString &text, bool enter = true)
     {
-        auto *table = screen->findChild<QTableView *>(QStringLiteral("parameterTable"));
-        auto *proxy = qobject_cast<QSortFilterProxyModel *>(table->model());
-        auto *model = qobject_cast<ui::ParameterTableModel *>(proxy->sourceModel());
-        const QModelIndex index =
-            proxy->mapFromSource(model->index(model->rowOf(key), ui::ParameterTableModel::Value));
-        table->setCurrentIndex(index);
-        table->edit(index);
-        auto *editor = table->findChild<QLineEdit *>(QStringLiteral("parameterValueEditor"));
+        QLineEdit *editor =
+            test::openValueEditor(screen->findChild<QTableView *>(QStringLiteral("parameterTable")), key);
         if (!editor)
             return false;
-        editor->selectAll();
         QTest::keyClicks(editor, text);
         if (!enter)
             return true; // the editor stays open, as while the operator is still typing
