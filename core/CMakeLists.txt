@@ -17,7 +17,8 @@ add_subdirectory(fitting)
 add_subdirectory(trial)
 add_subdirectory(report)
 add_subdirectory(trialdb)
+add_subdirectory(study)
 
 add_library(sare_core INTERFACE)
 target_link_libraries(sare_core INTERFACE sare_model sare_emg sare_storage sare_control
-                                          sare_fitting sare_fitting_store sare_trial sare_report sare_trialdb)
+                                          sare_fitting sare_fitting_store sare_trial sare_report sare_trialdb sare_study)

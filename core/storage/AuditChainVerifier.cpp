@@ -5,6 +5,7 @@
 
 #include "core/storage/AuditKeyStore.h"
 #include "core/storage/AuditSeal.h"
+#include "core/storage/SqlDialect.h"
 #include "core/storage/SqlSupport.h"
 #include "core/storage/StudioSchema.h"
 
@@ -41,8 +42,41 @@ struct Verification {
     }
 };
 
+// On PostgreSQL a trigger is a pg_trigger row and its PL/pgSQL function (SqlDialect.h): it stands
+// for its SQLite definition when it is enabled, fires that function, and the function's body is
+// the one translated from the definition; otherwise what is there instead.
+std::optional<QString> postgresObjectSql(QSqlDatabase &db, const char *type, const QString &name,
+                                         QString *error)
+{
+    QSqlQuery q(db);
+    if (qstrcmp(type, "table") == 0) {
+        q.prepare(QStringLiteral("SELECT table_name FROM information_schema.tables WHERE table_schema = "
+                                 "current_schema() AND table_name = ?"));
+        q.addBindValue(name);
+        if (!sql::execPrepared(q, error) || !q.next())
+            return std::nullopt;
+        return name;
+    }
+    q.prepare(QStringLiteral("SELECT p.proname, p.prosrc, t.tgenabled FROM pg_trigger t JOIN pg_proc p ON "
+                             "p.oid = t.tgfoid WHERE t.tgname = ? AND NOT t.tgisinternal"));
+    q.addBindValue(name);
+    if (!sql::execPrepared(q, error) || !q.next())
+        return std::nullopt;
+    for (const AuditTrigger &t : auditTriggers()) {
+        if (t.name != name)
+            continue;
+        const sql::PostgresTrigger expected = sql::postgresTriggerOf(t.sql);
+        if (q.value(0).toString() == expected.function && q.value(1).toString() == expected.body &&
+            q.value(2).toString() == QLatin1String("O"))
+            return t.sql;
+    }
+    return q.value(1).toString();
+}
+
 std::optional<QString> objectSql(QSqlDatabase &db, const char *type, const QString &name, QString *error)
 {
+    if (sql::dialectOf(db) == sql::Dialect::Postgres)
+        return postgresObjectSql(db, type, name, error);
     QSqlQuery q(db);
     q.prepare(QStringLiteral("SELECT sql FROM sqlite_master WHERE type = ? AND name = ?"));
     q.addBindValue(QLatin1String(type));
@@ -210,7 +244,7 @@ AuditChainCheck verifyAuditChain(QSqlDatabase &db)
     QString error;
     QSqlQuery q(db);
     // One read transaction, so a row appended meanwhile cannot look like a broken head.
-    if (!sql::exec(q, QStringLiteral("BEGIN"), &error)) {
+    if (!sql::exec(q, sql::beginReadStatement(db), &error)) {
         Verification v;
         v.fail(0, tr("The audit trail cannot be read: %1").arg(error), false);
         return v.check;
@@ -226,7 +260,7 @@ AuditChainCheck verifyAuditChainAgainst(QSqlDatabase &db, const AuditHeadStamp &
     QString error;
     QSqlQuery q(db);
     Verification v;
-    if (!sql::exec(q, QStringLiteral("BEGIN"), &error)) {
+    if (!sql::exec(q, sql::beginReadStatement(db), &error)) {
         v.fail(0, tr("The audit trail cannot be read: %1").arg(error), false);
         return v.check;
     }

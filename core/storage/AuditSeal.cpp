@@ -2,6 +2,7 @@
 
 #include "core/storage/AuditKeyStore.h"
 #include "core/storage/AuditTrail.h"
+#include "core/storage/SqlDialect.h"
 #include "core/storage/SqlSupport.h"
 
 #include <QCoreApplication>
@@ -98,9 +99,13 @@ bool sealAuditTrail(QSqlDatabase &db, QString *error)
     if (!sql::execPrepared(q, error))
         return false;
     // After the seal: the head's own trigger would refuse an update that does not move it forward.
-    for (const AuditTrigger &t : auditTriggers())
-        if (!t.name.startsWith(QLatin1String("audit_trail_no_")) && !sql::exec(q, t.sql, error))
-            return false;
+    for (const AuditTrigger &t : auditTriggers()) {
+        if (t.name.startsWith(QLatin1String("audit_trail_no_")))
+            continue;
+        for (const QString &statement : sql::translate(t.sql, sql::dialectOf(db)))
+            if (!sql::exec(q, statement, error))
+                return false;
+    }
     return true;
 }
 

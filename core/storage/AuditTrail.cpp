@@ -156,7 +156,7 @@ QList<AuditRecord> readAuditTrail(QSqlDatabase &db, QString *error)
 std::optional<AuditHeadStamp> currentAuditHead(QSqlDatabase &db, QString *error)
 {
     QSqlQuery q(db);
-    if (!sql::exec(q, QStringLiteral("BEGIN"), error))
+    if (!sql::exec(q, sql::beginReadStatement(db), error))
         return std::nullopt;
     VerifiedAuditHead head;
     const AuditChainCheck check = verifyAuditChainInTransaction(db, &head);

@@ -34,7 +34,9 @@ set(SARE_STORAGE_RECORDER_SOURCES
   WorkerRegistry.h)
 # The studio database (issue 10): schema and migrations, workers, fittings, parameter sets, audit trail.
 set(SARE_STORAGE_STUDIO_SOURCES
+  SqlDialect.h SqlDialect.cpp
   SqlSupport.h SqlSupport.cpp
+  DatabaseLocation.h DatabaseLocation.cpp
   StudioSchema.h StudioSchema.cpp
   ShamScenarioMigration.h ShamScenarioMigration.cpp
   StudioFileIdentity.h StudioFileIdentity.cpp

@@ -1,5 +1,6 @@
 #include "core/storage/ShamScenarioMigration.h"
 
+#include "core/storage/SqlDialect.h"
 #include "core/storage/SqlSupport.h"
 
 #include <QSqlQuery>
@@ -15,6 +16,15 @@ const char *const kNewEnd = "'loaded-assisted', 'unloaded-sham', 'loaded-sham')"
 bool allowShamScenarios(QSqlDatabase &db, QString *error)
 {
     QSqlQuery q(db);
+    // PostgreSQL names a column's CHECK table_column_check and can replace it in place.
+    if (sql::dialectOf(db) == sql::Dialect::Postgres)
+        return sql::exec(
+            q,
+            QStringLiteral("ALTER TABLE scenario_runs DROP CONSTRAINT scenario_runs_scenario_check,"
+                           " ADD CONSTRAINT scenario_runs_scenario_check CHECK (scenario IN"
+                           " ('unloaded-unassisted', 'loaded-unassisted', 'unloaded-assisted', %1)")
+                .arg(QLatin1String(kNewEnd)),
+            error);
     if (!sql::exec(q,
                    QStringLiteral("SELECT sql FROM sqlite_master WHERE type = 'table' AND name = "
                                   "'scenario_runs'"),

@@ -1,5 +1,7 @@
 #include "core/storage/SqlSupport.h"
 
+#include "core/storage/SqlDialect.h"
+
 #include <QSqlError>
 
 namespace sare::storage::sql {
@@ -18,6 +20,12 @@ bool exec(QSqlQuery &q, const QString &statement, QString *error)
     if (error)
         *error = errorText(q);
     return false;
+}
+
+QString beginReadStatement(const QSqlDatabase &db)
+{
+    return dialectOf(db) == Dialect::Postgres ? QStringLiteral("BEGIN ISOLATION LEVEL REPEATABLE READ")
+                                              : QStringLiteral("BEGIN");
 }
 
 bool execPrepared(QSqlQuery &q, QString *error)
@@ -40,6 +48,15 @@ ImmediateTransaction::~ImmediateTransaction()
 bool ImmediateTransaction::begin(QString *error)
 {
     QSqlQuery q(m_db);
+    if (dialectOf(m_db) == Dialect::Postgres) {
+        // One writer at a time, as SQLite's write lock: a transaction-scoped advisory lock (held
+        // until COMMIT or ROLLBACK, or until the server sees the connection gone), so two
+        // processes never both read and then write on the strength of what they read.
+        if (!exec(q, QStringLiteral("BEGIN"), error))
+            return false;
+        m_open = true;
+        return exec(q, QStringLiteral("SELECT pg_advisory_xact_lock(%1)").arg(kStudioWriterLock), error);
+    }
     // BEGIN IMMEDIATE waits up to the busy timeout for another writer.
     if (!exec(q, QStringLiteral("BEGIN IMMEDIATE"), error))
         return false;

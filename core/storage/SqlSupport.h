@@ -2,7 +2,7 @@
 // Small helpers over Qt Sql for the studio database: run a statement and turn
 // a failure into one line of text, and an IMMEDIATE transaction (it takes the
 // write lock at once, so two processes never both read then write) that rolls
-// back unless committed.
+// back unless committed. Both work on SQLite and on PostgreSQL (SqlDialect.h).
 
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -20,8 +20,15 @@ inline QString notNull(const QString &text)
 }
 
 bool exec(QSqlQuery &q, const QString &statement, QString *error);
+// BEGIN of a transaction that only reads but must see one state throughout (the audit chain
+// and its head): SQLite's deferred BEGIN already does; PostgreSQL needs REPEATABLE READ.
+QString beginReadStatement(const QSqlDatabase &db);
 bool execPrepared(QSqlQuery &q, QString *error);
 
+// The advisory lock key every studio writer takes on PostgreSQL ('SARE' in ASCII).
+inline constexpr qint64 kStudioWriterLock = 0x53415245;
+
+// On PostgreSQL: BEGIN and the studio's advisory writer lock (kStudioWriterLock).
 class ImmediateTransaction {
 public:
     explicit ImmediateTransaction(QSqlDatabase &db) : m_db(db) {}

@@ -129,8 +129,9 @@ int StudioDatabase::latestSchemaVersion()
     return latestStudioSchemaVersion();
 }
 
-StudioDatabase::StudioDatabase(QString path, QString connectionName, bool readOnly)
-    : m_path(std::move(path)), m_connectionName(std::move(connectionName)), m_readOnly(readOnly)
+StudioDatabase::StudioDatabase(DatabaseLocation location, QString connectionName, bool readOnly)
+    : m_path(location.display()), m_location(std::move(location)),
+      m_connectionName(std::move(connectionName)), m_readOnly(readOnly)
 {
 }
 
@@ -155,20 +156,37 @@ std::unique_ptr<StudioDatabase> StudioDatabase::openFile(const QString &path, bo
     };
     if (path.trimmed().isEmpty())
         return fail(tr("no path given"));
-    if (const auto problem = readOnly ? checkReadableFile(path) : checkLocation(path))
-        return fail(*problem);
-    const QFileInfo info(path);
-    const bool fresh = !info.exists() || info.size() == 0;
-
-    std::unique_ptr<StudioDatabase> self(
-        new StudioDatabase(info.absoluteFilePath(), uniqueConnectionName(), readOnly));
-    if (!self->connect(&why))
-        return fail(why);
+    std::optional<DatabaseLocation> location = parseDatabaseLocation(path, &why);
+    if (!location) {
+        if (error)
+            *error = tr("Cannot open the studio database: %1").arg(why);
+        return nullptr;
+    }
+    std::unique_ptr<StudioDatabase> self;
+    bool fresh = false;
+    if (location->isPostgres()) {
+        self.reset(new StudioDatabase(*location, uniqueConnectionName(), readOnly));
+        if (!self->connectToServer(&why)) {
+            if (error)
+                *error = tr("Cannot open the studio database %1: %2").arg(self->m_path, why);
+            return nullptr;
+        }
+    } else {
+        if (const auto problem = readOnly ? checkReadableFile(path) : checkLocation(path))
+            return fail(*problem);
+        const QFileInfo info(path);
+        fresh = !info.exists() || info.size() == 0;
+        location->path = info.absoluteFilePath();
+        self.reset(new StudioDatabase(*location, uniqueConnectionName(), readOnly));
+        if (!self->connect(&why))
+            return fail(why);
+    }
     const std::optional<StudioFileIdentity> identity = identifyStudioFile(self->m_db, &why);
     if (!identity)
         return fail(why);
     if (identity->kind == StudioFileKind::Foreign)
-        return fail(foreignDatabaseMessage(path, *identity));
+        return fail(foreignDatabaseMessage(self->m_path, *identity));
+    fresh = fresh || (location->isPostgres() && identity->kind == StudioFileKind::Empty);
     if (readOnly ? !self->checkReadable(*identity, &why) : !self->prepareForWriting(*identity, fresh, &why))
         return fail(why);
     self->m_auditAtOpen = storage::verifyAuditChain(self->m_db);
@@ -208,8 +226,39 @@ bool StudioDatabase::connect(QString *error)
            (!m_readOnly || pragma(m_db, QStringLiteral("PRAGMA query_only = ON"), {}, error));
 }
 
+// Over QPSQL: the password, when one is needed, comes from libpq's PGPASSWORD or ~/.pgpass.
+bool StudioDatabase::connectToServer(QString *error)
+{
+    m_db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), m_connectionName);
+    if (!m_db.isValid()) {
+        *error = tr("the Qt PostgreSQL driver (QPSQL) is not available: install libqt6sql6-psql");
+        return false;
+    }
+    if (!m_location.host.isEmpty())
+        m_db.setHostName(m_location.host);
+    if (m_location.port > 0)
+        m_db.setPort(m_location.port);
+    if (!m_location.user.isEmpty())
+        m_db.setUserName(m_location.user);
+    m_db.setDatabaseName(m_location.database);
+    m_db.setConnectOptions(m_location.options);
+    if (!m_db.open()) {
+        *error = m_db.lastError().databaseText().trimmed();
+        if (error->isEmpty())
+            *error = m_db.lastError().text();
+        return false;
+    }
+    QSqlQuery q(m_db);
+    // The migrations' notices ("… will create implicit sequence") are not the operator's concern.
+    return sql::exec(q, QStringLiteral("SET client_min_messages = warning"), error) &&
+           (!m_readOnly ||
+            sql::exec(q, QStringLiteral("SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY"), error));
+}
+
 bool StudioDatabase::prepareForWriting(const StudioFileIdentity &identity, bool fresh, QString *error)
 {
+    if (m_location.isPostgres())
+        return migrateStudioSchema(m_db, latestStudioSchemaVersion(), error);
     // A new file is switched to WAL first: two programs may be creating it at once (enableWal).
     // An existing one is migrated first, in the journal mode it has, so that a migration that
     // fails rolls back to the bytes that were there.
@@ -230,7 +279,7 @@ bool StudioDatabase::checkReadable(const StudioFileIdentity &identity, QString *
 {
     if (identity.kind == StudioFileKind::Empty) {
         *error = tr("%1 is empty: it holds no studio database yet (sare fit, sare trial run --db or "
-                    "sare-studio --database create one)")
+                    "sare-studio --database create one; sare db push creates a study server's)")
                      .arg(m_path);
         return false;
     }

@@ -5,9 +5,12 @@
 // process can share a file. Each instance has its own Qt Sql connection and
 // must be used from the thread that opened it. The schema is versioned and
 // migrated on a writable open (StudioSchema.h); the trials issue extends it.
-// Another program's SQLite file is refused untouched (StudioFileIdentity.h).
+// Another program's SQLite file is refused untouched (StudioFileIdentity.h). The same schema
+// runs on a PostgreSQL server, opened by a postgresql:// URL wherever a file is taken
+// (DatabaseLocation.h, SqlDialect.h; docs/architecture.md "Studio database on PostgreSQL").
 
 #include "core/storage/AuditTrail.h"
+#include "core/storage/DatabaseLocation.h"
 #include "core/storage/StudioFileIdentity.h"
 #include "core/storage/WorkerRegistry.h"
 
@@ -34,6 +37,7 @@ public:
     static QString defaultPath();
     static int latestSchemaVersion();
 
+    // `path`: an SQLite file, or a postgresql:// URL (DatabaseLocation.h), for both opens.
     // Opens for reading and writing: creates the schema in a new or empty file, migrates a studio
     // database to the latest schema and marks it with its application_id (StudioFileIdentity.h).
     // nullptr with *error, the file unchanged, for a file that is not a database, another
@@ -47,7 +51,9 @@ public:
     StudioDatabase(const StudioDatabase &) = delete;
     StudioDatabase &operator=(const StudioDatabase &) = delete;
 
+    // The file, or the server URL without secrets (DatabaseLocation::display()).
     QString path() const { return m_path; }
+    bool isServer() const { return m_location.isPostgres(); }
     bool isReadOnly() const { return m_readOnly; }
     int schemaVersion() const;
     // This instance's connection, for the later issues' tables (same thread only).
@@ -74,13 +80,15 @@ public:
     const AuditChainCheck &auditChainAtOpen() const { return m_auditAtOpen; }
 
 private:
-    StudioDatabase(QString path, QString connectionName, bool readOnly);
+    StudioDatabase(DatabaseLocation location, QString connectionName, bool readOnly);
     static std::unique_ptr<StudioDatabase> openFile(const QString &path, bool readOnly, QString *error);
     bool connect(QString *error);
+    bool connectToServer(QString *error);
     bool prepareForWriting(const StudioFileIdentity &identity, bool fresh, QString *error);
     bool checkReadable(const StudioFileIdentity &identity, QString *error);
 
     QString m_path;
+    DatabaseLocation m_location;
     QString m_connectionName;
     bool m_readOnly = false;
     mutable QSqlDatabase m_db;

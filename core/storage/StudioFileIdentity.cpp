@@ -1,5 +1,6 @@
 #include "core/storage/StudioFileIdentity.h"
 
+#include "core/storage/SqlDialect.h"
 #include "core/storage/SqlSupport.h"
 
 #include <QCoreApplication>
@@ -42,10 +43,35 @@ bool hasStudioSchemaTable(QSqlDatabase &db, QString *error)
                .value_or(0) == 1;
 }
 
+// A server database has no application_id: its tables say what it is. Empty, or this program's
+// schema_version table with its first migration, or another program's.
+std::optional<StudioFileIdentity> identifyServerDatabase(QSqlDatabase &db, QString *error)
+{
+    StudioFileIdentity id;
+    QSqlQuery q(db);
+    if (!sql::exec(q,
+                   QStringLiteral("SELECT table_name FROM information_schema.tables WHERE table_schema = "
+                                  "current_schema() ORDER BY table_name"),
+                   error))
+        return std::nullopt;
+    while (q.next())
+        id.tables << q.value(0).toString();
+    if (id.tables.isEmpty()) {
+        id.kind = StudioFileKind::Empty;
+    } else if (id.tables.contains(QStringLiteral("schema_version"))) {
+        const std::optional<qint64> first =
+            singleNumber(db, QStringLiteral("SELECT count(*) FROM schema_version WHERE version = 1"), error);
+        id.kind = first.value_or(0) == 1 ? StudioFileKind::Studio : StudioFileKind::Foreign;
+    }
+    return id;
+}
+
 } // namespace
 
 std::optional<StudioFileIdentity> identifyStudioFile(QSqlDatabase &db, QString *error)
 {
+    if (sql::dialectOf(db) == sql::Dialect::Postgres)
+        return identifyServerDatabase(db, error);
     StudioFileIdentity id;
     // The first statement is where SQLite reads the header: "file is not a database" shows here.
     const std::optional<qint64> applicationId =
@@ -77,6 +103,11 @@ std::optional<StudioFileIdentity> identifyStudioFile(QSqlDatabase &db, QString *
 
 QString foreignDatabaseMessage(const QString &path, const StudioFileIdentity &identity)
 {
+    if (identity.applicationId == 0 && path.startsWith(QLatin1String("postgresql://")))
+        return QCoreApplication::translate("sare::storage::StudioDatabase",
+                                           "the PostgreSQL database %1 holds another program's tables (%2); "
+                                           "SARE Studio will not change it: give it a database of its own")
+            .arg(path, identity.tables.join(QStringLiteral(", ")));
     return QCoreApplication::translate("sare::storage::StudioDatabase",
                                        "%1 is an SQLite database of another program (application_id %2, "
                                        "tables: %3); SARE Studio will not change it")
@@ -89,6 +120,8 @@ QString foreignDatabaseMessage(const QString &path, const StudioFileIdentity &id
 
 bool markAsStudioDatabase(QSqlDatabase &db, QString *error)
 {
+    if (sql::dialectOf(db) == sql::Dialect::Postgres)
+        return true; // no application_id: the schema_version table is the mark
     QSqlQuery q(db);
     return sql::exec(q, QStringLiteral("PRAGMA application_id = %1").arg(studioApplicationId), error);
 }

@@ -1,0 +1,6 @@
+# Multi-site studies (docs/multisite.md): a study server's catalogue, the push of a site's
+# database to it (audit chain, rows with global ids, recordings by content hash).
+sare_core_library(sare_study
+  SOURCES
+  StudyCatalog.h StudyCatalog.cpp
+  LIBS sare_storage Qt6::Sql)
