@@ -3,6 +3,8 @@ sare_core_library(sare_report
   SOURCES
     TrialResult.h ReportProvenance.h
     TrialResultBuilder.h TrialResultBuilder.cpp
+    TrialGroupStatistics.h TrialGroupStatistics.cpp
+    PooledTrialResult.h PooledTrialResult.cpp
     TrialResultJson.h TrialResultJson.cpp TrialResultJsonReader.cpp
     TrialResultCsv.h TrialResultCsv.cpp
     SampleSizeEstimate.h SampleSizeEstimate.cpp

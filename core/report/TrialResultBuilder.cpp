@@ -1,6 +1,7 @@
 #include "core/report/TrialResultBuilder.h"
 
 #include "core/emg/EmgLiftAnalysis.h"
+#include "core/report/TrialGroupStatistics.h"
 
 #include <QSet>
 
@@ -54,14 +55,6 @@ std::optional<emg::PhaseEfficiency> phaseEfficiencyOf(const SubjectResult &s, Tr
     if (!a || !u || !a->detail || !u->detail)
         return std::nullopt;
     return emg::phaseEfficiency(*a->detail, *u->detail);
-}
-
-std::optional<emg::GroupPhaseEfficiency> groupPhaseOf(const std::vector<emg::PhaseEfficiency> &subjects,
-                                                      double confidenceLevel)
-{
-    if (subjects.empty())
-        return std::nullopt;
-    return emg::groupPhaseEfficiency(subjects, confidenceLevel);
 }
 
 } // namespace
@@ -221,8 +214,6 @@ TrialResult TrialResultBuilder::build(std::span<const SubjectInput> subjects) co
     result.confidenceLevel = m_confidenceLevel;
 
     QSet<QString> codes;
-    std::vector<emg::SubjectTrials> groupInput;
-    std::vector<emg::PhaseEfficiency> phaseLoaded, phaseUnloaded; // of the group's subjects
     for (const SubjectInput &input : subjects) {
         if (codes.contains(input.subject))
             throw std::invalid_argument("trial result: subject " + input.subject.toStdString() +
@@ -293,30 +284,13 @@ TrialResult TrialResultBuilder::build(std::span<const SubjectInput> subjects) co
         s.phaseLoaded = phaseEfficiencyOf(s, TrialScenario::LoadedAssisted, TrialScenario::LoadedUnassisted);
         s.phaseUnloaded =
             phaseEfficiencyOf(s, TrialScenario::UnloadedAssisted, TrialScenario::UnloadedUnassisted);
-        if (s.inGroup && s.phaseLoaded)
-            phaseLoaded.push_back(*s.phaseLoaded);
-        if (s.inGroup && s.phaseUnloaded)
-            phaseUnloaded.push_back(*s.phaseUnloaded);
-        if (s.inGroup)
-            groupInput.push_back({s.subject, *unloaded, *loaded});
-        else
+        if (!s.inGroup)
             excludeSubject(QStringLiteral("not in the group statistics: needs both load conditions"));
         result.subjects.push_back(s);
     }
 
-    if (!groupInput.empty()) {
-        const emg::GroupEfficiency g = emg::groupEfficiency(groupInput, m_confidenceLevel);
-        GroupResult group;
-        for (const emg::SubjectTrials &t : groupInput)
-            group.subjects.push_back(t.subject);
-        group.peakLoaded = g.peakLoaded;
-        group.peakUnloaded = g.peakUnloaded;
-        group.iemgLoaded = g.iemgLoaded;
-        group.iemgUnloaded = g.iemgUnloaded;
-        group.phaseLoaded = groupPhaseOf(phaseLoaded, m_confidenceLevel);
-        group.phaseUnloaded = groupPhaseOf(phaseUnloaded, m_confidenceLevel);
-        result.group = group;
-    }
+    // The one group step, shared with pooled study reports (TrialGroupStatistics.h).
+    result.group = groupResultOf(result.subjects, m_normalisation, m_confidenceLevel);
     return result;
 }
 

@@ -40,11 +40,24 @@ struct Row {
     }
     QString level, subject, scenario, attempt, lift, measure;
     QString value, n, sd, ciLow, ciHigh, t, df, p, included, note;
-    QString text() const
+    QString site; // a level "site" row's site; other rows look theirs up by subject
+    // With `sites`, the site first and the subject's own code (a pooled result's CSV).
+    QString text(const CsvSites *sites) const
     {
-        const QStringList f{level, subject, scenario, attempt, lift, measure, value,    n,
-                            sd,    ciLow,   ciHigh,   t,       df,   p,       included, note};
+        QString code = subject;
+        QString siteName = site;
+        if (sites && siteName.isEmpty()) {
+            const auto it = sites->subjects.constFind(subject);
+            if (it != sites->subjects.constEnd()) {
+                siteName = it->first;
+                code = it->second;
+            }
+        }
+        const QStringList f{level, code,  scenario, attempt, lift, measure, value,    n,
+                            sd,    ciLow, ciHigh,   t,       df,   p,       included, note};
         QStringList out;
+        if (sites)
+            out << field(siteName);
         for (const QString &s : f)
             out << field(s);
         return out.join(QLatin1Char(',')) + QLatin1Char('\n');
@@ -61,7 +74,7 @@ void summary(Row &r, const emg::SampleSummary &s)
 }
 
 // E_sham (ShamEfficiency.h) as rows of measure sham_efficiency.*: per subject, then across them.
-QString shamRows(const ShamEfficiency &sham)
+QString shamRows(const ShamEfficiency &sham, const CsvSites *sites)
 {
     const std::pair<const char *, std::optional<double> ShamSubject::*> perSubject[] = {
         {"peak_loaded", &ShamSubject::peakLoaded},
@@ -74,7 +87,7 @@ QString shamRows(const ShamEfficiency &sham)
             Row r(QStringLiteral("subject"), s.subject, {}, {}, {},
                   QStringLiteral("sham_efficiency.") + QLatin1String(measure));
             r.value = number(s.*field);
-            out += r.text();
+            out += r.text(sites);
         }
     const std::pair<const char *, const std::optional<emg::SampleSummary> *> across[] = {
         {"peak_loaded", &sham.peakLoaded},
@@ -86,17 +99,39 @@ QString shamRows(const ShamEfficiency &sham)
               QStringLiteral("sham_efficiency.") + QLatin1String(measure));
         if (*m)
             summary(r, **m);
-        out += r.text();
+        out += r.text(sites);
     }
     return out;
 }
 
-} // namespace
-
-QByteArray toCsv(const TrialResult &result)
+// The four E measures of a group: mean, n, SD, CI and the paired t-test.
+QString groupRows(const GroupResult &g, const QString &level, const QString &site, const CsvSites *sites)
 {
-    QString out = QStringLiteral(
-        "level,subject,scenario,attempt,lift,measure,value,n,sd,ci_low,ci_high,t,df,p,included,note\n");
+    QString out;
+    const auto group = [&](const QString &measure, const emg::MeasureResult &m) {
+        Row r(level, {}, {}, {}, {}, QStringLiteral("efficiency.") + measure);
+        r.site = site;
+        summary(r, m.efficiency);
+        if (m.tTest) {
+            r.t = number(m.tTest->t);
+            r.df = number(m.tTest->degreesOfFreedom);
+            r.p = number(m.tTest->pTwoSided);
+        }
+        out += r.text(sites);
+    };
+    group(QStringLiteral("peak_loaded"), g.peakLoaded);
+    group(QStringLiteral("peak_unloaded"), g.peakUnloaded);
+    group(QStringLiteral("iemg_loaded"), g.iemgLoaded);
+    group(QStringLiteral("iemg_unloaded"), g.iemgUnloaded);
+    return out;
+}
+
+QByteArray writeCsv(const TrialResult &result, const CsvSites *sites)
+{
+    QString out =
+        QString::fromLatin1(sites ? "site," : "") +
+        QStringLiteral(
+            "level,subject,scenario,attempt,lift,measure,value,n,sd,ci_low,ci_high,t,df,p,included,note\n");
     for (const SubjectResult &s : result.subjects) {
         for (const ScenarioResult &sc : s.scenarios) {
             const QString name = trial::scenarioName(sc.scenario);
@@ -108,7 +143,7 @@ QByteArray toCsv(const TrialResult &result)
                     r.value = number(peak ? l.peak : l.iemg);
                     r.included = l.included ? QStringLiteral("1") : QStringLiteral("0");
                     r.note = l.exclusion;
-                    out += r.text();
+                    out += r.text(sites);
                 }
             for (const bool peak : {true, false}) {
                 Row r(QStringLiteral("scenario"), s.subject, name, attempt, {},
@@ -117,7 +152,7 @@ QByteArray toCsv(const TrialResult &result)
                 if (m)
                     summary(r, *m);
                 r.note = sc.error;
-                out += r.text();
+                out += r.text(sites);
             }
         }
         const auto efficiency = [&](const QString &measure, const std::optional<emg::EfficiencyPair> &pair,
@@ -125,39 +160,41 @@ QByteArray toCsv(const TrialResult &result)
             Row r(QStringLiteral("subject"), s.subject, {}, {}, {}, QStringLiteral("efficiency.") + measure);
             if (pair)
                 r.value = number(peak ? pair->peak : pair->iemg);
-            out += r.text();
+            out += r.text(sites);
         };
         efficiency(QStringLiteral("peak_loaded"), s.loaded, true);
         efficiency(QStringLiteral("peak_unloaded"), s.unloaded, true);
         efficiency(QStringLiteral("iemg_loaded"), s.loaded, false);
         efficiency(QStringLiteral("iemg_unloaded"), s.unloaded, false);
     }
-    if (result.group) {
-        const auto group = [&](const QString &measure, const emg::MeasureResult &m) {
-            Row r(QStringLiteral("group"), {}, {}, {}, {}, QStringLiteral("efficiency.") + measure);
-            summary(r, m.efficiency);
-            if (m.tTest) {
-                r.t = number(m.tTest->t);
-                r.df = number(m.tTest->degreesOfFreedom);
-                r.p = number(m.tTest->pTwoSided);
-            }
-            out += r.text();
-        };
-        group(QStringLiteral("peak_loaded"), result.group->peakLoaded);
-        group(QStringLiteral("peak_unloaded"), result.group->peakUnloaded);
-        group(QStringLiteral("iemg_loaded"), result.group->iemgLoaded);
-        group(QStringLiteral("iemg_unloaded"), result.group->iemgUnloaded);
-    }
+    if (result.group)
+        out += groupRows(*result.group, QStringLiteral("group"), {}, sites);
+    if (sites)
+        for (const auto &[site, group] : sites->groups)
+            if (group)
+                out += groupRows(*group, QStringLiteral("site"), site, sites);
     if (hasShamRuns(result))
-        out += shamRows(shamEfficiencyOf(result));
+        out += shamRows(shamEfficiencyOf(result), sites);
     for (const Exclusion &e : result.exclusions) {
         Row r(QStringLiteral("exclusion"), e.subject,
               e.scenario ? trial::scenarioName(*e.scenario) : QString(), {},
               e.lift ? QString::number(e.lift) : QString());
         r.note = e.reason;
-        out += r.text();
+        out += r.text(sites);
     }
     return out.toUtf8();
+}
+
+} // namespace
+
+QByteArray toCsv(const TrialResult &result)
+{
+    return writeCsv(result, nullptr);
+}
+
+QByteArray toCsv(const TrialResult &result, const CsvSites &sites)
+{
+    return writeCsv(result, &sites);
 }
 
 } // namespace sare::report

@@ -9,14 +9,27 @@
 //   level subject:    measure efficiency.peak_loaded ... (eq. 9, fraction)
 //   level group:      measure efficiency.peak_loaded ...: value the mean, n, sd, CI, paired t-test
 //   level exclusion:  note the reason
+//   level site:       (pooled study results only) as level group, over one site's subjects
 // Numbers carry all the digits of a double (17 significant), empty when absent.
 
 #include "core/report/TrialResult.h"
 
 #include <QByteArray>
+#include <QHash>
+
+#include <utility>
 
 namespace sare::report {
 
 QByteArray toCsv(const TrialResult &result);
+
+// A pooled study result (docs/reports.md, "Pooled reports"): `site` as the first column, each
+// row's subject by its own code beside it, and after the group a level `site` row per site and
+// E measure with that site's own group statistics.
+struct CsvSites {
+    QHash<QString, std::pair<QString, QString>> subjects; // pooled label -> (site, subject code)
+    std::vector<std::pair<QString, std::optional<GroupResult>>> groups; // per site, in order
+};
+QByteArray toCsv(const TrialResult &result, const CsvSites &sites);
 
 } // namespace sare::report

@@ -1,7 +1,7 @@
 #include "core/report/TrialResultJson.h"
 
-#include "core/report/SampleSizeEstimate.h"
 #include "core/report/LiftDetailJson.h"
+#include "core/report/SampleSizeEstimate.h"
 #include "core/report/ShamEfficiency.h"
 
 #include <QJsonArray>
@@ -118,6 +118,21 @@ QJsonObject scenarioJson(const ScenarioResult &r)
 
 } // namespace
 
+QJsonObject groupJson(const GroupResult &group)
+{
+    QJsonArray codes;
+    for (const QString &c : group.subjects)
+        codes.append(c);
+    QJsonObject g{{"n", int(group.subjects.size())},
+                  {"subjects", codes},
+                  {"efficiency", QJsonObject{{"peak_loaded", measureJson(group.peakLoaded)},
+                                             {"peak_unloaded", measureJson(group.peakUnloaded)},
+                                             {"iemg_loaded", measureJson(group.iemgLoaded)},
+                                             {"iemg_unloaded", measureJson(group.iemgUnloaded)}}}};
+    insertGroupPhaseEfficiency(g, group);
+    return g;
+}
+
 QJsonObject toJson(const TrialResult &result)
 {
     QJsonArray subjects;
@@ -134,21 +149,7 @@ QJsonObject toJson(const TrialResult &result)
         insertSubjectPhaseEfficiency(subject, s);
         subjects.append(subject);
     }
-    QJsonValue group;
-    if (result.group) {
-        QJsonArray codes;
-        for (const QString &c : result.group->subjects)
-            codes.append(c);
-        QJsonObject g{
-            {"n", int(result.group->subjects.size())},
-            {"subjects", codes},
-            {"efficiency", QJsonObject{{"peak_loaded", measureJson(result.group->peakLoaded)},
-                                       {"peak_unloaded", measureJson(result.group->peakUnloaded)},
-                                       {"iemg_loaded", measureJson(result.group->iemgLoaded)},
-                                       {"iemg_unloaded", measureJson(result.group->iemgUnloaded)}}}};
-        insertGroupPhaseEfficiency(g, *result.group);
-        group = g;
-    }
+    const QJsonValue group = result.group ? QJsonValue(groupJson(*result.group)) : QJsonValue();
     QJsonArray exclusions;
     for (const Exclusion &e : result.exclusions)
         exclusions.append(QJsonObject{

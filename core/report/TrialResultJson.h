@@ -14,6 +14,8 @@ namespace sare::report {
 inline constexpr int kTrialResultJsonVersion = 1;
 
 QJsonObject toJson(const TrialResult &result);
+// results.json's "group": n, subjects, per E measure mean, SD, CI, t-test and sample size.
+QJsonObject groupJson(const GroupResult &group);
 
 // The model back from what toJson wrote (e.g. stored in a database), so a
 // report can be printed again from the same numbers: toJson(fromJson(j)) == j.
