@@ -52,7 +52,8 @@ add_library(sare_report_pdf STATIC
   report/ReportFigureData.h report/ReportFigureData.cpp
   report/ReportPainting.h report/ReportPainting.cpp
   report/PdfPageFlow.h report/PdfPageFlow.cpp
-  report/EfficiencyReportPdf.h report/EfficiencyReportPdf.cpp)
+  report/EfficiencyReportPdf.h report/EfficiencyReportPdf.cpp
+  report/PooledReportTables.h report/PooledReportTables.cpp)
 target_include_directories(sare_report_pdf PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sare_report_pdf PUBLIC sare_report Qt6::Gui PRIVATE sare_build_flags)
 target_link_libraries(sare_ui PUBLIC sare_report_pdf)

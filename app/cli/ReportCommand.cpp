@@ -10,6 +10,7 @@
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
+#include "app/cli/PooledReport.h"
 #include "app/cli/SafeOutputFile.h"
 
 #include "core/report/TrialResultCsv.h"
@@ -43,6 +44,8 @@ const char *const kReportUsage = R"(usage: sare report --input results.json|DIR 
                    [--page-size a4|letter] [--force] [--json]
        sare report --db FILE --session ID --out DIR [--recompute] [--page-size a4|letter]
                    [--force] [--json]
+       sare report --db FILE|URL --study NAME [--site S]... --out DIR [--page-size a4|letter]
+                   [--force] [--json]
 
 Prints the assist efficiency report of a trial from the results.json that
 `sare trial run` wrote (DIR: a trial output directory holding results.json):
@@ -56,7 +59,12 @@ studio database FILE stored (`sare trial run --db`, `sare trial list` names
 the sessions) goes to DIR/report.pdf, DIR/results.csv and DIR/results.json;
 when an external EMG file was attached to one of its runs since that result
 (`sare trial attach-emg`), or with --recompute, the session is analysed again
-from its recordings and the new result is stored too.
+from its recordings and the new result is stored too. With --study, the
+report pools the latest stored result of every session of that study on the
+study database (an SQLite file or a postgresql:// server), or of the sites
+named by --site: subjects labelled SITE/SUBJECT, E over all of them, the site
+as a column and a per-site breakdown; sessions without a result are listed as
+skipped.
 No output replaces an existing file unless --force, and never the input.
 --json prints the paths, the page count and the result model on stdout.)";
 
@@ -67,6 +75,8 @@ struct ReportOptions {
     QString db; // with session and outDir instead of input, pdf and csv
     qint64 session = 0;
     QString outDir;
+    QString study; // --db with --study: a pooled study report (PooledReportCommand.cpp)
+    QStringList sites;
     QPageSize::PageSizeId pageSize = QPageSize::A4;
     bool force = false;
     bool json = false;
@@ -78,7 +88,7 @@ ReportOptions parse(const QStringList &args, bool &help)
     const CommandLine cl(args,
                          {QStringLiteral("input"), QStringLiteral("pdf"), QStringLiteral("csv"),
                           QStringLiteral("page-size"), QStringLiteral("db"), QStringLiteral("session"),
-                          QStringLiteral("out")},
+                          QStringLiteral("out"), QStringLiteral("study"), QStringLiteral("site")},
                          {QStringLiteral("force"), QStringLiteral("json"), QStringLiteral("help"),
                           QStringLiteral("recompute")});
     help = cl.flag(QStringLiteral("help"));
@@ -94,12 +104,22 @@ ReportOptions parse(const QStringList &args, bool &help)
         o.db = cl.requiredText(QStringLiteral("db"));
         if (o.db.trimmed().isEmpty())
             throw UsageError(QStringLiteral("--db needs a database file"));
-        if (!cl.has(QStringLiteral("session")))
-            throw UsageError(QStringLiteral("--db needs --session ID (sare trial list names them)"));
-        o.session = cl.integer(QStringLiteral("session"), 0, 1, 1'000'000'000);
+        if (cl.has(QStringLiteral("study"))) {
+            readStudyOptions(cl, o.study, o.sites);
+        } else {
+            if (cl.has(QStringLiteral("site")))
+                throw UsageError(QStringLiteral("--site goes with --study"));
+            if (!cl.has(QStringLiteral("session")))
+                throw UsageError(
+                    QStringLiteral("--db needs --session ID (sare trial list names them) or --study NAME"));
+            o.session = cl.integer(QStringLiteral("session"), 0, 1, 1'000'000'000);
+            o.recompute = cl.flag(QStringLiteral("recompute"));
+        }
         o.outDir = cl.requiredText(QStringLiteral("out"));
-        o.recompute = cl.flag(QStringLiteral("recompute"));
     } else {
+        for (const char *other : {"study", "site"})
+            if (cl.has(QString::fromLatin1(other)))
+                throw UsageError(QStringLiteral("--%1 goes with --db").arg(other));
         if (cl.flag(QStringLiteral("recompute")))
             throw UsageError(QStringLiteral("--recompute goes with --db"));
         o.input = cl.requiredText(QStringLiteral("input"));
@@ -195,6 +215,8 @@ report::TrialResult readSessionResult(const QString &dbPath, qint64 sessionId, b
     return parseResult(results.last().json, QStringLiteral("session %1's result").arg(sessionId));
 }
 
+} // namespace
+
 QString efficiencyText(const report::TrialResult &result)
 {
     using report::ReportText;
@@ -218,6 +240,8 @@ QString efficiencyText(const report::TrialResult &result)
     }
     return text;
 }
+
+namespace {
 
 void writeFile(const QString &path, const QStringList &inputs, bool force, const QByteArray &bytes)
 {
@@ -297,6 +321,8 @@ int runReport(const QStringList &args)
     try {
         QElapsedTimer clock;
         clock.start();
+        if (!o.study.isEmpty())
+            return reportStudy({o.db, o.study, o.sites, o.outDir, o.pageSize, o.force, o.json}, clock);
         if (!o.db.isEmpty())
             return reportSession(o, clock);
         QString input = o.input;

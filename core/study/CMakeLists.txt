@@ -4,3 +4,8 @@ sare_core_library(sare_study
   SOURCES
   StudyCatalog.h StudyCatalog.cpp
   LIBS sare_storage Qt6::Sql)
+# The sessions of a study with their stored results, for a pooled report (docs/reports.md).
+sare_core_library(sare_study_report
+  SOURCES
+  StudyReportSource.h StudyReportSource.cpp
+  LIBS sare_study sare_report)

@@ -65,6 +65,8 @@ if(SARE_BUILD_GUI)
   sare_add_qtest(tst_reportcli SOURCES tst_reportcli.cpp LIBS sare_report LABEL app)
   # sare report prints E_sham of a trial with sham runs, in its text and the PDF (issue 19)
   sare_add_qtest(tst_reportshamcli SOURCES tst_reportshamcli.cpp LIBS Qt6::Core LABEL app TIMEOUT 900)
+  # sare report --study: the report pooled across a multi-site study's sessions (issue 22, pooled helper)
+  sare_add_qtest(tst_pooledreportcli SOURCES tst_pooledreportcli.cpp LIBS sare_trial Qt6::Sql LABEL app TIMEOUT 600)
 endif()
 if(SARE_BUILD_GUI)
   # sare trial resume writes report.pdf only where it has the report (the GUI build's ui/report);

@@ -80,7 +80,8 @@ QList<QStringList> provenanceRows(const ReportProvenance &p)
 
 void titleBlock(PdfPageFlow &flow, const TrialResult &result, const ReportContext &context)
 {
-    flow.title(ReportText::tr("Assist efficiency report"));
+    flow.title(context.pooled ? ReportText::tr("Assist efficiency report, pooled across sites")
+                              : ReportText::tr("Assist efficiency report"));
     int lifts = 0;
     int included = 0;
     for (const SubjectResult &s : result.subjects)
@@ -91,6 +92,8 @@ void titleBlock(PdfPageFlow &flow, const TrialResult &result, const ReportContex
     QList<QStringList> rows{
         {ReportText::tr("Protocol"), result.protocol.isEmpty() ? ReportText::dash() : result.protocol}};
     rows += provenanceRows(context.provenance);
+    if (context.pooled)
+        rows += PooledReportText::titleRows(*context.pooled, context.pooledSource);
     rows += QList<QStringList>{
         {ReportText::tr("Report generated"),
          context.generated.toString(QStringLiteral("yyyy-MM-dd HH:mm t"))},
@@ -206,7 +209,8 @@ int render(const TrialResult &result, const ReportContext &context, int totalPag
     writer.setCreator(ReportText::tr("SARE Studio %1").arg(context.softwareVersion));
     PageFrame frame;
     frame.headerLeft = ReportText::tr("SARE Studio · assist efficiency report");
-    frame.headerRight = result.protocol;
+    frame.headerRight =
+        context.pooled ? ReportText::tr("Study %1").arg(context.pooledSource.study) : result.protocol;
     frame.footerLeft =
         ReportText::tr("Generated %1 · SARE Studio %2")
             .arg(context.generated.toString(QStringLiteral("yyyy-MM-dd HH:mm")), context.softwareVersion);
@@ -215,7 +219,12 @@ int render(const TrialResult &result, const ReportContext &context, int totalPag
     titleBlock(flow, result, context);
     flow.table(ReportText::groupTable(result));
     barChart(flow, result);
-    flow.table(ReportText::subjectTable(result));
+    if (context.pooled) {
+        flow.table(PooledReportText::subjectTable(*context.pooled));
+        flow.table(PooledReportText::siteTable(*context.pooled));
+    } else {
+        flow.table(ReportText::subjectTable(result));
+    }
     // The placebo control beside E, only when the trial ran it (docs/reports.md, "Sham control").
     if (const ReportTable sham = ReportText::shamTable(result); !sham.rows.isEmpty())
         flow.table(sham);

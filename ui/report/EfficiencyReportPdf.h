@@ -8,8 +8,10 @@
 // the analysis settings. Every number comes from the TrialResult through
 // ReportText, as on the Reports screen. Needs a QGuiApplication (fonts).
 
+#include "core/report/PooledTrialResult.h"
 #include "core/report/ReportProvenance.h"
 #include "core/report/TrialResult.h"
+#include "ui/report/PooledReportTables.h"
 
 #include <QByteArray>
 #include <QDateTime>
@@ -25,6 +27,11 @@ struct ReportContext {
     QPageSize::PageSizeId pageSize = QPageSize::A4;
     // The trials' date, operator, worker, parameter set and repeated runs (title block).
     ReportProvenance provenance;
+    // A pooled study report (docs/reports.md, "Pooled reports"): the result rendered is
+    // pooled->pooled; the title names the study and its sessions, the per-subject table gets the
+    // site as a column and the per-site breakdown follows it. Not owned.
+    const PooledTrialResult *pooled = nullptr;
+    PooledReportSource pooledSource;
 };
 
 struct RenderedReport {
