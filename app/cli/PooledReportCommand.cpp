@@ -9,18 +9,14 @@
 #include "app/cli/Output.h"
 #include "app/cli/SafeOutputFile.h"
 
-#include "core/report/PooledTrialResult.h"
-#include "core/report/TrialResultCsv.h"
-#include "core/report/TrialResultJson.h"
+#include "core/report/PooledTrialResultWriters.h"
 #include "core/storage/DatabaseLocation.h"
-#include "core/storage/StudioDatabase.h"
 #include "core/study/StudyReportSource.h"
 #include "ui/report/EfficiencyReportPdf.h"
 #include "ui/report/PooledReportTables.h"
 
 #include <QDir>
 #include <QFileInfo>
-#include <QJsonArray>
 #include <QJsonDocument>
 
 #include <stdexcept>
@@ -32,73 +28,6 @@ namespace {
 std::runtime_error failure(const QString &message)
 {
     return std::runtime_error(message.toStdString());
-}
-
-study::StudyReportSources loadSources(const StudyReportOptions &o)
-{
-    if (!storage::databaseExists(o.db))
-        throw failure(QStringLiteral("%1: no such database").arg(o.db));
-    QString error;
-    const auto db = storage::StudioDatabase::openReadOnly(o.db, &error);
-    if (!db)
-        throw failure(error);
-    std::optional<study::StudyReportSources> sources =
-        study::loadStudyReportSources(*db, o.study, o.sites, &error);
-    if (!sources)
-        throw failure(QStringLiteral("%1: %2").arg(storage::databaseDisplayName(o.db), error));
-    return std::move(*sources);
-}
-
-QStringList skippedLines(const study::StudyReportSources &s)
-{
-    QStringList lines;
-    for (const study::SkippedStudySession &k : s.skipped)
-        lines << study::skippedSessionText(k);
-    return lines;
-}
-
-// results.json: the pooled result, then "study", "sites" (each site's sessions, subjects and own
-// group), "sessions" (the sources with their site and uid) and "skipped_sessions".
-QJsonObject pooledJson(const report::PooledTrialResult &p, const study::StudyReportSources &s)
-{
-    QJsonObject out = report::toJson(p.pooled);
-    QJsonArray sites;
-    for (const report::SiteBreakdown &b : p.sites) {
-        QJsonArray sessions;
-        for (qint64 id : b.sessions)
-            sessions.append(id);
-        sites.append(
-            QJsonObject{{"site", b.site},
-                        {"sessions", sessions},
-                        {"subjects", b.subjects},
-                        {"group", b.group ? QJsonValue(report::groupJson(*b.group)) : QJsonValue()}});
-    }
-    QJsonArray sessions;
-    for (const report::PooledSession &ps : p.sessions)
-        sessions.append(QJsonObject{{"site", ps.site},
-                                    {"session", ps.sessionId},
-                                    {"uid", ps.uid},
-                                    {"protocol", ps.protocol},
-                                    {"subjects", ps.subjects}});
-    QJsonArray skipped;
-    for (const study::SkippedStudySession &k : s.skipped)
-        skipped.append(
-            QJsonObject{{"site", k.site}, {"session", k.sessionId}, {"uid", k.uid}, {"reason", k.reason}});
-    out.insert("study", s.study.name);
-    out.insert("sites", sites);
-    out.insert("sessions", sessions);
-    out.insert("skipped_sessions", skipped);
-    return out;
-}
-
-report::CsvSites csvSites(const report::PooledTrialResult &p)
-{
-    report::CsvSites sites;
-    for (std::size_t i = 0; i < p.origin.size() && i < p.pooled.subjects.size(); ++i)
-        sites.subjects.insert(p.pooled.subjects[i].subject, {p.origin[i].site, p.origin[i].subject});
-    for (const report::SiteBreakdown &b : p.sites)
-        sites.groups.emplace_back(b.site, b.group);
-    return sites;
 }
 
 QString siteText(const report::PooledTrialResult &p)
@@ -150,21 +79,16 @@ int reportStudy(const StudyReportOptions &o, QElapsedTimer &clock)
     for (const QString &path : {pdfPath, csvPath, jsonPath})
         SafeOutputFile::check(path, inputs, o.force);
 
-    const study::StudyReportSources sources = loadSources(o);
-    const QStringList skipped = skippedLines(sources);
-    for (const QString &line : skipped)
-        std::fprintf(stderr, "sare report: skipped %s\n", qPrintable(line));
-    if (sources.sources.empty())
-        throw failure(
-            QStringLiteral("study %1%2 has no session with a stored result%3")
-                .arg(sources.study.name,
-                     o.sites.isEmpty() ? QString() : QStringLiteral(" (sites %1)").arg(o.sites.join(", ")),
-                     skipped.isEmpty() ? QString() : QStringLiteral(": ") + skipped.join("; ")));
-    report::PooledTrialResult pooled;
-    try {
-        pooled = report::poolTrialResults(sources.sources);
-    } catch (const std::invalid_argument &e) {
-        throw failure(QStringLiteral("study %1: %2").arg(sources.study.name, QString::fromUtf8(e.what())));
+    QString error;
+    const std::optional<study::StudyReport> built = study::buildStudyReport(o.db, o.study, o.sites, &error);
+    if (!built)
+        throw failure(error);
+    const study::StudyReportSources &sources = built->sources;
+    const report::PooledTrialResult &pooled = built->pooled;
+    QStringList skipped;
+    for (const study::SkippedStudySession &k : sources.skipped) {
+        skipped << study::skippedSessionText(k);
+        std::fprintf(stderr, "sare report: skipped %s\n", qPrintable(skipped.last()));
     }
 
     report::ReportContext context;
@@ -177,9 +101,9 @@ int reportStudy(const StudyReportOptions &o, QElapsedTimer &clock)
     const report::RenderedReport pdf = report::renderEfficiencyReport(pooled.pooled, context);
     if (!QDir().mkpath(o.outDir))
         throw failure(QStringLiteral("cannot create %1").arg(o.outDir));
-    const QJsonObject resultJson = pooledJson(pooled, sources);
+    const QJsonObject resultJson = study::studyReportJson(*built);
     writeFile(jsonPath, inputs, o.force, QJsonDocument(resultJson).toJson());
-    writeFile(csvPath, inputs, o.force, report::toCsv(pooled.pooled, csvSites(pooled)));
+    writeFile(csvPath, inputs, o.force, report::pooledToCsv(pooled));
     writeFile(pdfPath, inputs, o.force, pdf.pdf);
     const double seconds = double(clock.nsecsElapsed()) * 1e-9;
     if (o.json) {

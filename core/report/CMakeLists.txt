@@ -4,7 +4,7 @@ sare_core_library(sare_report
     TrialResult.h ReportProvenance.h
     TrialResultBuilder.h TrialResultBuilder.cpp
     TrialGroupStatistics.h TrialGroupStatistics.cpp
-    PooledTrialResult.h PooledTrialResult.cpp
+    PooledTrialResult.h PooledTrialResult.cpp PooledTrialResultWriters.h PooledTrialResultWriters.cpp
     TrialResultJson.h TrialResultJson.cpp TrialResultJsonReader.cpp
     TrialResultCsv.h TrialResultCsv.cpp
     SampleSizeEstimate.h SampleSizeEstimate.cpp

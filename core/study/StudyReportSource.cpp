@@ -1,9 +1,12 @@
 #include "core/study/StudyReportSource.h"
 
+#include "core/report/PooledTrialResultWriters.h"
 #include "core/report/TrialResultJson.h"
+#include "core/storage/DatabaseLocation.h"
 #include "core/storage/TrialStore.h"
 
 #include <QCoreApplication>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
 
@@ -67,6 +70,60 @@ std::optional<StudyReportSources> loadStudyReportSources(storage::StudioDatabase
         }
         out.sources.push_back({ref.site, ref.sessionId, ref.uid, std::move(*result)});
     }
+    return out;
+}
+
+std::optional<StudyReport> buildStudyReport(const QString &database, const QString &studyName,
+                                            const QStringList &siteNames, QString *error)
+{
+    if (!storage::databaseExists(database)) {
+        *error = tr("%1: no such database").arg(database);
+        return std::nullopt;
+    }
+    QString why;
+    std::optional<StudyReportSources> sources;
+    {
+        const auto db = storage::StudioDatabase::openReadOnly(database, &why);
+        if (!db) {
+            *error = why;
+            return std::nullopt;
+        }
+        sources = loadStudyReportSources(*db, studyName, siteNames, &why);
+    }
+    if (!sources) {
+        *error = tr("%1: %2").arg(storage::databaseDisplayName(database), why);
+        return std::nullopt;
+    }
+    if (sources->sources.empty()) {
+        QStringList skipped;
+        for (const SkippedStudySession &k : sources->skipped)
+            skipped << skippedSessionText(k);
+        *error = tr("study %1%2 has no session with a stored result%3")
+                     .arg(sources->study.name,
+                          siteNames.isEmpty() ? QString()
+                                              : tr(" (sites %1)").arg(siteNames.join(QStringLiteral(", "))),
+                          skipped.isEmpty() ? QString()
+                                            : QStringLiteral(": ") + skipped.join(QStringLiteral("; ")));
+        return std::nullopt;
+    }
+    try {
+        report::PooledTrialResult pooled = report::poolTrialResults(sources->sources);
+        return StudyReport{std::move(*sources), std::move(pooled)};
+    } catch (const std::invalid_argument &e) {
+        *error = tr("study %1: %2").arg(sources->study.name, QString::fromUtf8(e.what()));
+        return std::nullopt;
+    }
+}
+
+QJsonObject studyReportJson(const StudyReport &report)
+{
+    QJsonObject out = report::pooledToJson(report.pooled);
+    QJsonArray skipped;
+    for (const SkippedStudySession &k : report.sources.skipped)
+        skipped.append(
+            QJsonObject{{"site", k.site}, {"session", k.sessionId}, {"uid", k.uid}, {"reason", k.reason}});
+    out.insert("study", report.sources.study.name);
+    out.insert("skipped_sessions", skipped);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "core/storage/StudioDatabase.h"
 #include "core/study/StudyCatalog.h"
 
+#include <QJsonObject>
 #include <QList>
 #include <QString>
 #include <QStringList>
@@ -38,6 +39,20 @@ struct StudyReportSources {
 std::optional<StudyReportSources> loadStudyReportSources(storage::StudioDatabase &db,
                                                          const QString &studyName,
                                                          const QStringList &siteNames, QString *error);
+
+// A pooled study report, loaded and pooled (report::poolTrialResults): what `sare report --study`
+// and the Reports screen show.
+struct StudyReport {
+    StudyReportSources sources;
+    report::PooledTrialResult pooled;
+};
+// nullopt with *error in words: what loadStudyReportSources refuses, no session with a result
+// (naming the skipped ones), or results that cannot be pooled. Opens `database` (a file or a
+// postgresql:// URL) read-only on the calling thread and closes it again.
+std::optional<StudyReport> buildStudyReport(const QString &database, const QString &studyName,
+                                            const QStringList &siteNames, QString *error);
+// results.json of a study report: report::pooledToJson plus "study" and "skipped_sessions".
+QJsonObject studyReportJson(const StudyReport &report);
 
 // One line per skipped session: "session 4 (site B, uid …): no result stored yet".
 QString skippedSessionText(const SkippedStudySession &s);
