@@ -64,7 +64,9 @@ target_sources(sare_ui PRIVATE
   report/StoredSessionPicker.h report/StoredSessionPicker.cpp
   report/StoredRunEmgPanel.h report/StoredRunEmgPanel.cpp
   report/StoredLiftExclusionPanel.h report/StoredLiftExclusionPanel.cpp
-  screens/ReportsScreen.h screens/ReportsScreen.cpp screens/ReportsScreenAnalysis.cpp)
+  screens/ReportsScreen.h screens/ReportsScreen.cpp screens/ReportsScreenAnalysis.cpp
+  report/StudyReportDialog.h report/StudyReportDialog.cpp screens/ReportsScreenStudy.cpp)
+target_link_libraries(sare_ui PUBLIC sare_study_report)
 # Trials screen (issue 11): the live trial driver and its screen.
 target_sources(sare_ui PRIVATE
   trial/LiveTrialDriver.h trial/LiveTrialDriver.cpp

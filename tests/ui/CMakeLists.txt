@@ -22,6 +22,8 @@ sare_add_qtest(tst_timeplotstack SOURCES tst_timeplotstack.cpp LIBS sare_ui LABE
 # Trial report (issue 11, report helper's lines)
 sare_add_qtest(tst_efficiencyreportpdf SOURCES tst_efficiencyreportpdf.cpp LIBS sare_report_pdf LABEL ui)
 sare_add_qtest(tst_reportsscreen SOURCES tst_reportsscreen.cpp LIBS sare_ui LABEL ui)
+# The Reports screen's report pooled across a multi-site study's sites (issue 22, pooled helper)
+sare_add_qtest(tst_reportsscreenstudy SOURCES tst_reportsscreenstudy.cpp LIBS sare_ui Qt6::Sql LABEL ui)
 # The Reports screen's bar chart and the fitting's calibration plot on Qwt (issue 20)
 sare_add_qtest(tst_efficiencybarplot SOURCES tst_efficiencybarplot.cpp PlotDarkPalette.h LIBS sare_ui LABEL ui)
 sare_add_qtest(tst_calibrationplot SOURCES tst_calibrationplot.cpp PlotDarkPalette.h LIBS sare_ui LABEL ui)

@@ -41,17 +41,21 @@ ReportTable PooledReportText::siteTable(const PooledTrialResult &pooled)
             r.append(g ? measureCell(groupMeasure(*g, m)) : ReportText::dash());
         return r;
     };
+    const auto ids = [](const std::vector<qint64> &sessions) {
+        QStringList list;
+        for (qint64 id : sessions)
+            list << QString::number(id);
+        return list.join(QStringLiteral(", "));
+    };
     int allSubjects = 0;
+    std::vector<qint64> allSessions;
     for (const SiteBreakdown &s : pooled.sites) {
-        QStringList ids;
-        for (qint64 id : s.sessions)
-            ids << QString::number(id);
-        t.rows.append(row(s.site, ids.join(QStringLiteral(", ")), s.subjects, s.group));
+        t.rows.append(row(s.site, ids(s.sessions), s.subjects, s.group));
         allSubjects += s.subjects;
+        allSessions.insert(allSessions.end(), s.sessions.begin(), s.sessions.end());
     }
     if (pooled.sites.size() > 1)
-        t.rows.append(
-            row(tr("All sites"), QString::number(pooled.sessions.size()), allSubjects, pooled.pooled.group));
+        t.rows.append(row(tr("All sites"), ids(allSessions), allSubjects, pooled.pooled.group));
     t.note = tr("E by eq. 9: mean ± SD across the site's subjects in the group (both load conditions), "
                 "with the 95 % CI (Student's t); n: those subjects, of all the site's subjects. "
                 "–: no subject of the site has both conditions.");

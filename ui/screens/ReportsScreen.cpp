@@ -1,5 +1,6 @@
 #include "ui/screens/ReportsScreen.h"
 
+#include "core/report/PooledTrialResultWriters.h"
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
 #include "core/trialdb/SessionProvenance.h"
@@ -118,6 +119,7 @@ ReportsScreen::ReportsScreen(QWidget *parent) : QWidget(parent)
         m_tabs->addTab(tablePage(m_sham, QStringLiteral("reportsShamTable"), &note), tr("Sham control"));
     m_notes.append(note);
     m_tabs->setTabVisible(m_shamTab, false);
+    setupStudyReport(top); // ReportsScreenStudy.cpp
     layout->addWidget(m_tabs, 1);
     m_tabs->setVisible(false); // empty tables and an empty chart until results are open
     layout->addStretch(0);
@@ -249,6 +251,8 @@ void ReportsScreen::showResult(const report::TrialResult &result)
 {
     using report::ReportText;
     m_result = result;
+    m_studyReport.reset(); // showStudyReport sets it again after this
+    m_tabs->setTabVisible(m_sitesTab, false);
     m_lastError.clear();
     m_tabs->setVisible(true);
     m_sourceLabel->setText(m_source);
@@ -334,6 +338,8 @@ QString ReportsScreen::exportPdf(const QString &path)
     // A stored session's title block: trial date, operator, worker, parameter set, repeated runs.
     if (m_database && m_storedSession > 0)
         context.provenance = trialdb::sessionProvenance(*m_database, m_storedSession);
+    context.pooled = m_studyReport ? &m_studyReport->pooled : nullptr; // site column, per-site table
+    context.pooledSource = studyReportSource();
     return writeAtomically(path, report::renderEfficiencyReport(exportedResult(), context).pdf);
 }
 
@@ -350,11 +356,15 @@ report::TrialResult ReportsScreen::exportedResult() const
 
 QString ReportsScreen::exportCsv(const QString &path)
 {
+    if (m_studyReport)
+        return writeAtomically(path, report::pooledToCsv(m_studyReport->pooled));
     return m_result ? writeAtomically(path, report::toCsv(*m_result)) : tr("No results are open.");
 }
 
 QString ReportsScreen::exportJson(const QString &path)
 {
+    if (m_studyReport)
+        return writeAtomically(path, QJsonDocument(study::studyReportJson(*m_studyReport)).toJson());
     return m_result ? writeAtomically(path, QJsonDocument(report::toJson(exportedResult())).toJson())
                     : tr("No results are open.");
 }

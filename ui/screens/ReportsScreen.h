@@ -7,9 +7,12 @@
 // its result built from the recordings the database lists, on a worker thread
 // (ReportsScreenAnalysis.cpp) with progress and Cancel: the GUI thread serves the
 // E-stop. A stored run's lift is excluded here after the trial, with who, why and
-// when, and the session's result is built and stored again.
+// when, and the session's result is built and stored again. A multi-site study's report,
+// pooled across its sites, opens here too, with the site column and a per-site breakdown.
 
 #include "core/report/TrialResult.h"
+#include "core/study/StudyReportSource.h"
+#include "ui/report/PooledReportTables.h"
 
 #include <QThreadPool>
 #include <QWidget>
@@ -18,6 +21,7 @@
 #include <memory>
 #include <optional>
 
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -66,6 +70,12 @@ public:
     StoredLiftExclusionPanel *liftExclusionPanel() const { return m_liftExclusion; }
     // The "What-if" tab: a stored run's recording replayed with edited parameters (null without a database).
     StoredRecordingPreview *whatIfPreview() const { return m_whatIf; }
+    // The report pooled across a study's sites (ReportsScreenStudy.cpp), built off the GUI thread;
+    // studyReportOpened() says how it went. False (with the reason) when it cannot start.
+    bool openStudyReport(const QString &database, const QString &studyName, const QStringList &sites);
+    const std::optional<study::StudyReport> &studyReport() const { return m_studyReport; }
+    ReportTableModel *siteModel() const { return m_siteModel; } // the Sites tab: per-site breakdown
+    int sitesTabIndex() const { return m_sitesTab; }
     // Each returns an error text, empty on success.
     QString exportPdf(const QString &path);
     QString exportCsv(const QString &path);
@@ -87,6 +97,8 @@ public:
 Q_SIGNALS:
     // A stored session's result is shown (ok), or could not be had (lastError() says why).
     void storedSessionOpened(qint64 sessionId, bool ok);
+    // A pooled study report is shown (ok), or could not be had (lastError() says why).
+    void studyReportOpened(bool ok);
 
 private:
     report::TrialResult exportedResult() const; // *m_result, stamped with the audit head
@@ -97,6 +109,9 @@ private:
     QString writeAtomically(const QString &path, const QByteArray &bytes);
     void showResult(const report::TrialResult &result);
     void fail(const QString &message);
+    void setupStudyReport(QHBoxLayout *top);
+    void showStudyReport(study::StudyReport built);
+    report::PooledReportSource studyReportSource() const;
     void exportWithDialog(const QString &filter, const QString &suffix,
                           QString (ReportsScreen::*write)(const QString &));
 
@@ -139,7 +154,13 @@ private:
     LiftDetailPanel *m_liftDetail = nullptr; // the "Lift phases" tab
     QList<QLabel *> m_notes;                 // one per table page, in the order of the models
     EfficiencyBarPlot *m_plot = nullptr;
-    QTableView *m_compactTable = nullptr; // the group table above the chart
+    QTableView *m_compactTable = nullptr;            // the group table above the chart
+    std::optional<study::StudyReport> m_studyReport; // a pooled study report shown
+    QString m_studyDatabase;                         // the last one asked for
+    ReportTableModel *m_siteModel = nullptr;
+    QLabel *m_siteNote = nullptr;
+    QTableView *m_siteView = nullptr;
+    int m_sitesTab = -1; // shown with a study report only
 };
 
 } // namespace sare::ui
