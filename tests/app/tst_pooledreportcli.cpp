@@ -245,6 +245,42 @@ private slots:
                  qPrintable(error));
     }
 
+    void testAnUnreadableStoredResultIsSkippedWithTheReason()
+    {
+        QString error;
+        QVERIFY2(
+            execAll(
+                m_db,
+                {"INSERT INTO sites (name, database_id, audit_key, first_push_utc) VALUES ('Graz', "
+                 "'55555555-5555-4555-8555-555555555555', printf('%064d', 5), '2026-12-24T12:00:00.000Z')",
+                 "INSERT INTO sessions (started_utc, operator_name, kind, protocol_name, protocol_json, "
+                 "subjects, out_dir, uid, site_id, study_id) SELECT started_utc, operator_name, kind, "
+                 "protocol_name, protocol_json, subjects, out_dir, 'graz:1', (SELECT id FROM sites WHERE "
+                 "name = 'Graz'), 1 FROM sessions WHERE id = 1",
+                 "INSERT INTO results (session_id, computed_utc, format_version, json, subjects) VALUES "
+                 "((SELECT max(id) FROM sessions), '2026-12-24T12:00:00.000Z', 1, "
+                 "'{\"format\": \"sare-trial-result\", \"version\": 1}', 2)"},
+                &error),
+            qPrintable(error));
+        const auto r = report({"--study", "LIFT", "--site", "Graz", "--site", "Leeds", "--json"}, "graz");
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray skipped = readJson(path("graz/results.json"))["skipped_sessions"].toArray();
+        QCOMPARE(skipped.size(), 1);
+        QCOMPARE(skipped[0]["site"].toString(), QStringLiteral("Graz"));
+        QVERIFY2(skipped[0]["reason"].toString().startsWith("its stored result cannot be read: "),
+                 qPrintable(skipped[0]["reason"].toString()));
+        QVERIFY2(r.err.contains("(site Graz, uid graz:1): its stored result cannot be read"),
+                 r.err.constData());
+        QCOMPARE(efficiencyOf(readJson(path("graz/results.json"))),
+                 efficiencyOf(readJson(path("single/results.json"))));
+        QVERIFY2(
+            execAll(m_db,
+                    {"DELETE FROM results WHERE session_id = (SELECT max(id) FROM sessions)",
+                     "DELETE FROM sessions WHERE uid = 'graz:1'", "DELETE FROM sites WHERE name = 'Graz'"},
+                    &error),
+            qPrintable(error));
+    }
+
     void testResultsAnalysedOtherwiseAreRefusedNamingTheSessions()
     {
         // A Bergen session whose stored result was analysed with a 20 Hz band-pass.
@@ -269,8 +305,10 @@ private slots:
             qPrintable(error));
         const auto r = report({"--study", "LIFT", "--site", "Bergen", "--site", "Leeds"}, "mixed");
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains("cannot pool session 1 (site Leeds) with session 5 (site Bergen)") &&
-                     r.err.contains("bandpass_low_hz 50 against 20"),
+        QVERIFY2(r.err.contains("cannot pool session 1 (site Leeds) with session ") &&
+                     r.err.contains(
+                         " (site Bergen): analysed with other EMG pipeline settings (bandpass_low_hz 50 "
+                         "against 20)"),
                  r.err.constData());
         QVERIFY(!QFileInfo::exists(path("mixed")));
         // Bergen alone is one analysis: it pools.
