@@ -10,6 +10,8 @@
 
 #include <QtTest>
 
+#include <cmath>
+
 using namespace sare::report;
 using namespace sare::report::test;
 using sare::emg::NormalisationMethod;
@@ -159,6 +161,14 @@ private slots:
         const TrialResult once = build(all, NormalisationMethod::Mvc);
         QCOMPARE(p.pooled.normalisation, NormalisationMethod::Mvc);
         QCOMPARE(groupOf(p.pooled.group), groupOf(once.group));
+        // Independently of the shared group step: the paired t-test compares the normalised
+        // amplitudes (× MVC), the scenario means the results print, not the raw ones.
+        double sum = 0.0;
+        for (const SubjectResult &subject : p.pooled.subjects)
+            sum += findScenario(subject, sare::trial::TrialScenario::LoadedAssisted)->peak->mean -
+                   findScenario(subject, sare::trial::TrialScenario::LoadedUnassisted)->peak->mean;
+        QVERIFY(p.pooled.group->peakLoaded.tTest);
+        QVERIFY(std::fabs(p.pooled.group->peakLoaded.tTest->meanDifference - sum / 5.0) < 1e-12);
     }
 
     void testExclusionsAreCarriedOverWithTheSite()
