@@ -10,6 +10,9 @@ PACKAGES=(
   bzip2 xz-utils
   qt6-base-dev qt6-base-dev-tools qt6-serialbus-dev
   libqt6sql6-sqlite libsocketcan2
+  # The study server's driver (QPSQL), and the private PostgreSQL 15 server each PostgreSQL
+  # test starts for itself (tests/storage/PostgresTestServer, docs/building.md)
+  libqt6sql6-psql postgresql-15
   libeigen3-dev libedf-dev libboost-dev
   xvfb xauth poppler-utils fonts-dejavu-core
   help2man librsvg2-bin lintian desktop-file-utils appstream
