@@ -58,3 +58,15 @@ sare_add_qtest(tst_auditkeys SOURCES tst_auditkeys.cpp AuditTamperRig.h LegacyAu
 # File names that are not UTF-8 and inputs that must be regular files (issue 23, inputs helper)
 sare_add_qtest(tst_localfile SOURCES tst_localfile.cpp LIBS sare_storage)
 sare_add_qtest(tst_shamscenariomigration SOURCES tst_shamscenariomigration.cpp LIBS sare_storage Qt6::Sql)
+# A private PostgreSQL 15 server per test (issue 22, pgserver helper's lines; docs/building.md,
+# "PostgreSQL tests"). Every PostgreSQL test links sare_pgtest_support.
+add_library(sare_pgtest_support STATIC PostgresTestServer.cpp PostgresTestServer.h
+  PostgresClusterAccount.cpp PostgresClusterAccount.h PostgresSuperuser.cpp PostgresSuperuser.h)
+target_link_libraries(sare_pgtest_support PUBLIC Qt6::Core Qt6::Sql PRIVATE sare_build_flags)
+target_include_directories(sare_pgtest_support PUBLIC ${PROJECT_SOURCE_DIR})
+# The crash case's child: a process that dies with its server running.
+add_executable(pgserver_child pgserver_child.cpp)
+target_link_libraries(pgserver_child PRIVATE sare_pgtest_support sare_build_flags)
+sare_add_qtest(tst_postgrestestserver SOURCES tst_postgrestestserver.cpp LIBS sare_pgtest_support)
+target_compile_definitions(tst_postgrestestserver PRIVATE PGSERVER_CHILD_PATH="$<TARGET_FILE:pgserver_child>")
+add_dependencies(tst_postgrestestserver pgserver_child)
