@@ -48,6 +48,8 @@ add_executable(sare
   cli/HeadlessFitting.h cli/HeadlessFitting.cpp
   cli/FitOutput.h cli/FitOutput.cpp
   cli/FitCommand.cpp
+  cli/DbCommand.cpp
+  cli/DbPushCommand.cpp
   cli/DbVerifyCommand.cpp
   cli/ReplayRun.h cli/ReplayCommand.cpp cli/ReplayOutput.cpp
   cli/TrialWorker.h cli/TrialWorker.cpp

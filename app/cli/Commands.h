@@ -22,8 +22,11 @@ int runEmulate(const QStringList &args);                         // EmulateComma
 int runRecover(const QStringList &args);                         // RecoverCommand.cpp: sare recover FILE.edf
 int runTrial(const QStringList &args);                           // TrialCommand.cpp: sare trial run
 int runFit(const QStringList &args);                             // FitCommand.cpp: sare fit
-int runDb(const QStringList &args);                              // DbVerifyCommand.cpp: sare db verify
-int runReplay(const QStringList &args); // ReplayCommand.cpp: sare replay RECORDING
+int runDb(const QStringList &args);                              // DbCommand.cpp: sare db verify|push|study
+int runDbVerify(const QStringList &args);                        // DbVerifyCommand.cpp
+int runDbPush(const QStringList &args);                          // DbPushCommand.cpp
+int runDbStudy(const QStringList &args);                         // DbPushCommand.cpp
+int runReplay(const QStringList &args);                          // ReplayCommand.cpp: sare replay RECORDING
 int runReport(const QStringList &args); // ReportCommand.cpp: sare report (needs a QGuiApplication)
 int offscreenMain(int argc,
                   char **argv); // ReportCommand.cpp: `sare report|trial ...` in an offscreen QGuiApplication

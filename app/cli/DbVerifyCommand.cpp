@@ -1,16 +1,20 @@
 // sare db verify (docs/architecture.md, "Audit trail"): the studio database's audit trail
 // checked entry by entry with its key, read-only (the file, its -wal and its key are left as
 // they were), and with --against that the trail still holds the head a results.json or an EDF+
-// recording recorded, so a trail cut back below it shows. Exit 0 intact, 1 broken or not
-// verifiable (first bad entry named), 2 usage.
+// recording recorded, so a trail cut back below it shows; on a study database every site's
+// chain too (docs/multisite.md). Exit 0 intact, 1 broken or not verifiable (first bad entry
+// named), 2 usage.
 
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
 #include "app/cli/Output.h"
 
 #include "core/storage/AuditTrail.h"
+#include "core/storage/DatabaseLocation.h"
 #include "core/storage/EdfReader.h"
 #include "core/storage/ImportError.h"
+#include "core/storage/StudioDatabase.h"
+#include "core/study/SiteAuditChain.h"
 
 #include <QAtomicInteger>
 #include <QFile>
@@ -19,26 +23,33 @@
 #include <QJsonDocument>
 #include <QSqlDatabase>
 #include <QSqlError>
+#include <QSqlQuery>
 
 namespace sare::cli {
 
 namespace {
 
 const char *const kUsage =
-    R"(usage: sare db verify --db FILE [--against results.json|recording.edf]... [--json]
+    R"(usage: sare db verify --db FILE|URL [--against results.json|recording.edf]... [--json]
 
 Verifies the studio database's audit trail: every entry's HMAC-SHA-256 with the database's
 key (kept outside the file, in the user's data folder under audit-keys/), the head and its
 MAC, and the triggers that keep the trail append-only. The file is opened read-only.
+On a study database (a postgresql:// URL, or a file sites pushed to), every site's audit
+chain as it arrived is checked too, each with the key its site's first push brought; a
+server's own trail that holds no entry and whose key is not on this machine is reported,
+not counted as broken.
 
-  --db FILE       the studio database
+  --db FILE|URL   the studio database: a file, or postgresql://USER@HOST/DBNAME (the password
+                  from ~/.pgpass or PGPASSWORD, never in the URL)
   --against FILE  a results.json or an EDF+ recording made with this database: the trail must
                   still hold the audit trail head it recorded (a trail truncated below it, or
                   rewritten up to it, is broken); may be given several times
   --json          one JSON object: intact, verifiable, entries, head_seq, first_bad_seq,
                   message, against[]
 
-Exit status: 0 intact, 1 broken or not verifiable (the first bad entry named), 2 usage error.)";
+Exit status: 0 intact, 1 broken or not verifiable (the first bad entry named), 2 usage error.
+  --json adds sites[]: site, intact, entries, head_seq, first_bad_seq, message.)";
 
 // The head a file recorded, or why there is none.
 std::optional<storage::AuditHeadStamp> stampOf(const QString &path, QString *why)
@@ -109,8 +120,87 @@ QJsonObject checkJson(const storage::AuditChainCheck &c)
             {"message", c.message}};
 }
 
+// The site chains a study database holds (none on a site's own database).
+bool verifySites(QSqlDatabase &db, QStringList &lines, QJsonArray &out)
+{
+    QString error;
+    const auto checks = study::verifySiteChains(db, &error);
+    if (!checks) {
+        lines << QStringLiteral("site audit chains cannot be read: %1").arg(error);
+        return false;
+    }
+    bool ok = true;
+    for (const study::SiteChainCheck &c : *checks) {
+        ok = ok && c.check.intact;
+        QJsonObject entry = checkJson(c.check);
+        entry.insert("site", c.site);
+        out.append(entry);
+        lines << QStringLiteral("site %1: audit chain %2: %3")
+                     .arg(c.site, c.check.intact ? QStringLiteral("intact") : QStringLiteral("BROKEN"),
+                          c.check.message);
+    }
+    return ok;
+}
+
+bool hasSitesTable(QSqlDatabase &db)
+{
+    QSqlQuery q(db);
+    return q.exec(QStringLiteral("SELECT count(*) FROM sites"));
+}
+
+int verifyServer(const QString &url, const QStringList &against, bool json)
+{
+    QString error;
+    const auto studio = storage::StudioDatabase::openReadOnly(url, &error);
+    if (!studio)
+        return runtimeFailure(error);
+    QSqlDatabase db = studio->connection();
+    const storage::AuditChainCheck chain = studio->verifyAuditChain();
+    QSqlQuery q(db);
+    const bool empty = q.exec(QStringLiteral("SELECT count(*) FROM audit_trail")) && q.next() &&
+                       q.value(0).toLongLong() == 0;
+    // A study server made by a push holds no entry of its own; its key stayed on the machine
+    // that created the schema, so elsewhere it cannot be verified, and need not be.
+    const bool ownOk = chain.intact || (empty && !chain.verifiable);
+    QStringList lines{QStringLiteral("%1: own audit trail %2: %3")
+                          .arg(studio->path(),
+                               chain.intact ? QStringLiteral("intact")
+                                            : (chain.verifiable ? QStringLiteral("BROKEN")
+                                                                : QStringLiteral("not verifiable here")),
+                               chain.message)};
+    QJsonArray sites;
+    bool ok = verifySites(db, lines, sites) && ownOk;
+    QJsonArray checks;
+    for (const QString &file : against) {
+        QString why;
+        const auto stamp = stampOf(file, &why);
+        const storage::AuditChainCheck c =
+            stamp ? storage::verifyAuditChainAgainst(db, *stamp, QFileInfo(file).fileName())
+                  : storage::AuditChainCheck{false, true, 0, 0, 0, why};
+        ok = ok && c.intact;
+        QJsonObject entry = checkJson(c);
+        entry.insert("file", file);
+        checks.append(entry);
+        lines << QStringLiteral("against %1: %2").arg(file, c.message);
+    }
+    if (json) {
+        QJsonObject out = checkJson(chain);
+        out.insert("database", studio->path());
+        out.insert("intact", ok);
+        out.insert("chain_intact", chain.intact);
+        out.insert("sites", sites);
+        out.insert("against", checks);
+        printJson(out);
+    } else {
+        printText(lines.join(QLatin1Char('\n')));
+    }
+    return ok ? ExitOk : ExitFailure;
+}
+
 int verify(const QString &dbPath, const QStringList &against, bool json)
 {
+    if (storage::isDatabaseUrl(dbPath))
+        return verifyServer(dbPath, against, json);
     const QFileInfo info(dbPath);
     if (!info.exists())
         return runtimeFailure(QStringLiteral("%1: no such file").arg(dbPath));
@@ -169,11 +259,15 @@ int verify(const QString &dbPath, const QStringList &against, bool json)
             }
             checks.append(entry);
         }
+        QJsonArray sites;
+        if (hasSitesTable(db))
+            ok = verifySites(db, lines, sites) && ok;
         if (json) {
             QJsonObject out = checkJson(chain);
             out.insert("database", info.absoluteFilePath());
             out.insert("intact", ok);
             out.insert("chain_intact", chain.intact);
+            out.insert("sites", sites);
             out.insert("against", checks);
             printJson(out);
         } else {
@@ -188,18 +282,9 @@ int verify(const QString &dbPath, const QStringList &against, bool json)
 
 } // namespace
 
-int runDb(const QStringList &args)
+int runDbVerify(const QStringList &args)
 {
     const QString usage = QString::fromUtf8(kUsage);
-    const QString what = args.value(0);
-    if (what == QLatin1String("--help") || what == QLatin1String("-h")) {
-        printText(usage);
-        return ExitOk;
-    }
-    if (what != QLatin1String("verify"))
-        return usageFailure(what.isEmpty() ? QStringLiteral("db needs a subcommand (verify)")
-                                           : QStringLiteral("unknown db subcommand '%1'").arg(what),
-                            usage);
     struct Options {
         QString db;
         QStringList against;
@@ -216,7 +301,7 @@ int runDb(const QStringList &args)
             throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
         out.db = cl.requiredText(QStringLiteral("db"));
         if (out.db.trimmed().isEmpty())
-            throw UsageError(QStringLiteral("--db needs a database file"));
+            throw UsageError(QStringLiteral("--db needs a database file or URL"));
         out.against = cl.values(QStringLiteral("against"));
         for (const QString &a : out.against)
             if (a.trimmed().isEmpty())
@@ -224,7 +309,7 @@ int runDb(const QStringList &args)
         out.json = cl.flag(QStringLiteral("json"));
         return out;
     };
-    if (const auto done = parseCommand(parse, args.mid(1), usage, o))
+    if (const auto done = parseCommand(parse, args, usage, o))
         return *done;
     return verify(o.db, o.against, o.json);
 }

@@ -15,6 +15,7 @@
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
 #include "core/storage/LocalFile.h"
+#include "core/storage/DatabaseLocation.h"
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
 #include "core/trialdb/SessionProvenance.h"
@@ -153,7 +154,7 @@ report::TrialResult readResult(const QString &path)
 report::TrialResult readSessionResult(const QString &dbPath, qint64 sessionId, bool recompute,
                                       QString *source)
 {
-    if (!QFileInfo::exists(dbPath))
+    if (!storage::databaseExists(dbPath))
         throw std::runtime_error(QStringLiteral("%1: no such database").arg(dbPath).toStdString());
     QString error;
     // Read-only unless the session is analysed again, whose result is stored (docs/reports.md).
@@ -180,7 +181,7 @@ report::TrialResult readSessionResult(const QString &dbPath, qint64 sessionId, b
             "sare report: session %lld analysed again from its recordings (%d runs on attached EMG)\n",
             sessionId, again.externalEmgRuns);
         *source = QStringLiteral("%1, session %2, result %3")
-                      .arg(QFileInfo(dbPath).absoluteFilePath())
+                      .arg(storage::databaseDisplayName(dbPath))
                       .arg(sessionId)
                       .arg(again.resultId);
         return again.result;
@@ -189,7 +190,7 @@ report::TrialResult readSessionResult(const QString &dbPath, qint64 sessionId, b
         throw std::runtime_error(
             QStringLiteral("session %1 in %2 has no result yet").arg(sessionId).arg(dbPath).toStdString());
     *source = QStringLiteral("%1, session %2, result %3")
-                  .arg(QFileInfo(dbPath).absoluteFilePath())
+                  .arg(storage::databaseDisplayName(dbPath))
                   .arg(sessionId)
                   .arg(results.last().id);
     return parseResult(results.last().json, QStringLiteral("session %1's result").arg(sessionId));

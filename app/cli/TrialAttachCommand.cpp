@@ -7,6 +7,7 @@
 #include "app/cli/Output.h"
 #include "app/cli/TrialDbCommands.h"
 
+#include "core/storage/DatabaseLocation.h"
 #include "core/storage/RecordingReader.h"
 #include "core/trialdb/ExternalEmg.h"
 
@@ -71,7 +72,7 @@ int attach(const QStringList &args)
     choice.path = cl.requiredText(QStringLiteral("file"));
     choice.channel = cl.requiredText(QStringLiteral("channel"));
     const QString dbPath = cl.requiredText(QStringLiteral("db"));
-    if (!QFileInfo::exists(dbPath))
+    if (!storage::databaseExists(dbPath))
         throw std::runtime_error(QStringLiteral("%1: no such database").arg(dbPath).toStdString());
     QString error;
     auto db = storage::StudioDatabase::open(dbPath, &error);

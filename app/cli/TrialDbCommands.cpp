@@ -277,7 +277,7 @@ namespace {
 std::unique_ptr<storage::StudioDatabase> openExistingDatabase(const CommandLine &cl, bool readOnly)
 {
     const QString path = cl.requiredText(QStringLiteral("db"));
-    if (!QFileInfo::exists(path))
+    if (!storage::databaseExists(path))
         throw std::runtime_error(QStringLiteral("%1: no such database").arg(path).toStdString());
     QString error;
     auto db = readOnly ? storage::StudioDatabase::openReadOnly(path, &error)

@@ -152,12 +152,8 @@ QString entryName(const AuditRecord &r)
     return tr("Audit entry %1 (%2, %3)").arg(r.seq).arg(r.key, r.whenUtc.toString(Qt::ISODate));
 }
 
-void checkRows(QSqlDatabase &db, Verification &v, VerifiedAuditHead &head)
+void checkRowList(const QList<AuditRecord> &rows, Verification &v, VerifiedAuditHead &head)
 {
-    QString error;
-    const QList<AuditRecord> rows = readAuditTrail(db, &error);
-    if (!error.isEmpty())
-        return v.fail(0, tr("the audit trail cannot be read: %1").arg(error));
     QString previous = QStringLiteral("");
     qint64 expected = 1;
     for (const AuditRecord &r : rows) {
@@ -209,6 +205,15 @@ void checkRows(QSqlDatabase &db, Verification &v, VerifiedAuditHead &head)
             tr("the audit trail's head (entry %1) does not carry its MAC: it was edited").arg(head.seq));
 }
 
+void checkRows(QSqlDatabase &db, Verification &v, VerifiedAuditHead &head)
+{
+    QString error;
+    const QList<AuditRecord> rows = readAuditTrail(db, &error);
+    if (!error.isEmpty())
+        return v.fail(0, tr("the audit trail cannot be read: %1").arg(error));
+    checkRowList(rows, v, head);
+}
+
 QString intactMessage(const AuditChainCheck &check, const VerifiedAuditHead &head)
 {
     QString text = check.rowsChecked == 1 ? tr("1 audit entry, chain intact")
@@ -235,6 +240,16 @@ AuditChainCheck verifyAuditChainInTransaction(QSqlDatabase &db, VerifiedAuditHea
         v.fail(0, v.triggerProblem);
     if (!v.failed)
         v.check.message = intactMessage(v.check, *head);
+    return v.check;
+}
+
+AuditChainCheck checkAuditChainRows(const QList<AuditRecord> &rows, VerifiedAuditHead &head)
+{
+    Verification v;
+    v.check.headSeq = head.seq;
+    checkRowList(rows, v, head);
+    if (!v.failed)
+        v.check.message = intactMessage(v.check, head);
     return v.check;
 }
 

@@ -21,4 +21,9 @@ struct VerifiedAuditHead {
 
 AuditChainCheck verifyAuditChainInTransaction(QSqlDatabase &db, VerifiedAuditHead *head);
 
+// The rows' part of that check, on rows read from anywhere: every entry's seq, link and MAC (or
+// legacy hash) with head.key, and the head (seq, last MAC, its own MAC) against the last entry.
+// What a study server checks a site's chain with (docs/multisite.md). Fills head.rowHashes.
+AuditChainCheck checkAuditChainRows(const QList<AuditRecord> &rows, VerifiedAuditHead &head);
+
 } // namespace sare::storage

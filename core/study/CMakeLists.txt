@@ -3,4 +3,8 @@
 sare_core_library(sare_study
   SOURCES
   StudyCatalog.h StudyCatalog.cpp
+  SiteAuditChain.h SiteAuditChain.cpp
+  StudyFileStore.h StudyFileStore.cpp
+  PushedRows.h PushedRows.cpp
+  StudyPush.h StudyPush.cpp
   LIBS sare_storage Qt6::Sql)

@@ -71,10 +71,11 @@ QList<StudyRecord> studies(QSqlDatabase &db, QString *error)
 {
     QList<StudyRecord> list;
     QSqlQuery q(db);
-    if (!storage::sql::exec(q,
-                            QStringLiteral("SELECT id, name, file_store, created_utc, created_by FROM studies "
-                                           "ORDER BY name"),
-                            error))
+    if (!storage::sql::exec(
+            q,
+            QStringLiteral("SELECT id, name, file_store, created_utc, created_by FROM studies "
+                           "ORDER BY name"),
+            error))
         return list;
     while (q.next())
         list.append({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), utc(q.value(3)),
@@ -102,7 +103,9 @@ std::optional<StudyRecord> resolveStudy(QSqlDatabase &db, const QString &name, Q
         *error = tr("the database holds no study yet (sare db study --db URL --create NAME --file-store DIR "
                     "makes one)");
     else if (name.isEmpty())
-        *error = tr("the database holds %1 studies (%2): name one with --study").arg(all.size()).arg(names.join(", "));
+        *error = tr("the database holds %1 studies (%2): name one with --study")
+                     .arg(all.size())
+                     .arg(names.join(", "));
     else
         *error = tr("the database holds no study called %1 (it holds: %2)").arg(name, names.join(", "));
     return std::nullopt;
@@ -113,15 +116,16 @@ QList<SiteRecord> sites(QSqlDatabase &db, QString *error)
     QList<SiteRecord> list;
     QSqlQuery q(db);
     if (!storage::sql::exec(
-            q, QStringLiteral("SELECT id, name, database_id, first_push_utc FROM sites ORDER BY name"), error))
+            q, QStringLiteral("SELECT id, name, database_id, first_push_utc FROM sites ORDER BY name"),
+            error))
         return list;
     while (q.next())
         list.append({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), utc(q.value(3))});
     return list;
 }
 
-std::optional<QList<StudySessionRef>> studySessions(QSqlDatabase &db, qint64 studyId, const QStringList &siteNames,
-                                                    QString *error)
+std::optional<QList<StudySessionRef>> studySessions(QSqlDatabase &db, qint64 studyId,
+                                                    const QStringList &siteNames, QString *error)
 {
     QString why;
     const QList<SiteRecord> known = sites(db, &why);
@@ -139,15 +143,16 @@ std::optional<QList<StudySessionRef>> studySessions(QSqlDatabase &db, qint64 stu
             return std::nullopt;
         }
     QSqlQuery q(db);
-    q.prepare(QStringLiteral("SELECT s.id, s.site_id, t.name, s.uid, s.protocol_name, s.started_utc FROM sessions s"
-                             " JOIN sites t ON t.id = s.site_id WHERE s.study_id = ? ORDER BY t.name, s.started_utc, s.id"));
+    q.prepare(QStringLiteral(
+        "SELECT s.id, s.site_id, t.name, s.uid, s.protocol_name, s.started_utc FROM sessions s"
+        " JOIN sites t ON t.id = s.site_id WHERE s.study_id = ? ORDER BY t.name, s.started_utc, s.id"));
     q.addBindValue(studyId);
     if (!storage::sql::execPrepared(q, error))
         return std::nullopt;
     QList<StudySessionRef> list;
     while (q.next()) {
         StudySessionRef r{q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toString(),
-                          q.value(3).toString(), q.value(4).toString(), utc(q.value(5))};
+                          q.value(3).toString(),   q.value(4).toString(),   utc(q.value(5))};
         if (siteNames.isEmpty() || siteNames.contains(r.site))
             list.append(r);
     }

@@ -48,7 +48,7 @@ std::optional<StudyRecord> resolveStudy(QSqlDatabase &db, const QString &name, Q
 QList<SiteRecord> sites(QSqlDatabase &db, QString *error);
 // The study's sessions, by site name then start; `siteNames` empty: every site. An unknown site
 // name is an error, so a typo never reports on fewer sites than asked.
-std::optional<QList<StudySessionRef>> studySessions(QSqlDatabase &db, qint64 studyId, const QStringList &siteNames,
-                                                    QString *error);
+std::optional<QList<StudySessionRef>> studySessions(QSqlDatabase &db, qint64 studyId,
+                                                    const QStringList &siteNames, QString *error);
 
 } // namespace sare::study

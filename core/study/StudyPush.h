@@ -35,14 +35,14 @@ struct StudyPushOptions {
 
 struct StudyPushResult {
     bool ok = false;
-    QString error;              // why it stopped, in words (empty when ok)
+    QString error;                // why it stopped, in words (empty when ok)
     qint64 firstBadAuditSeq = -1; // a refused chain: its first bad entry (0: the head), else -1
     QString siteName;
     QString studyName;
-    int sessionsPushed = 0;       // new on the server, or brought up to date
-    int sessionsUnchanged = 0;    // there already, identical
-    int sessionsSkipped = 0;      // not finished (a trial still running): pushed once finished
-    QStringList skipped;          // why, one line per skipped session
+    int sessionsPushed = 0;    // new on the server, or brought up to date
+    int sessionsUnchanged = 0; // there already, identical
+    int sessionsSkipped = 0;   // not finished (a trial still running): pushed once finished
+    QStringList skipped;       // why, one line per skipped session
     int filesCopied = 0;
     int filesAlreadyStored = 0;
     qint64 bytesCopied = 0;

@@ -70,3 +70,7 @@ target_link_libraries(pgserver_child PRIVATE sare_pgtest_support sare_build_flag
 sare_add_qtest(tst_postgrestestserver SOURCES tst_postgrestestserver.cpp LIBS sare_pgtest_support)
 target_compile_definitions(tst_postgrestestserver PRIVATE PGSERVER_CHILD_PATH="$<TARGET_FILE:pgserver_child>")
 add_dependencies(tst_postgrestestserver pgserver_child)
+# The studio database on PostgreSQL (issue 22, docs/architecture.md "Studio database on PostgreSQL").
+sare_add_qtest(tst_sqldialect SOURCES tst_sqldialect.cpp LIBS sare_storage)
+sare_add_qtest(tst_databaselocation SOURCES tst_databaselocation.cpp LIBS sare_storage)
+sare_add_qtest(tst_studiodatabasepostgres SOURCES tst_studiodatabasepostgres.cpp LIBS sare_storage sare_pgtest_support)
