@@ -1,0 +1,4 @@
+# Multi-site studies (issue 22, docs/multisite.md): pushes to a study on a private PostgreSQL
+# server of the test's own.
+sare_add_qtest(tst_studypush SOURCES tst_studypush.cpp LIBS sare_storage sare_study sare_trial sare_pgtest_support
+  LABEL app TIMEOUT 600)
