@@ -92,3 +92,8 @@ target_sources(sare_ui PRIVATE
   report/WhatIfParameterFields.h report/WhatIfParameterFields.cpp
   report/StoredRecordingPreview.h report/StoredRecordingPreview.cpp)
 target_link_libraries(sare_ui PUBLIC Qt6::Concurrent sare_replay)
+# File > Push to study database… (issue 22, docs/architecture.md "Pushing from the GUI")
+target_sources(sare_ui PRIVATE
+  StudyPushJob.h StudyPushJob.cpp
+  StudyPushDialog.h StudyPushDialog.cpp StudyPushDialogUi.cpp)
+target_link_libraries(sare_ui PUBLIC sare_study)
