@@ -3,6 +3,7 @@
 #include "devices/runtime/SuitSession.h"
 #include "ui/AboutDialog.h"
 #include "ui/AssistGuard.h"
+#include "ui/StudyPushDialog.h"
 #include "ui/SuitConnection.h"
 
 #include <QAction>
@@ -180,6 +181,11 @@ void MainWindow::buildMenus()
     });
     disconnectAction->setObjectName(QStringLiteral("actionDisconnect"));
     file->addSeparator();
+    m_pushAction = file->addAction(tr("&Push to study database…"), this, &MainWindow::openStudyPush);
+    m_pushAction->setObjectName(QStringLiteral("actionPushToStudy"));
+    m_pushAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
+    setStudyPushSource({}, {});
+    file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     // Ctrl+Q everywhere, also where the platform's own Quit binding is something else or none.
     QList<QKeySequence> quitKeys = QKeySequence::keyBindings(QKeySequence::Quit);
@@ -202,6 +208,32 @@ void MainWindow::buildMenus()
     QAction *about = help->addAction(tr("&About SARE Studio"), this, &MainWindow::showAbout);
     about->setObjectName(QStringLiteral("actionAbout"));
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::setStudyPushSource(const QString &siteDatabase, const QString &pushedBy)
+{
+    m_pushSource = siteDatabase;
+    m_pushedBy = pushedBy;
+    m_pushAction->setEnabled(!siteDatabase.isEmpty());
+    m_pushAction->setStatusTip(
+        siteDatabase.isEmpty()
+            ? tr("No studio database is open (sare-studio --database FILE): nothing to push")
+            : tr("Send this site's sessions and audit trail to the study's database"));
+}
+
+StudyPushDialog *MainWindow::openStudyPush()
+{
+    if (m_pushSource.isEmpty())
+        return nullptr;
+    if (!m_pushDialog) {
+        // Not modal: the suit and the screens stay at hand while a long push runs.
+        m_pushDialog = new StudyPushDialog(m_pushSource, m_pushedBy, this);
+        m_pushDialog->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    m_pushDialog->show();
+    m_pushDialog->raise();
+    m_pushDialog->activateWindow();
+    return m_pushDialog;
 }
 
 void MainWindow::restoreSettings()

@@ -13,6 +13,7 @@ class QVBoxLayout;
 namespace sare::ui {
 
 class AssistGuard;
+class StudyPushDialog;
 class SuitConnection;
 
 // The application frame: menus, the safety strip above the work screens (tabs),
@@ -35,6 +36,12 @@ public:
     void setSafetyStrip(QWidget *strip);
     // The status bar follows this connection; File ▸ Disconnect and closing ask the guard first.
     void watchConnection(SuitConnection &connection, AssistGuard *guard);
+
+    // File ▸ Push to study database… pushes this studio database (a file; empty: none is open, and
+    // the item is disabled) with pushedBy as who pushed (docs/architecture.md, "Pushing from the GUI").
+    void setStudyPushSource(const QString &siteDatabase, const QString &pushedBy);
+    // What the menu item does: opens the push dialog, or raises the one already open.
+    StudyPushDialog *openStudyPush();
 
     // Quitting, closing and File ▸ Disconnect ask first while this says what is busy ("A trial is
     // running (scenario 2 of 4, lift 3 of 10)"; empty: nothing), whether the suit is armed or
@@ -84,6 +91,10 @@ private:
     std::function<QString()> m_busy;
     std::function<void(const QString &)> m_stopBusy;
     QPointer<QMessageBox> m_busyQuestion; // the one open, if any
+    QAction *m_pushAction = nullptr;
+    QString m_pushSource;
+    QString m_pushedBy;
+    QPointer<StudyPushDialog> m_pushDialog; // the one open, if any
     bool m_fitOnShow = false;
 };
 

@@ -27,6 +27,8 @@ StudioWorkstation::StudioWorkstation(storage::StudioDatabase *database, const co
     QObject::connect(&m_connection, &ui::SuitConnection::sessionOpened, &m_history,
                      [this](runtime::SuitSession *) { m_history.clear(); });
     m_window.watchConnection(m_connection, &m_guard);
+    // A studio working on the study server itself has nothing to push to it.
+    m_window.setStudyPushSource(database && !database->isServer() ? database->path() : QString(), actor.name);
     auto *strip = new ui::SafetyStrip(m_connection);
     strip->setLiveHistory(&m_history); // where the actuator is held after an E-stop
     m_window.setSafetyStrip(strip);
