@@ -56,3 +56,6 @@ sare_add_qtest(tst_auditchainstrip SOURCES tst_auditchainstrip.cpp ThresholdsScr
 sare_add_qtest(tst_livehistorysession SOURCES tst_livehistorysession.cpp LIBS sare_ui LABEL ui)
 sare_add_qtest(tst_thresholdspreview SOURCES tst_thresholdspreview.cpp OperatorDayRig.h StudioTestRig.h LIBS sare_studio_composition sare_ui Qt6::Sql LABEL ui TIMEOUT 180)
 sare_add_qtest(tst_reportswhatif SOURCES tst_reportswhatif.cpp LIBS sare_ui Qt6::Sql LABEL ui TIMEOUT 180 NEEDS_CLI)
+# File > Push to study database… (issue 22, docs/architecture.md "Pushing from the GUI")
+sare_add_qtest(tst_studypushdialog SOURCES tst_studypushdialog.cpp LIBS sare_ui Qt6::Sql LABEL ui TIMEOUT 240 NEEDS_CLI)
+sare_add_qtest(tst_mainwindowstudypush SOURCES tst_mainwindowstudypush.cpp StudioTestRig.h LIBS sare_studio_composition sare_ui LABEL ui)
