@@ -122,6 +122,7 @@ bool StudyPushDialog::push()
     m_log->clear();
     m_result->hide();
     m_progress->setRange(0, 0); // busy until the push knows how many sessions it has
+    m_progress->show();
     m_progress->setTextVisible(false);
     m_stage->setText(tr("Connecting to %1…").arg(storage::databaseDisplayName(studyDatabase)));
     m_log->appendPlainText(m_stage->text());
@@ -169,14 +170,16 @@ void StudyPushDialog::progressed(const study::StudyPushProgress &p)
 
 void StudyPushDialog::finished(const study::StudyPushResult &result)
 {
-    const bool cancelled = m_job->isCancelRequested();
+    const bool cancelled = m_job->isCancelRequested() && !result.ok; // a push that ended anyway is done
     setRunning(false);
     for (const QString &why : result.skipped)
         m_log->appendPlainText(tr("skipped: %1").arg(why));
     const bool done = result.ok && !cancelled;
     if (m_progress->maximum() == 0) {
-        m_progress->setRange(0, 1); // the busy indicator stops: nothing is under way any more
+        // Stopped before it counted any session: an empty bar would only look like a field.
+        m_progress->setRange(0, 1);
         m_progress->setValue(0);
+        m_progress->setVisible(done);
     }
     if (done)
         m_progress->setValue(m_progress->maximum());
@@ -199,23 +202,25 @@ void StudyPushDialog::finished(const study::StudyPushResult &result)
 
 QString StudyPushDialog::summaryText(const study::StudyPushResult &result, bool cancelled)
 {
+    // The push's own words start in lower case, to follow a colon.
+    QString error = result.error;
+    if (!error.isEmpty())
+        error[0] = error[0].toUpper();
+    if (!error.isEmpty() && !error.endsWith(QLatin1Char('.')))
+        error += QLatin1Char('.');
     if (result.firstBadAuditSeq >= 0)
-        return tr("The study database refused this site's audit trail: %1 is the first bad entry, and "
-                  "nothing of "
-                  "this push was stored. %2")
-            .arg(result.firstBadAuditSeq == 0 ? tr("its head") : tr("entry %1").arg(result.firstBadAuditSeq),
-                 result.error);
-    if (cancelled)
-        return tr("Cancelled before its next session: %1 Push again to send the rest.%2")
-            .arg(countsText(result),
-                 result.error.isEmpty() || result.ok ? QString() : QLatin1Char(' ') + result.error);
-    if (!result.ok)
-        return result.sessionsPushed > 0
-                   ? tr("The push stopped: %1 What was pushed before it stays pushed: %2")
-                         .arg(result.error, countsText(result))
-                   : tr("The push failed: %1").arg(result.error);
-    return tr("Pushed to study “%1” as site “%2”: %3")
-        .arg(result.studyName, result.siteName, countsText(result));
+        return tr("This site's audit trail was refused at %1, its first bad entry: nothing of this push was "
+                  "stored.\n%2")
+            .arg(result.firstBadAuditSeq == 0 ? tr("the head") : tr("entry %1").arg(result.firstBadAuditSeq),
+                 error);
+    if (result.ok)
+        return tr("Pushed to study “%1” as site “%2”: %3")
+            .arg(result.studyName, result.siteName, countsText(result));
+    if (cancelled) // the push's own words say how far it got and that pushing again finishes it
+        return tr("%1\n%2").arg(error, countsText(result));
+    if (result.sessionsPushed + result.sessionsUnchanged + result.sessionsSkipped > 0)
+        return tr("The push stopped: %1\nBefore it stopped: %2").arg(error, countsText(result));
+    return tr("The push failed: %1").arg(result.error);
 }
 
 void StudyPushDialog::showRefusal(const QString &text)

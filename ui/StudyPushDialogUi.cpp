@@ -51,7 +51,7 @@ void StudyPushDialog::buildUi()
 
     m_site = new QLineEdit(this);
     m_site->setObjectName(QStringLiteral("siteNameEdit"));
-    m_site->setPlaceholderText(tr("this site's name in the study, fixed by its first push"));
+    m_site->setPlaceholderText(tr("this site's name in the study: needed on the first push, fixed by it"));
     form->addRow(tr("Site &name:"), m_site);
     m_studyName = new QLineEdit(this);
     m_studyName->setObjectName(QStringLiteral("studyNameEdit"));
@@ -65,6 +65,7 @@ void StudyPushDialog::buildUi()
     m_progress->setValue(0);
     m_progress->setFormat(tr("sessions: %v of %m"));
     m_progress->setTextVisible(false);
+    m_progress->hide(); // until a push starts
     layout->addWidget(m_progress);
     m_stage = new QLabel(tr("Not pushed yet."), this);
     m_stage->setObjectName(QStringLiteral("stageLabel"));
@@ -74,6 +75,7 @@ void StudyPushDialog::buildUi()
     m_log = new QPlainTextEdit(this);
     m_log->setObjectName(QStringLiteral("pushLog"));
     m_log->setReadOnly(true);
+    m_log->setMaximumBlockCount(20000); // a push of thousands of sessions keeps its last lines
     m_log->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     m_log->setPlaceholderText(tr("The push's progress, line by line."));
     layout->addWidget(m_log, 1);

@@ -192,6 +192,8 @@ private Q_SLOTS:
         QVERIFY(progress.count() > 0);
         QCOMPARE(bar->maximum(), 1);
         QCOMPARE(bar->value(), bar->maximum());
+        QVERIFY(bar->isVisibleTo(&d));
+        QCOMPARE(bar->text(), QStringLiteral("sessions: 1 of 1"));
         QVERIFY2(result.filesCopied > 0 && result.bytesCopied > 0, qPrintable(text(d, "resultLabel")));
         const QString summary = text(d, "resultLabel");
         QVERIFY2(summary.contains(QStringLiteral("Pushed to study “%1” as site “Leeds”").arg(kStudy)) &&
@@ -294,9 +296,15 @@ private Q_SLOTS:
         QVERIFY(done.wait(120000));
         const auto cancelled = done.at(0).at(0).value<study::StudyPushResult>();
         const int before = cancelled.sessionsPushed;
-        QVERIFY2(before < 3, qPrintable(text(d, "resultLabel")));
-        QVERIFY2(text(d, "resultLabel").startsWith(QStringLiteral("Cancelled before its next session")),
-                 qPrintable(text(d, "resultLabel")));
+        QCOMPARE(before,
+                 1); // held at its first session: that one is pushed, the check before the next stops it
+        QVERIFY2(
+            text(d, "resultLabel")
+                .startsWith(QStringLiteral("Cancelled after %1 of 3 sessions; the sessions pushed so far are "
+                                           "stored, push again to finish.\n%1 session")
+                                .arg(before)),
+            qPrintable(text(d, "resultLabel")));
+        QVERIFY(!cancelled.ok);
         QCOMPARE(text(d, "stageLabel"), QStringLiteral("Cancelled."));
         QCOMPARE(studySessionCount(studyFile), before);
 
@@ -340,13 +348,15 @@ private Q_SLOTS:
         QVERIFY(!result->ok);
         QCOMPARE(result->firstBadAuditSeq, qint64(2));
         const QString why = text(d, "resultLabel");
-        QVERIFY2(why.startsWith(
-                     QStringLiteral("The study database refused this site's audit trail: entry 2 is the "
-                                    "first bad entry, and nothing of this push was stored.")),
-                 qPrintable(why));
+        QVERIFY2(
+            why.startsWith(QStringLiteral("This site's audit trail was refused at entry 2, its first bad "
+                                          "entry: nothing of this push was stored.\nThe site's audit trail "
+                                          "is broken, so nothing was pushed: ")),
+            qPrintable(why));
         QVERIFY(child<QLabel>(d, "resultLabel")->styleSheet().contains(QStringLiteral("border")));
         QCOMPARE(text(d, "stageLabel"), QStringLiteral("Not pushed."));
         QCOMPARE(studySessionCount(studyFile), 0);
+        QVERIFY(!child<QProgressBar>(d, "pushProgress")->isVisibleTo(&d)); // it never counted a session
         shoot(d, QStringLiteral("tampered"));
     }
 };
