@@ -1,5 +1,6 @@
 #include "app/cli/TrialWorker.h"
 
+#include "core/storage/DatabaseLocation.h"
 #include "core/storage/StudioDatabase.h"
 #include "core/trialdb/TrialDatabaseLink.h"
 
@@ -44,7 +45,7 @@ std::optional<TrialWorkerPlan> planTrialWorker(const QString &dbPath, const QStr
                                                const control::ControllerSettings &start, QString *error)
 {
     // Opening creates a missing file: an unknown worker must leave nothing behind.
-    if (!QFileInfo::exists(dbPath)) {
+    if (!storage::databaseExists(dbPath)) {
         *error = QStringLiteral("there is no worker %1 in %2 (no such database)").arg(workerCode, dbPath);
         return std::nullopt;
     }

@@ -10,6 +10,7 @@
 #include "app/studio/QuitSignals.h"
 #include "app/studio/StartupConnection.h"
 #include "app/studio/StudioWorkstation.h"
+#include "core/storage/DatabaseLocation.h"
 #include "core/storage/StudioDatabase.h"
 #include "devices/runtime/SuitSession.h"
 #include "ui/MainWindow.h"
@@ -124,8 +125,9 @@ int main(int argc, char **argv)
         QStringLiteral("database"),
         QStringLiteral("The studio database (workers, fittings, parameter sets, audit trail); default: "
                        "studio.sqlite in the user's data directory. The program ends (exit 1) when the "
-                       "database given cannot be opened."),
-        QStringLiteral("FILE"));
+                       "database given cannot be opened. A study server works too: "
+                       "postgresql://USER@HOST/DBNAME, the password from ~/.pgpass or PGPASSWORD."),
+        QStringLiteral("FILE|URL"));
     const QCommandLineOption listScreens(
         QStringLiteral("list-screens"),
         QStringLiteral("Print the screen names --screen accepts, then exit."));
@@ -179,7 +181,7 @@ int main(int argc, char **argv)
     // still runs the suit (the screens say their data is not kept); a --database that cannot be
     // opened ends it, since the audit trail would be kept nowhere while the operator believes it
     // is kept there. Its folder must exist: a typing error must not make folders.
-    if (parser.isSet(database)) {
+    if (parser.isSet(database) && !sare::storage::isDatabaseUrl(parser.value(database))) {
         const QFileInfo file(parser.value(database));
         if (!file.absoluteDir().exists()) {
             std::fprintf(stderr, "sare-studio: --database %s: the folder %s does not exist\n",

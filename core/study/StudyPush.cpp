@@ -288,6 +288,14 @@ StudyPushResult pushToStudy(const QString &siteDatabase, const QString &studyDat
                       .arg(site->path());
         return r;
     }
+    // A study database is made once, by `sare db study --create`; a mistyped file name must not
+    // quietly become a new, empty one.
+    if (!storage::isDatabaseUrl(studyDatabase) && !QFileInfo::exists(studyDatabase)) {
+        r.error = tr("there is no study database %1 (sare db study --db FILE --create NAME --file-store DIR "
+                     "makes one)")
+                      .arg(studyDatabase);
+        return r;
+    }
     const auto server = storage::StudioDatabase::open(studyDatabase, &error);
     if (!server) {
         r.error = error;

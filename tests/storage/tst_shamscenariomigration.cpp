@@ -84,8 +84,8 @@ private Q_SLOTS:
 
         auto db = StudioDatabase::open(path, &error);
         QVERIFY2(db, qPrintable(error));
-        QCOMPARE(StudioDatabase::latestSchemaVersion(), 9);
-        QCOMPARE(db->schemaVersion(), 9);
+        QVERIFY(StudioDatabase::latestSchemaVersion() >= 9);
+        QCOMPARE(db->schemaVersion(), StudioDatabase::latestSchemaVersion());
         QSqlQuery q(db->connection());
         QVERIFY(q.exec(QStringLiteral("SELECT description FROM schema_version WHERE version = 9")) &&
                 q.next());

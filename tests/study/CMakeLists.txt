@@ -2,3 +2,4 @@
 # server of the test's own.
 sare_add_qtest(tst_studypush SOURCES tst_studypush.cpp LIBS sare_storage sare_study sare_trial sare_pgtest_support
   LABEL app TIMEOUT 600)
+sare_add_qtest(tst_serverdatabasecli SOURCES tst_serverdatabasecli.cpp LIBS sare_trial sare_pgtest_support LABEL app)
