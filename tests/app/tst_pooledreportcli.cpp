@@ -1,11 +1,10 @@
 // sare report --db FILE --study NAME [--site S]... --out DIR (docs/reports.md, "Pooled reports"),
-// the real binary on a real study file: two simulated trials of 2 subjects (`sare trial run
-// --simulate --db`, different seeds) in one SQLite studio database, made a study of two sites.
-//
-// Until `sare db push` is on main, the study is made by hand: a studies row, two sites rows, and
-// each session given its study, site and uid, which is what a push of each site's own database
-// into the study file leaves (docs/multisite.md). A third session, copied from the second site's
-// without a result, stands for a pushed trial not yet analysed.
+// the real binary on a real study file: two sites' own databases, each with a simulated trial of
+// 2 subjects (`sare trial run --simulate --db`, different seeds), pushed with `sare db push` into
+// one SQLite study database made by `sare db study --create`. Turin's database also holds a
+// session that never got a result (registered, no trial run: inserted in its file here), which
+// the push carries over and the report must list as skipped. The refusals are tested on rows
+// written into the study file by hand: what a study database could hold, not what a push makes.
 #include "SareCli.h"
 #include "tests/trial/ShortProtocol.h"
 
@@ -88,10 +87,11 @@ class TestPooledReportCli : public QObject {
         return runSare(QStringList{"report", "--db", m_db, "--out", path(out)} + extra);
     }
 
-    void trial(const QString &out, const QString &seed)
+    // A site's own database NAME.sqlite with one trial, its files in NAME-run.
+    void trial(const QString &name, const QString &seed)
     {
         const auto r = runSare({"trial", "run", "--simulate", "--subjects", "2", "--seed", seed, "--protocol",
-                                m_protocol, "--db", m_db, "--out", path(out)},
+                                m_protocol, "--db", path(name + ".sqlite"), "--out", path(name + "-run")},
                                300000);
         QVERIFY2(r.exitCode == 0, r.err.constData());
     }
@@ -102,32 +102,31 @@ private slots:
         QVERIFY(m_dir.isValid());
         m_db = path("study.sqlite");
         m_protocol = sare::test::writeShortProtocol(m_dir);
-        trial("leeds-run", "1");
-        trial("turin-run", "7");
+        trial("leeds", "1");
+        trial("turin", "7");
         QString error;
-        const QString leeds = QStringLiteral("11111111-1111-4111-8111-111111111111");
-        const QString turin = QStringLiteral("22222222-2222-4222-8222-222222222222");
-        const QString now = QStringLiteral("'2026-12-24T12:00:00.000Z'");
         QVERIFY2(
-            execAll(m_db,
-                    {"INSERT INTO studies (name, file_store, created_utc, created_by) VALUES ('LIFT', '" +
-                         m_dir.path() + "', " + now + ", 'test')",
-                     "INSERT INTO sites (name, database_id, audit_key, first_push_utc) VALUES ('Leeds', '" +
-                         leeds + "', printf('%064d', 1), " + now + "), ('Turin', '" + turin +
-                         "', printf('%064d', 2), " + now + ")",
-                     "UPDATE sessions SET study_id = 1, site_id = 1, uid = '" + leeds + ":1' WHERE id = 1",
-                     "UPDATE sessions SET study_id = 1, site_id = 2, uid = '" + turin + ":1' WHERE id = 2",
-                     "INSERT INTO sessions (started_utc, operator_name, kind, protocol_name, protocol_json, "
-                     "subjects, out_dir, uid, site_id, study_id) SELECT started_utc, operator_name, kind, "
-                     "protocol_name, protocol_json, subjects, out_dir, '" +
-                         turin + ":2', 2, 1 FROM sessions WHERE id = 2"},
-                    &error),
+            execAll(
+                path("turin.sqlite"),
+                {"INSERT INTO sessions (started_utc, operator_name, kind, protocol_name, protocol_json, "
+                 "subjects, out_dir) SELECT started_utc, operator_name, kind, protocol_name, protocol_json, "
+                 "subjects, out_dir FROM sessions WHERE id = 1"},
+                &error),
             qPrintable(error));
+        QDir().mkpath(path("store"));
+        auto r = runSare({"db", "study", "--db", m_db, "--create", "LIFT", "--file-store", path("store")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        for (const QString &site : {QStringLiteral("Leeds"), QStringLiteral("Turin")}) {
+            r = runSare(
+                {"db", "push", "--db", path(site.toLower() + ".sqlite"), "--to", m_db, "--site", site});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+        }
     }
 
     void testOneSitePooledGivesThatSessionsNumbersExactly()
     {
-        auto r = runSare({"report", "--db", m_db, "--session", "1", "--out", path("single")});
+        // The same session reported from the site's own database, as it was before the push.
+        auto r = runSare({"report", "--db", path("leeds.sqlite"), "--session", "1", "--out", path("single")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         r = report({"--study", "LIFT", "--site", "Leeds", "--json"}, "leeds");
         QVERIFY2(r.exitCode == 0, r.err.constData());
@@ -169,7 +168,11 @@ private slots:
         QCOMPARE(efficiencyOf(sites[1].toObject()), efficiencyOf(turin));
         const QJsonArray sessions = pooled["sessions"].toArray();
         QCOMPARE(sessions.size(), 2);
-        QCOMPARE(sessions[1]["uid"].toString(), QStringLiteral("22222222-2222-4222-8222-222222222222:1"));
+        // Global ids as the push gave them: the site database's id and the row's id there.
+        QVERIFY2(sessions[1]["uid"].toString().endsWith("/sessions/1"),
+                 qPrintable(sessions[1]["uid"].toString()));
+        QVERIFY(sessions[0]["uid"].toString() != sessions[1]["uid"].toString());
+        QCOMPARE(sessions[1]["site"].toString(), QStringLiteral("Turin"));
         // The session without a result is said, not dropped in silence.
         const QJsonArray skipped = pooled["skipped_sessions"].toArray();
         QCOMPARE(skipped.size(), 1);
