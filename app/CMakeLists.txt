@@ -74,7 +74,8 @@ endif()
 install(TARGETS sare RUNTIME DESTINATION bin)
 if(SARE_BUILD_GUI)
   # sare report: the PDF through ui/report (Qt Gui, offscreen; no widgets).
-  target_sources(sare PRIVATE cli/ReportCommand.cpp cli/PooledReport.h cli/PooledReportCommand.cpp)
+  target_sources(sare PRIVATE cli/ReportCommand.cpp cli/EfficiencyText.h cli/EfficiencyText.cpp
+    cli/PooledReport.h cli/PooledReportCommand.cpp)
   target_link_libraries(sare PRIVATE sare_report_pdf sare_study_report)
   target_compile_definitions(sare PRIVATE SARE_HAS_REPORT_PDF)
 endif()

@@ -3,7 +3,6 @@
 // across the sites of a multi-site study (docs/reports.md, "Pooled reports").
 
 #include "app/cli/CommandLine.h"
-#include "core/report/TrialResult.h"
 
 #include <QElapsedTimer>
 #include <QPageSize>
@@ -22,13 +21,10 @@ struct StudyReportOptions {
     bool json = false;
 };
 
-// --study NAME and each --site S (repeated; duplicates dropped) of `sare report --db`; throws
-// UsageError for an empty name, or beside --session or --recompute.
-void readStudyOptions(const CommandLine &cl, QString &study, QStringList &sites);
-
-// ReportCommand.cpp: the group E beside the paper's, the sample sizes and the sham control as
-// `sare report` prints them.
-QString efficiencyText(const report::TrialResult &result);
+// --study NAME and each --site S (repeated; duplicates dropped) of `sare report --db`: false
+// without --study. Throws UsageError for an empty name, --study beside --session or --recompute,
+// and --site without --study.
+bool readStudyOptions(const CommandLine &cl, QString &study, QStringList &sites);
 
 // DIR/report.pdf, results.csv and results.json; throws std::runtime_error in words (exit 1).
 int reportStudy(const StudyReportOptions &options, QElapsedTimer &clock);

@@ -6,6 +6,7 @@
 
 #include "SareVersion.h"
 #include "app/cli/CommandLine.h"
+#include "app/cli/EfficiencyText.h"
 #include "app/cli/Output.h"
 #include "app/cli/SafeOutputFile.h"
 
@@ -54,8 +55,13 @@ void writeFile(const QString &path, const QStringList &inputs, bool force, const
 
 } // namespace
 
-void readStudyOptions(const CommandLine &cl, QString &study, QStringList &sites)
+bool readStudyOptions(const CommandLine &cl, QString &study, QStringList &sites)
 {
+    if (!cl.has(QStringLiteral("study"))) {
+        if (cl.has(QStringLiteral("site")))
+            throw UsageError(QStringLiteral("--site goes with --study"));
+        return false;
+    }
     if (cl.has(QStringLiteral("session")) || cl.flag(QStringLiteral("recompute")))
         throw UsageError(QStringLiteral("--study pools stored results: not with --session or --recompute"));
     study = cl.requiredText(QStringLiteral("study")).trimmed();
@@ -67,6 +73,7 @@ void readStudyOptions(const CommandLine &cl, QString &study, QStringList &sites)
         if (!sites.contains(site.trimmed()))
             sites << site.trimmed();
     }
+    return true;
 }
 
 int reportStudy(const StudyReportOptions &o, QElapsedTimer &clock)

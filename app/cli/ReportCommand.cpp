@@ -9,14 +9,15 @@
 #include "SareVersion.h"
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
+#include "app/cli/EfficiencyText.h"
 #include "app/cli/Output.h"
 #include "app/cli/PooledReport.h"
 #include "app/cli/SafeOutputFile.h"
 
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
-#include "core/storage/LocalFile.h"
 #include "core/storage/DatabaseLocation.h"
+#include "core/storage/LocalFile.h"
 #include "core/storage/StudioDatabase.h"
 #include "core/storage/TrialStore.h"
 #include "core/trialdb/SessionProvenance.h"
@@ -61,11 +62,10 @@ the sessions) goes to DIR/report.pdf, DIR/results.csv and DIR/results.json;
 when an external EMG file was attached to one of its runs since that result
 (`sare trial attach-emg`), or with --recompute, the session is analysed again
 from its recordings and the new result is stored too. With --study, the
-report pools the latest stored result of every session of that study on the
-study database (an SQLite file or a postgresql:// server), or of the sites
-named by --site: subjects labelled SITE/SUBJECT, E over all of them, the site
-as a column and a per-site breakdown; sessions without a result are listed as
-skipped.
+latest stored results of a study's sessions on its database (a file or a
+postgresql:// URL), of every site or those named by --site, pooled: subjects
+SITE/SUBJECT, a site column and a per-site table; sessions without a result
+are listed as skipped.
 No output replaces an existing file unless --force, and never the input.
 --json prints the paths, the page count and the result model on stdout.)";
 
@@ -101,15 +101,12 @@ ReportOptions parse(const QStringList &args, bool &help)
     if (cl.has(QStringLiteral("db"))) {
         for (const char *other : {"input", "pdf", "csv"})
             if (cl.has(QString::fromLatin1(other)))
-                throw UsageError(QStringLiteral("--db takes --session and --out, not --%1").arg(other));
+                throw UsageError(
+                    QStringLiteral("--db takes --session or --study, and --out, not --%1").arg(other));
         o.db = cl.requiredText(QStringLiteral("db"));
         if (o.db.trimmed().isEmpty())
             throw UsageError(QStringLiteral("--db needs a database file"));
-        if (cl.has(QStringLiteral("study"))) {
-            readStudyOptions(cl, o.study, o.sites);
-        } else {
-            if (cl.has(QStringLiteral("site")))
-                throw UsageError(QStringLiteral("--site goes with --study"));
+        if (!readStudyOptions(cl, o.study, o.sites)) {
             if (!cl.has(QStringLiteral("session")))
                 throw UsageError(
                     QStringLiteral("--db needs --session ID (sare trial list names them) or --study NAME"));
@@ -215,34 +212,6 @@ report::TrialResult readSessionResult(const QString &dbPath, qint64 sessionId, b
                   .arg(results.last().id);
     return parseResult(results.last().json, QStringLiteral("session %1's result").arg(sessionId));
 }
-
-} // namespace
-
-QString efficiencyText(const report::TrialResult &result)
-{
-    using report::ReportText;
-    const report::ReportTable t = ReportText::groupTable(result);
-    QString text;
-    for (const QStringList &row : t.rows)
-        text += QStringLiteral("%1 %2: %3 (n %4, 95 % CI %5, p %6); paper %7\n")
-                    .arg(row[0], row[1], row[3], row[2], row[4], row[6], row[7]);
-    for (const QString &line : ReportText::sampleSizeLines(result))
-        text += line + QLatin1Char('\n');
-    // The sham control, only when the trial ran it (docs/reports.md, "Sham control").
-    const report::ReportTable sham = ReportText::shamTable(result);
-    if (!sham.rows.isEmpty()) {
-        text += sham.title + QLatin1Char('\n');
-        for (const QStringList &row : sham.rows)
-            text += QStringLiteral("  %1 %2: %3 (n %4, %5 %6, %7)\n")
-                        .arg(row[0], row[1], row[3], row[2], sham.headers[4], row[4],
-                             row[5] == ReportText::dash() ? QStringLiteral("no CI")
-                                                          : QStringLiteral("CI ") + row[5]);
-        text += sham.note + QLatin1Char('\n');
-    }
-    return text;
-}
-
-namespace {
 
 void writeFile(const QString &path, const QStringList &inputs, bool force, const QByteArray &bytes)
 {
