@@ -17,15 +17,19 @@
 #include "ui/report/StudyReportDialog.h"
 #include "ui/screens/ReportsScreen.h"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSqlQuery>
 #include <QTabWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 using namespace sare;
@@ -217,6 +221,38 @@ private slots:
         QVERIFY(!screen.studyReport());
         QVERIFY(!screen.tabs()->isTabVisible(screen.sitesTabIndex()));
         QCOMPARE(screen.subjectModel()->headerData(0, Qt::Horizontal).toString(), QStringLiteral("Subject"));
+    }
+
+    void testTheButtonOpensTheDialogAndTheChosenSites()
+    {
+        ui::ReportsScreen screen;
+        QSignalSpy opened(&screen, &ui::ReportsScreen::studyReportOpened);
+        bool dialogSeen = false;
+        // The dialog is modal: driven from the event loop it runs, as a user would.
+        QTimer::singleShot(0, this, [&] {
+            auto *dialog = qobject_cast<ui::StudyReportDialog *>(QApplication::activeModalWidget());
+            if (!dialog)
+                return;
+            dialogSeen = true;
+            dialog->findChild<QLineEdit *>(QStringLiteral("studyReportDatabase"))->setText(m_db);
+            QTest::mouseClick(dialog->findChild<QPushButton *>(QStringLiteral("studyReportListButton")),
+                              Qt::LeftButton);
+            if (!QTest::qWaitFor([&] { return dialog->siteList()->count() == 2; }, 10000)) {
+                dialog->reject(); // the test fails below, instead of hanging in the dialog
+                return;
+            }
+            dialog->siteList()->item(0)->setCheckState(Qt::Unchecked); // Turin only
+            dialog->accept();
+        });
+        QTest::mouseClick(screen.findChild<QPushButton *>(QStringLiteral("reportsOpenStudyButton")),
+                          Qt::LeftButton);
+        QVERIFY(dialogSeen);
+        QVERIFY2(opened.count() == 1 || screen.isAnalysing(), "the dialog did not list the sites");
+        QVERIFY(opened.count() == 1 || opened.wait(10000));
+        QCOMPARE(opened.first().first().toBool(), true);
+        QCOMPARE(column(screen.siteModel(), 0), QStringList{"Turin"});
+        QCOMPARE(toJson(*screen.result())["group"].toObject()["efficiency"],
+                 toJson(m_turin)["group"].toObject()["efficiency"]);
     }
 
     void testAWrongStudyOrSiteIsSaidAndTheShownResultStays()

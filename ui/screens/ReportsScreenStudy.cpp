@@ -9,6 +9,8 @@
 #include "ui/report/ReportTableModel.h"
 #include "ui/report/StudyReportDialog.h"
 
+#include "core/storage/StudioDatabase.h"
+
 #include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -44,7 +46,9 @@ void ReportsScreen::setupStudyReport(QHBoxLayout *top)
     open->setToolTip(tr("The report pooled across the sites of a multi-site study"));
     top->insertWidget(1, open);
     connect(open, &QPushButton::clicked, this, [this] {
-        StudyReportDialog dialog(m_studyDatabase, this);
+        // The last study database asked for, else the studio's own (it may be a study file).
+        StudyReportDialog dialog(
+            !m_studyDatabase.isEmpty() || !m_database ? m_studyDatabase : m_database->path(), this);
         if (dialog.exec() == QDialog::Accepted)
             openStudyReport(dialog.database(), dialog.study(), dialog.sites());
     });
