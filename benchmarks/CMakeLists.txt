@@ -34,3 +34,12 @@ if(SARE_BENCH_PYTHON)
     USES_TERMINAL
     COMMENT "sare emg summary on a batch vs pandas + SciPy, one process and a process pool")
 endif()
+
+# sare db push throughput (docs/multisite.md): N finished sessions with their recordings pushed
+# to a study on a private PostgreSQL 15 server the script starts, and to a study file.
+#   cmake --build build/release --target bench_push_throughput
+add_custom_target(bench_push_throughput
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/push_throughput.sh --sare $<TARGET_FILE:sare>
+  DEPENDS sare
+  USES_TERMINAL
+  COMMENT "sare db push: sessions per second with their recordings")

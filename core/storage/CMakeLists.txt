@@ -35,6 +35,7 @@ set(SARE_STORAGE_RECORDER_SOURCES
 # The studio database (issue 10): schema and migrations, workers, fittings, parameter sets, audit trail.
 set(SARE_STORAGE_STUDIO_SOURCES
   SqlDialect.h SqlDialect.cpp
+  MultiSiteMigration.h MultiSiteMigration.cpp
   SqlSupport.h SqlSupport.cpp
   DatabaseLocation.h DatabaseLocation.cpp
   StudioSchema.h StudioSchema.cpp
