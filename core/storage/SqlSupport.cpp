@@ -9,7 +9,8 @@ namespace sare::storage::sql {
 QString errorText(const QSqlQuery &q)
 {
     const QSqlError e = q.lastError();
-    const QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
+    // libpq ends its messages with a newline.
+    const QString text = (e.databaseText().isEmpty() ? e.text() : e.databaseText()).trimmed();
     return text.isEmpty() ? QStringLiteral("unknown database error") : text;
 }
 

@@ -5,7 +5,6 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QSqlQuery>
-#include <QTimeZone>
 
 namespace sare::study {
 
@@ -65,7 +64,7 @@ std::optional<StoredChain> storedChain(QSqlDatabase &db, qint64 siteId, QString 
         storage::AuditRecord r;
         r.seq = q.value(0).toLongLong();
         r.whenUtc = QDateTime::fromString(q.value(1).toString(), Qt::ISODateWithMs);
-        r.whenUtc.setTimeZone(QTimeZone::utc());
+        r.whenUtc.setTimeSpec(Qt::UTC);
         r.who = q.value(2).toString();
         r.role = q.value(3).toString();
         r.key = q.value(4).toString();

@@ -203,6 +203,7 @@ private slots:
             QVERIFY(p->waitForFinished(60000));
             QCOMPARE(p->exitCode(), 1);
             const QByteArray err = p->readAllStandardError();
+            qInfo().noquote() << err.trimmed();
             QVERIFY2(err.contains("session 1 was not stored") && err.contains("push again"), err.constData());
         }
         const QString ofD = QStringLiteral("(SELECT id FROM sites WHERE name = 'plant-d')");
@@ -279,6 +280,7 @@ private slots:
         for (const QString &t : tables)
             before << count(m_study, QStringLiteral("SELECT count(*) FROM %1").arg(t));
         const auto refused = push(path, m_study, name);
+        qInfo().noquote() << refused.err.trimmed(); // the words the table in docs/multisite.md quotes
         QCOMPARE(refused.exitCode, 1);
         QVERIFY2(refused.err.contains(words.toUtf8()) && refused.err.contains("nothing was pushed"),
                  refused.err.constData());
