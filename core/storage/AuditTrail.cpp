@@ -134,23 +134,27 @@ QList<AuditRecord> readAuditTrail(QSqlDatabase &db, QString *error)
                            "context, previous_hash, hash FROM audit_trail ORDER BY seq"),
             error))
         return rows;
-    while (q.next()) {
-        AuditRecord r;
-        r.seq = q.value(0).toLongLong();
-        r.whenUtc = QDateTime::fromString(q.value(1).toString(), Qt::ISODateWithMs);
-        r.whenUtc.setTimeSpec(Qt::UTC);
-        r.who = q.value(2).toString();
-        r.role = q.value(3).toString();
-        r.key = q.value(4).toString();
-        r.oldValue = q.value(5).toDouble();
-        r.newValue = q.value(6).toDouble();
-        r.unit = q.value(7).toString();
-        r.context = q.value(8).toString();
-        r.previousHash = q.value(9).toString();
-        r.hash = q.value(10).toString();
-        rows.append(r);
-    }
+    while (q.next())
+        rows.append(auditRecordAt(q));
     return rows;
+}
+
+AuditRecord auditRecordAt(const QSqlQuery &q)
+{
+    AuditRecord r;
+    r.seq = q.value(0).toLongLong();
+    r.whenUtc = QDateTime::fromString(q.value(1).toString(), Qt::ISODateWithMs);
+    r.whenUtc.setTimeSpec(Qt::UTC);
+    r.who = q.value(2).toString();
+    r.role = q.value(3).toString();
+    r.key = q.value(4).toString();
+    r.oldValue = q.value(5).toDouble();
+    r.newValue = q.value(6).toDouble();
+    r.unit = q.value(7).toString();
+    r.context = q.value(8).toString();
+    r.previousHash = q.value(9).toString();
+    r.hash = q.value(10).toString();
+    return r;
 }
 
 std::optional<AuditHeadStamp> currentAuditHead(QSqlDatabase &db, QString *error)

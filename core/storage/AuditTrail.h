@@ -12,6 +12,7 @@
 #include <QDateTime>
 #include <QList>
 #include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QString>
 #include <optional>
 
@@ -60,6 +61,9 @@ QString auditHeadMac(const QByteArray &key, const QString &databaseId, qint64 se
 // whole chain: a broken or unverifiable trail refuses the entry. The stored seq.
 std::optional<qint64> appendAuditRecord(QSqlDatabase &db, AuditRecord record, QString *error);
 QList<AuditRecord> readAuditTrail(QSqlDatabase &db, QString *error);
+// The entry on q's current row, whose columns are seq, when_utc, who, role, parameter_key,
+// old_value, new_value, unit, context, previous_hash, hash (a site's chain on a study server too).
+AuditRecord auditRecordAt(const QSqlQuery &q);
 AuditChainCheck verifyAuditChain(QSqlDatabase &db);
 // verifyAuditChain, then that the trail still holds the head `source` recorded in `stamp`
 // (its seq, with that MAC): a trail truncated below it, or another database's, is broken.

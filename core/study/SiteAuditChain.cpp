@@ -60,22 +60,8 @@ std::optional<StoredChain> storedChain(QSqlDatabase &db, qint64 siteId, QString 
     q.addBindValue(siteId);
     if (!sql::execPrepared(q, error))
         return std::nullopt;
-    while (q.next()) {
-        storage::AuditRecord r;
-        r.seq = q.value(0).toLongLong();
-        r.whenUtc = QDateTime::fromString(q.value(1).toString(), Qt::ISODateWithMs);
-        r.whenUtc.setTimeSpec(Qt::UTC);
-        r.who = q.value(2).toString();
-        r.role = q.value(3).toString();
-        r.key = q.value(4).toString();
-        r.oldValue = q.value(5).toDouble();
-        r.newValue = q.value(6).toDouble();
-        r.unit = q.value(7).toString();
-        r.context = q.value(8).toString();
-        r.previousHash = q.value(9).toString();
-        r.hash = q.value(10).toString();
-        chain.rows.append(r);
-    }
+    while (q.next())
+        chain.rows.append(storage::auditRecordAt(q));
     q.prepare(QStringLiteral("SELECT last_seq, last_hash, keyed_from_seq, head_mac, pushed_utc FROM "
                              "site_audit_heads WHERE site_id = ?"));
     q.addBindValue(siteId);

@@ -11,6 +11,7 @@
 #include "core/storage/StudioDatabase.h"
 #include "core/study/StudyCatalog.h"
 #include "tests/app/SareCli.h"
+#include "tests/storage/AuditTamperRig.h"
 #include "ui/StudyPushDialog.h"
 #include "ui/StudyPushJob.h"
 #include "ui/WindowCapture.h"
@@ -46,22 +47,6 @@ QString text(QWidget &parent, const char *name)
 {
     const auto *label = child<QLabel>(parent, name);
     return label ? label->text() : QStringLiteral("<no %1>").arg(QString::fromLatin1(name));
-}
-
-bool rawSql(const QString &path, const QStringList &statements)
-{
-    bool ok = true;
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("raw"));
-        db.setDatabaseName(path);
-        ok = db.open();
-        QSqlQuery q(db);
-        for (const QString &s : statements)
-            ok = ok && q.exec(s);
-        db.close();
-    }
-    QSqlDatabase::removeDatabase(QStringLiteral("raw"));
-    return ok;
 }
 
 void shoot(QWidget &dialog, const QString &name)
@@ -336,8 +321,12 @@ private Q_SLOTS:
                 QVERIFY2(db->appendAudit(r, &error), qPrintable(error));
             }
         }
-        QVERIFY(rawSql(site, {QStringLiteral("DROP TRIGGER audit_trail_no_update"),
-                              QStringLiteral("UPDATE audit_trail SET new_value = 200 WHERE seq = 2")}));
+        QString sqlError;
+        QVERIFY2(audit_rig::rawSql(site,
+                                   {QStringLiteral("DROP TRIGGER audit_trail_no_update"),
+                                    QStringLiteral("UPDATE audit_trail SET new_value = 200 WHERE seq = 2")},
+                                   &sqlError),
+                 qPrintable(sqlError));
         const QString studyFile = makeStudy(QStringLiteral("study-d"));
         ui::StudyPushDialog d(site, QStringLiteral("Dr Test"));
         d.show();
