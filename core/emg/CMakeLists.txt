@@ -1,5 +1,6 @@
 # EMG signal processing (DESIGN §8): Butterworth/notch design as SciPy, SOS
-# filtering, zero-phase filtering, the EMG pipeline (plain and fast), measures.
+# filtering, zero-phase filtering, the EMG pipeline (plain and fast), measures,
+# Welch PSD and the spectral fatigue indices (Eigen's FFT).
 sare_core_library(sare_emg
   SOURCES
     SecondOrderSections.h
@@ -38,7 +39,8 @@ sare_core_library(sare_emg
     LiftQualityFlags.h LiftQualityFlags.cpp
     LiftDetail.h LiftDetail.cpp
     LiftPhaseEfficiency.h LiftPhaseEfficiency.cpp
-  LIBS Boost::headers sare_model)
+    WelchPsd.h WelchPsd.cpp
+  LIBS Boost::headers sare_model Eigen3::Eigen)
 # No FMA contraction anywhere (also on AArch64, where GCC would contract by
 # default): results stay those of the written operation order, as SciPy's.
 # -O3 for the filter loops outside Debug; never -ffast-math (it breaks exactness)

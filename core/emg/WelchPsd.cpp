@@ -1,0 +1,96 @@
+#include "core/emg/WelchPsd.h"
+
+#include <unsupported/Eigen/FFT>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace sare::emg {
+
+struct WelchPsd::Fft {
+    Eigen::FFT<double> fft;
+};
+
+WelchPsd::WelchPsd(std::size_t segmentLength, std::size_t overlap, double sampleRateHz)
+    : m_length(segmentLength), m_overlap(overlap), m_sampleRateHz(sampleRateHz),
+      m_fft(std::make_unique<Fft>())
+{
+    if (segmentLength < 2)
+        throw std::invalid_argument("Welch PSD: a segment needs at least 2 samples, not " +
+                                    std::to_string(segmentLength));
+    if (overlap >= segmentLength)
+        throw std::invalid_argument("Welch PSD: overlap " + std::to_string(overlap) +
+                                    " must be less than the segment length " + std::to_string(segmentLength));
+    if (!std::isfinite(sampleRateHz) || sampleRateHz <= 0.0)
+        throw std::invalid_argument("Welch PSD: sample rate " + std::to_string(sampleRateHz) +
+                                    " Hz must be finite and positive");
+    m_window.resize(m_length);
+    double sumSquares = 0.0;
+    for (std::size_t n = 0; n < m_length; ++n) {
+        m_window[n] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * double(n) / double(m_length));
+        sumSquares += m_window[n] * m_window[n];
+    }
+    m_scale = 1.0 / (sampleRateHz * sumSquares);
+    m_fft->fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+    m_segment.resize(m_length);
+    m_spectrum.resize(m_length);
+    // kissfft's real-input path packs the samples as N/2 complex values,
+    // which needs N divisible by 4; other lengths go through the complex FFT.
+    if (m_length % 4 != 0)
+        m_complexIn.resize(m_length);
+}
+
+WelchPsd::~WelchPsd() = default;
+WelchPsd::WelchPsd(WelchPsd &&) noexcept = default;
+WelchPsd &WelchPsd::operator=(WelchPsd &&) noexcept = default;
+
+std::size_t WelchPsd::segmentsIn(std::size_t samples) const
+{
+    return samples < m_length ? 0 : (samples - m_length) / step() + 1;
+}
+
+PowerSpectrum WelchPsd::compute(std::span<const double> x)
+{
+    const std::size_t segments = segmentsIn(x.size());
+    if (segments == 0)
+        throw std::invalid_argument("Welch PSD: " + std::to_string(x.size()) + " samples, shorter than one " +
+                                    std::to_string(m_length) + "-sample segment");
+    const std::size_t bins = m_length / 2 + 1;
+    PowerSpectrum out;
+    out.sampleRateHz = m_sampleRateHz;
+    out.segmentLength = m_length;
+    out.segments = segments;
+    out.density.assign(bins, 0.0);
+    const auto n = static_cast<Eigen::Index>(m_length);
+    for (std::size_t s = 0; s < segments; ++s) {
+        const double *seg = x.data() + s * step();
+        double sum = 0.0;
+        for (std::size_t i = 0; i < m_length; ++i)
+            sum += seg[i];
+        const double mean = sum / double(m_length); // detrend='constant'
+        for (std::size_t i = 0; i < m_length; ++i)
+            m_segment[i] = (seg[i] - mean) * m_window[i];
+        if (m_complexIn.empty()) {
+            m_fft->fft.fwd(m_spectrum.data(), m_segment.data(), n);
+        } else {
+            for (std::size_t i = 0; i < m_length; ++i)
+                m_complexIn[i] = {m_segment[i], 0.0};
+            m_fft->fft.fwd(m_spectrum.data(), m_complexIn.data(), n);
+        }
+        for (std::size_t k = 0; k < bins; ++k)
+            out.density[k] += std::norm(m_spectrum[k]);
+    }
+    // One-sided: the negative frequencies' power folded onto the positive
+    // ones; DC and, for even N, the Nyquist bin have no mirror.
+    const std::size_t lastDoubled = m_length % 2 == 0 ? bins - 2 : bins - 1;
+    const double perSegment = m_scale / double(segments);
+    for (std::size_t k = 0; k < bins; ++k) {
+        const double fold = (k >= 1 && k <= lastDoubled) ? 2.0 : 1.0;
+        out.density[k] *= perSegment * fold;
+    }
+    return out;
+}
+
+} // namespace sare::emg

@@ -1,0 +1,72 @@
+#pragma once
+// Welch's power spectral density, computed as
+//   scipy.signal.welch(x, fs, window='hann', nperseg=N, noverlap=V,
+//                      detrend='constant', scaling='density',
+//                      return_onesided=True, average='mean')
+// (docs/architecture.md, "Spectral fatigue indices"): segments of N samples
+// stepping by N - V (no padding: samples after the last whole segment are
+// not used), each segment's mean removed, multiplied by the periodic Hann
+// window w[n] = 0.5 - 0.5 cos(2 pi n / N) (SciPy's get_window('hann', N),
+// sym=False), |rfft|^2 / (fs sum w^2), every bin but DC and (N even) Nyquist
+// doubled, the mean over segments. Bin k is at k fs / N Hz, k = 0 .. N/2.
+//
+// The FFT is Eigen's (unsupported/Eigen/FFT, kissfft backend, mixed radix),
+// O(N log N) per segment for any N. One object keeps its FFT plan and
+// scratch, so compute() is not const and one object serves one thread.
+
+#include <complex>
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace sare::emg {
+
+struct PowerSpectrum {
+    double sampleRateHz = 0.0;
+    std::size_t segmentLength = 0; // N
+    std::vector<double> density;   // N/2 + 1 one-sided bins, unit^2 / Hz
+    std::size_t segments = 0;      // segments averaged
+
+    double binWidthHz() const { return sampleRateHz / double(segmentLength); }
+    // As numpy.fft.rfftfreq(N, 1/fs), so a bin on a band edge is in or out as in SciPy.
+    double frequencyHz(std::size_t bin) const
+    {
+        return double(bin) / (double(segmentLength) * (1.0 / sampleRateHz));
+    }
+};
+
+class WelchPsd {
+public:
+    // Throws std::invalid_argument for segmentLength < 2, overlap >=
+    // segmentLength, or a sample rate that is not finite and positive.
+    WelchPsd(std::size_t segmentLength, std::size_t overlap, double sampleRateHz);
+    ~WelchPsd();
+    WelchPsd(WelchPsd &&) noexcept;
+    WelchPsd &operator=(WelchPsd &&) noexcept;
+
+    // Throws std::invalid_argument when x is shorter than one segment. The
+    // samples must be finite (checked by the caller: SpectralFatigue names
+    // the first one that is not).
+    PowerSpectrum compute(std::span<const double> x);
+
+    std::size_t segmentLength() const { return m_length; }
+    std::size_t step() const { return m_length - m_overlap; }
+    std::size_t segmentsIn(std::size_t samples) const; // 0 when shorter than one segment
+    double sampleRateHz() const { return m_sampleRateHz; }
+    const std::vector<double> &window() const { return m_window; }
+
+private:
+    struct Fft;
+    std::size_t m_length;
+    std::size_t m_overlap;
+    double m_sampleRateHz;
+    std::vector<double> m_window;
+    double m_scale; // 1 / (fs sum w^2)
+    std::unique_ptr<Fft> m_fft;
+    std::vector<double> m_segment;
+    std::vector<std::complex<double>> m_complexIn;
+    std::vector<std::complex<double>> m_spectrum;
+};
+
+} // namespace sare::emg
