@@ -40,6 +40,7 @@ sare_core_library(sare_emg
     LiftDetail.h LiftDetail.cpp
     LiftPhaseEfficiency.h LiftPhaseEfficiency.cpp
     WelchPsd.h WelchPsd.cpp
+    SpectralFatigue.h SpectralFatigue.cpp
   LIBS Boost::headers sare_model Eigen3::Eigen)
 # No FMA contraction anywhere (also on AArch64, where GCC would contract by
 # default): results stay those of the written operation order, as SciPy's.

@@ -67,8 +67,12 @@ PowerSpectrum WelchPsd::compute(std::span<const double> x)
     for (std::size_t s = 0; s < segments; ++s) {
         const double *seg = x.data() + s * step();
         double sum = 0.0;
-        for (std::size_t i = 0; i < m_length; ++i)
+        double squares = 0.0;
+        for (std::size_t i = 0; i < m_length; ++i) {
             sum += seg[i];
+            squares += seg[i] * seg[i];
+        }
+        out.meanSquare += squares / double(m_length * segments);
         const double mean = sum / double(m_length); // detrend='constant'
         for (std::size_t i = 0; i < m_length; ++i)
             m_segment[i] = (seg[i] - mean) * m_window[i];

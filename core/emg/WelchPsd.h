@@ -27,6 +27,7 @@ struct PowerSpectrum {
     std::size_t segmentLength = 0; // N
     std::vector<double> density;   // N/2 + 1 one-sided bins, unit^2 / Hz
     std::size_t segments = 0;      // segments averaged
+    double meanSquare = 0.0;       // mean over the segments of their samples' mean square (mean not removed)
 
     double binWidthHz() const { return sampleRateHz / double(segmentLength); }
     // As numpy.fft.rfftfreq(N, 1/fs), so a bin on a band edge is in or out as in SciPy.
