@@ -39,6 +39,7 @@ sare_core_library(sare_emg
     LiftQualityFlags.h LiftQualityFlags.cpp
     LiftDetail.h LiftDetail.cpp
     LiftPhaseEfficiency.h LiftPhaseEfficiency.cpp
+    ComplexDft.h ComplexDft.cpp
     WelchPsd.h WelchPsd.cpp
     SpectralFatigue.h SpectralFatigue.cpp
   LIBS Boost::headers sare_model Eigen3::Eigen)

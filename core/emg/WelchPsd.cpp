@@ -37,9 +37,13 @@ WelchPsd::WelchPsd(std::size_t segmentLength, std::size_t overlap, double sample
     m_segment.resize(m_length);
     m_spectrum.resize(m_length);
     // kissfft's real-input path packs the samples as N/2 complex values,
-    // which needs N divisible by 4; other lengths go through the complex FFT.
-    if (m_length % 4 != 0)
+    // which needs N divisible by 4 (and N/2 without a large prime factor to
+    // be fast); other lengths go through ComplexDft, two segments at a time.
+    if (m_length % 4 != 0 ||
+        ComplexDft::largestPrimeFactor(m_length / 2) > ComplexDft::kLargestDirectFactor) {
+        m_dft = std::make_unique<ComplexDft>(m_length);
         m_complexIn.resize(m_length);
+    }
 }
 
 WelchPsd::~WelchPsd() = default;
@@ -64,7 +68,8 @@ PowerSpectrum WelchPsd::compute(std::span<const double> x)
     out.segments = segments;
     out.density.assign(bins, 0.0);
     const auto n = static_cast<Eigen::Index>(m_length);
-    for (std::size_t s = 0; s < segments; ++s) {
+    // Writes segment s, mean removed and windowed, to `to`; adds its mean square.
+    const auto prepare = [&](std::size_t s, auto &&to) {
         const double *seg = x.data() + s * step();
         double sum = 0.0;
         double squares = 0.0;
@@ -75,16 +80,28 @@ PowerSpectrum WelchPsd::compute(std::span<const double> x)
         out.meanSquare += squares / double(m_length * segments);
         const double mean = sum / double(m_length); // detrend='constant'
         for (std::size_t i = 0; i < m_length; ++i)
-            m_segment[i] = (seg[i] - mean) * m_window[i];
-        if (m_complexIn.empty()) {
+            to(i, (seg[i] - mean) * m_window[i]);
+    };
+    if (!m_dft) {
+        for (std::size_t s = 0; s < segments; ++s) {
+            prepare(s, [this](std::size_t i, double v) { m_segment[i] = v; });
             m_fft->fft.fwd(m_spectrum.data(), m_segment.data(), n);
-        } else {
-            for (std::size_t i = 0; i < m_length; ++i)
-                m_complexIn[i] = {m_segment[i], 0.0};
-            m_fft->fft.fwd(m_spectrum.data(), m_complexIn.data(), n);
+            for (std::size_t k = 0; k < bins; ++k)
+                out.density[k] += std::norm(m_spectrum[k]);
         }
-        for (std::size_t k = 0; k < bins; ++k)
-            out.density[k] += std::norm(m_spectrum[k]);
+    } else {
+        // Two segments a, b in one complex FFT of z = a + i b: with
+        // Z = FFT(z), |A_k|^2 + |B_k|^2 = (|Z_k|^2 + |Z_{N-k}|^2) / 2, which is
+        // all the sum over segments needs (a lone last segment has b = 0).
+        for (std::size_t s = 0; s < segments; s += 2) {
+            prepare(s, [this](std::size_t i, double v) { m_complexIn[i] = {v, 0.0}; });
+            if (s + 1 < segments)
+                prepare(s + 1, [this](std::size_t i, double v) { m_complexIn[i].imag(v); });
+            m_dft->forward(m_complexIn.data(), m_spectrum.data());
+            for (std::size_t k = 0; k < bins; ++k)
+                out.density[k] +=
+                    0.5 * (std::norm(m_spectrum[k]) + std::norm(m_spectrum[(m_length - k) % m_length]));
+        }
     }
     // One-sided: the negative frequencies' power folded onto the positive
     // ones; DC and, for even N, the Nyquist bin have no mirror.

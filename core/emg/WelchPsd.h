@@ -10,9 +10,12 @@
 // sym=False), |rfft|^2 / (fs sum w^2), every bin but DC and (N even) Nyquist
 // doubled, the mean over segments. Bin k is at k fs / N Hz, k = 0 .. N/2.
 //
-// The FFT is Eigen's (unsupported/Eigen/FFT, kissfft backend, mixed radix),
-// O(N log N) per segment for any N. One object keeps its FFT plan and
+// The FFT is Eigen's (unsupported/Eigen/FFT, kissfft backend, mixed radix;
+// ComplexDft adds Bluestein's algorithm for lengths with a large prime
+// factor), O(N log N) per segment for any N. One object keeps its FFT plan and
 // scratch, so compute() is not const and one object serves one thread.
+
+#include "core/emg/ComplexDft.h"
 
 #include <complex>
 #include <cstddef>
@@ -63,8 +66,9 @@ private:
     std::size_t m_overlap;
     double m_sampleRateHz;
     std::vector<double> m_window;
-    double m_scale; // 1 / (fs sum w^2)
-    std::unique_ptr<Fft> m_fft;
+    double m_scale;                    // 1 / (fs sum w^2)
+    std::unique_ptr<Fft> m_fft;        // the real-input FFT, when N suits it
+    std::unique_ptr<ComplexDft> m_dft; // otherwise: two segments per complex DFT
     std::vector<double> m_segment;
     std::vector<std::complex<double>> m_complexIn;
     std::vector<std::complex<double>> m_spectrum;

@@ -20,6 +20,7 @@ sare_add_qtest(tst_liftphases SOURCES tst_liftphases.cpp LIBS sare_emg)
 sare_add_qtest(tst_liftqualityflags SOURCES tst_liftqualityflags.cpp LIBS sare_emg)
 sare_add_qtest(tst_msamforceatpeak SOURCES tst_msamforceatpeak.cpp LIBS sare_emg)
 # Spectral fatigue indices (issue 24): Welch PSD and MDF/MNF against SciPy (tests/data/emg/welch_cases.txt)
+sare_add_qtest(tst_complexdft SOURCES tst_complexdft.cpp LIBS sare_emg)
 sare_add_qtest(tst_welchpsd SOURCES tst_welchpsd.cpp GoldenData.h WelchGoldenData.h LIBS sare_emg)
 sare_add_qtest(tst_spectralfatigue SOURCES tst_spectralfatigue.cpp GoldenData.h WelchGoldenData.h
   LIBS sare_emg sare_storage)
