@@ -50,6 +50,33 @@ std::size_t SpectralFatigueSettings::overlapSamples(double sampleRateHz) const
     return static_cast<std::size_t>(std::floor(overlapFraction * double(segmentLength(sampleRateHz))));
 }
 
+QString SpectralFatigueSettings::describe() const
+{
+    return QStringLiteral(
+               "MDF and MNF of the band-passed signal from Welch's power spectral density "
+               "(as scipy.signal.welch: Hann window of %1 s, overlap %2 of it, each segment's mean "
+               "removed, one-sided density) over the bins from %3 to %4 Hz; MDF interpolated "
+               "linearly in the cumulative power; none for a signal shorter than %5 windows.")
+        .arg(windowS)
+        .arg(overlapFraction)
+        .arg(bandLowHz)
+        .arg(bandHighHz)
+        .arg(minimumWindows);
+}
+
+QJsonObject SpectralFatigueSettings::toJson() const
+{
+    return QJsonObject{
+        {QStringLiteral("window_s"), windowS},
+        {QStringLiteral("overlap_fraction"), overlapFraction},
+        {QStringLiteral("band_low_hz"), bandLowHz},
+        {QStringLiteral("band_high_hz"), bandHighHz},
+        {QStringLiteral("minimum_windows"), qint64(minimumWindows)},
+        {QStringLiteral("window"), QStringLiteral("hann (periodic)")},
+        {QStringLiteral("detrend"), QStringLiteral("constant")},
+    };
+}
+
 std::string SpectralProblem::describe(std::string_view subject) const
 {
     std::string s(subject);

@@ -15,6 +15,9 @@
 
 #include "core/emg/WelchPsd.h"
 
+#include <QJsonObject>
+#include <QString>
+
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -34,6 +37,9 @@ struct SpectralFatigueSettings {
     void validate() const;
     std::size_t segmentLength(double sampleRateHz) const;
     std::size_t overlapSamples(double sampleRateHz) const;
+
+    QString describe() const; // one sentence for a report's methods section
+    QJsonObject toJson() const;
 };
 
 struct SpectralIndices {

@@ -54,6 +54,7 @@ private slots:
     void noPowerInBand();
     void bandWithoutBin();
     void refusesBadSettings();
+    void settingsForReports();
 };
 
 void TestSpectralFatigue::matchesScipy_data()
@@ -274,6 +275,25 @@ void TestSpectralFatigue::refusesBadSettings()
     QVERIFY(refused([](auto &) {}, std::nan(""), "sample rate nan Hz"));
     QVERIFY(refused([](auto &) {}, 4.0,
                     "spectral window 0.25 s is 1 sample(s) at 4 Hz")); // 0.25 s x 4 Hz = 1 sample
+}
+
+void TestSpectralFatigue::settingsForReports()
+{
+    SpectralFatigueSettings s;
+    s.windowS = 0.5;
+    s.bandHighHz = 450.0;
+    const QJsonObject j = s.toJson();
+    QCOMPARE(j.value(QStringLiteral("window_s")).toDouble(), 0.5);
+    QCOMPARE(j.value(QStringLiteral("overlap_fraction")).toDouble(), 0.5);
+    QCOMPARE(j.value(QStringLiteral("band_low_hz")).toDouble(), 50.0);
+    QCOMPARE(j.value(QStringLiteral("band_high_hz")).toDouble(), 450.0);
+    QCOMPARE(j.value(QStringLiteral("minimum_windows")).toInt(), 2);
+    QVERIFY(s.describe().contains(QLatin1String("Hann window of 0.5 s")));
+    QVERIFY(s.describe().contains(QLatin1String("from 50 to 450 Hz")));
+    QCOMPARE(s.segmentLength(10000.0), std::size_t(5000));
+    QCOMPARE(s.overlapSamples(10000.0), std::size_t(2500));
+    QCOMPARE(SpectralFatigueSettings{}.segmentLength(1000.5), std::size_t(250));
+    QCOMPARE(SpectralFatigueSettings{}.overlapSamples(2004.0), std::size_t(250)); // 501 / 2
 }
 
 QTEST_GUILESS_MAIN(TestSpectralFatigue)
