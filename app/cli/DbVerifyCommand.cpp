@@ -148,6 +148,62 @@ bool hasSitesTable(QSqlDatabase &db)
     return q.exec(QStringLiteral("SELECT count(*) FROM sites"));
 }
 
+// What one verification found, file or server: the lines, the --against and site checks.
+struct Findings {
+    bool ok = true;
+    QStringList lines;
+    QJsonArray against;
+    QJsonArray sites;
+};
+
+// Each file's recorded head against the trail.
+void checkAgainst(QSqlDatabase &db, const QStringList &files, Findings &f)
+{
+    for (const QString &file : files) {
+        QString why;
+        const auto stamp = stampOf(file, &why);
+        QJsonObject entry{{"file", file}};
+        if (!stamp) {
+            f.ok = false;
+            entry.insert("intact", false);
+            entry.insert("message", why);
+            f.lines << QStringLiteral("against %1: cannot check: %2").arg(file, why);
+        } else {
+            const storage::AuditChainCheck c =
+                storage::verifyAuditChainAgainst(db, *stamp, QFileInfo(file).fileName());
+            f.ok = f.ok && c.intact;
+            entry = checkJson(c);
+            entry.insert("file", file);
+            entry.insert("recorded_seq", double(stamp->seq));
+            f.lines << QStringLiteral("against %1: %2: %3")
+                           .arg(file, c.intact ? QStringLiteral("holds its head") : QStringLiteral("BROKEN"),
+                                c.message);
+        }
+        f.against.append(entry);
+    }
+}
+
+// The --against files and, on a study database, the site chains; then the report and its status.
+int finish(QSqlDatabase &db, const QString &database, const storage::AuditChainCheck &chain,
+           const QStringList &against, bool json, Findings &f)
+{
+    checkAgainst(db, against, f);
+    if (hasSitesTable(db))
+        f.ok = verifySites(db, f.lines, f.sites) && f.ok;
+    if (json) {
+        QJsonObject out = checkJson(chain);
+        out.insert("database", database);
+        out.insert("intact", f.ok);
+        out.insert("chain_intact", chain.intact);
+        out.insert("sites", f.sites);
+        out.insert("against", f.against);
+        printJson(out);
+    } else {
+        printText(f.lines.join(QLatin1Char('\n')));
+    }
+    return f.ok ? ExitOk : ExitFailure;
+}
+
 int verifyServer(const QString &url, const QStringList &against, bool json)
 {
     QString error;
@@ -161,40 +217,15 @@ int verifyServer(const QString &url, const QStringList &against, bool json)
                        q.value(0).toLongLong() == 0;
     // A study server made by a push holds no entry of its own; its key stayed on the machine
     // that created the schema, so elsewhere it cannot be verified, and need not be.
-    const bool ownOk = chain.intact || (empty && !chain.verifiable);
-    QStringList lines{QStringLiteral("%1: own audit trail %2: %3")
-                          .arg(studio->path(),
-                               chain.intact ? QStringLiteral("intact")
-                                            : (chain.verifiable ? QStringLiteral("BROKEN")
-                                                                : QStringLiteral("not verifiable here")),
-                               chain.message)};
-    QJsonArray sites;
-    bool ok = verifySites(db, lines, sites) && ownOk;
-    QJsonArray checks;
-    for (const QString &file : against) {
-        QString why;
-        const auto stamp = stampOf(file, &why);
-        const storage::AuditChainCheck c =
-            stamp ? storage::verifyAuditChainAgainst(db, *stamp, QFileInfo(file).fileName())
-                  : storage::AuditChainCheck{false, true, 0, 0, 0, why};
-        ok = ok && c.intact;
-        QJsonObject entry = checkJson(c);
-        entry.insert("file", file);
-        checks.append(entry);
-        lines << QStringLiteral("against %1: %2").arg(file, c.message);
-    }
-    if (json) {
-        QJsonObject out = checkJson(chain);
-        out.insert("database", studio->path());
-        out.insert("intact", ok);
-        out.insert("chain_intact", chain.intact);
-        out.insert("sites", sites);
-        out.insert("against", checks);
-        printJson(out);
-    } else {
-        printText(lines.join(QLatin1Char('\n')));
-    }
-    return ok ? ExitOk : ExitFailure;
+    Findings f;
+    f.ok = chain.intact || (empty && !chain.verifiable);
+    f.lines << QStringLiteral("%1: own audit trail %2: %3")
+                   .arg(studio->path(),
+                        chain.intact ? QStringLiteral("intact")
+                                     : (chain.verifiable ? QStringLiteral("BROKEN")
+                                                         : QStringLiteral("not verifiable here")),
+                        chain.message);
+    return finish(db, studio->path(), chain, against, json, f);
 }
 
 int verify(const QString &dbPath, const QStringList &against, bool json)
@@ -227,53 +258,15 @@ int verify(const QString &dbPath, const QStringList &against, bool json)
             return runtimeFailure(QStringLiteral("%1 cannot be opened: %2").arg(dbPath, why));
         }
         const storage::AuditChainCheck chain = storage::verifyAuditChain(db);
-        bool ok = chain.intact;
-        QJsonArray checks;
-        QStringList lines{
-            chain.intact
-                ? QStringLiteral("%1: audit trail intact: %2").arg(dbPath, chain.message)
-                : QStringLiteral("%1: audit trail %2: %3")
-                      .arg(dbPath,
-                           chain.verifiable ? QStringLiteral("BROKEN") : QStringLiteral("NOT VERIFIABLE"),
-                           chain.message)};
-        for (const QString &file : against) {
-            QString why;
-            const auto stamp = stampOf(file, &why);
-            QJsonObject entry{{"file", file}};
-            if (!stamp) {
-                ok = false;
-                entry.insert("intact", false);
-                entry.insert("message", why);
-                lines << QStringLiteral("against %1: cannot check: %2").arg(file, why);
-            } else {
-                const storage::AuditChainCheck c =
-                    storage::verifyAuditChainAgainst(db, *stamp, QFileInfo(file).fileName());
-                ok = ok && c.intact;
-                entry = checkJson(c);
-                entry.insert("file", file);
-                entry.insert("recorded_seq", double(stamp->seq));
-                lines << QStringLiteral("against %1: %2: %3")
-                             .arg(file,
-                                  c.intact ? QStringLiteral("holds its head") : QStringLiteral("BROKEN"),
-                                  c.message);
-            }
-            checks.append(entry);
-        }
-        QJsonArray sites;
-        if (hasSitesTable(db))
-            ok = verifySites(db, lines, sites) && ok;
-        if (json) {
-            QJsonObject out = checkJson(chain);
-            out.insert("database", info.absoluteFilePath());
-            out.insert("intact", ok);
-            out.insert("chain_intact", chain.intact);
-            out.insert("sites", sites);
-            out.insert("against", checks);
-            printJson(out);
-        } else {
-            printText(lines.join(QLatin1Char('\n')));
-        }
-        code = ok ? ExitOk : ExitFailure;
+        Findings f;
+        f.ok = chain.intact;
+        f.lines << (chain.intact ? QStringLiteral("%1: audit trail intact: %2").arg(dbPath, chain.message)
+                                 : QStringLiteral("%1: audit trail %2: %3")
+                                       .arg(dbPath,
+                                            chain.verifiable ? QStringLiteral("BROKEN")
+                                                             : QStringLiteral("NOT VERIFIABLE"),
+                                            chain.message));
+        code = finish(db, info.absoluteFilePath(), chain, against, json, f);
         db.close();
     }
     QSqlDatabase::removeDatabase(name);
