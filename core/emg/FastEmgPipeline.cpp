@@ -122,8 +122,11 @@ private:
 
 // Zero-phase band-pass of a pair, rectified: forward from `in` into `rect`,
 // backward in place there (and into `bandpassed` when kept). `rect` may alias `in`.
+// With `signs` (two, one per lane; the same one twice for a lone channel),
+// each lane's sign bits, so the band-passed signal can be read back from the
+// rectified one (BandpassedSignal).
 void bandPassRectify(const SosCascade &sos, PairInput in, PairOutput rect, const PairOutput *bandpassed,
-                     std::size_t n, LaneSum &sum)
+                     std::size_t n, LaneSum &sum, SignBits *const *signs = nullptr)
 {
     const std::size_t pad = sosfiltfiltPadLength(sos);
     const SosState unit = sosStepState(sos);
@@ -140,6 +143,16 @@ void bandPassRectify(const SosCascade &sos, PairInput in, PairOutput rect, const
         if (bandpassed) {
             backwardPass<S>(sos, unit, forward, tail, n, [&](std::size_t i, Lanes y) {
                 bandpassed->store(i, y);
+                rectify(i, y);
+            });
+        } else if (signs) {
+            SignBits &a = *signs[0], &b = *signs[1];
+            a.reset(n);
+            if (&b != &a)
+                b.reset(n);
+            backwardPass<S>(sos, unit, forward, tail, n, [&](std::size_t i, Lanes y) {
+                a.markNegative(i, y[0] < 0.0);
+                b.markNegative(i, y[1] < 0.0);
                 rectify(i, y);
             });
         } else {
@@ -305,11 +318,17 @@ void FastEmgPipeline::processInPlace(const std::vector<std::span<double>> &chann
         lengths.push_back(c.size());
     }
     std::vector<double> iemg(channels.size());
+    std::vector<SignBits> signs(m_keepSigns ? channels.size() : 0);
     for (const auto &[i, partner] : lanePairs(lengths)) {
         const std::span<double> a = channels[i], b = partner ? channels[*partner] : channels[i];
         LaneSum sum;
+        SignBits *laneSigns[2] = {nullptr, nullptr};
+        if (m_keepSigns)
+            laneSigns[0] = laneSigns[1] = &signs[i];
+        if (m_keepSigns && partner)
+            laneSigns[1] = &signs[*partner];
         bandPassRectify(m_bandPass, PairInput{a.data(), b.data()}, PairOutput{a.data(), b.data()}, nullptr,
-                        a.size(), sum);
+                        a.size(), sum, m_keepSigns ? laneSigns : nullptr);
         iemg[i] = trapezoid(sum.lane(0), a, m_sampleRateHz);
         if (partner)
             iemg[*partner] = trapezoid(sum.lane(1), b, m_sampleRateHz);
@@ -328,7 +347,7 @@ void FastEmgPipeline::processInPlace(const std::vector<std::span<double>> &chann
         summary.peak.value = best;
         summary.peak.index = firstIndexOf(env, best);
         summary.peak.timeS = double(summary.peak.index) / m_sampleRateHz;
-        visit(k, summary, rect, env);
+        visit(k, summary, rect, env, m_keepSigns ? &signs[k] : nullptr);
     };
     for (std::size_t k = 0; k < channels.size();) {
         const std::span<const double> rect = channels[k];

@@ -11,6 +11,7 @@
 // reads them (docs/architecture.md, "Large blocks"), so process() touches only its
 // results, and processInPlace() only the samples and one channel's envelope.
 
+#include "core/emg/BandpassedSignal.h"
 #include "core/emg/EmgChannelResult.h"
 #include "core/emg/EmgPipelineSettings.h"
 
@@ -47,14 +48,20 @@ public:
     // share memory (each is overwritten once). Throws
     // std::invalid_argument, before anything is overwritten, for a channel
     // shorter than minimumSamples().
+    // With setKeepSigns(true), `signs` holds the band-passed signal's sign
+    // bits (BandpassedSignal(rectified, *signs) reads it back exactly, for the
+    // spectral stage; the visitor may move them away); else nullptr.
     using Visitor = std::function<void(std::size_t channel, const EmgChannelResult &summary,
-                                       std::span<const double> rectified, std::span<const double> envelope)>;
+                                       std::span<const double> rectified, std::span<const double> envelope,
+                                       SignBits *signs)>;
     void processInPlace(const std::vector<std::span<double>> &channels, const Visitor &visit);
 
     // Stages to keep (default: all). Without bandpassed, that vector stays
     // empty; the moving RMS is computed from the rectified signal either way
     // (|x|^2 = x^2, so the values are identical).
     void setStages(const EmgStages &stages) { m_stages = stages; }
+    // processInPlace keeps one sign bit per sample (1/64 of the samples' memory).
+    void setKeepSigns(bool keep) { m_keepSigns = keep; }
 
     std::size_t minimumSamples() const;
     const EmgPipelineSettings &settings() const { return m_settings; }
@@ -71,6 +78,7 @@ private:
     SosCascade m_bandPass;
     SosCascade m_envelope;
     EmgStages m_stages;
+    bool m_keepSigns = false;
 };
 
 } // namespace sare::emg

@@ -198,6 +198,11 @@ SpectralProblem SpectralFatigue::problem(SpectralProblem::Kind kind) const
 
 SpectralOutcome SpectralFatigue::analyse(std::span<const double> bandpassed)
 {
+    return analyse(BandpassedSignal(bandpassed));
+}
+
+SpectralOutcome SpectralFatigue::analyse(const BandpassedSignal &bandpassed)
+{
     if (m_sampleRateHz / 2.0 <= m_settings.bandHighHz)
         return {std::nullopt, problem(SpectralProblem::Kind::SampleRateTooLow)};
     if (bandpassed.empty())
@@ -207,13 +212,11 @@ SpectralOutcome SpectralFatigue::analyse(std::span<const double> bandpassed)
         p.durationS = double(bandpassed.size()) / m_sampleRateHz;
         return {std::nullopt, p};
     }
-    for (std::size_t i = 0; i < bandpassed.size(); ++i) {
-        if (!std::isfinite(bandpassed[i])) {
-            SpectralProblem p = problem(SpectralProblem::Kind::NonFinite);
-            p.sampleIndex = i;
-            p.value = bandpassed[i];
-            return {std::nullopt, p};
-        }
+    if (const std::size_t i = bandpassed.firstNonFinite(); i < bandpassed.size()) {
+        SpectralProblem p = problem(SpectralProblem::Kind::NonFinite);
+        p.sampleIndex = i;
+        p.value = bandpassed[i];
+        return {std::nullopt, p};
     }
     SpectralOutcome out = spectralIndicesOf(m_psd.compute(bandpassed), m_settings, m_sampleRateHz);
     if (out.problem) {

@@ -95,6 +95,7 @@ public:
     SpectralFatigue(const SpectralFatigueSettings &settings, double sampleRateHz);
 
     SpectralOutcome analyse(std::span<const double> bandpassed);
+    SpectralOutcome analyse(const BandpassedSignal &bandpassed);
     // The PSD analyse() uses; the caller checks finiteness and length first.
     PowerSpectrum spectrum(std::span<const double> bandpassed) { return m_psd.compute(bandpassed); }
 

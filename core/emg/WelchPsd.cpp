@@ -57,6 +57,11 @@ std::size_t WelchPsd::segmentsIn(std::size_t samples) const
 
 PowerSpectrum WelchPsd::compute(std::span<const double> x)
 {
+    return compute(BandpassedSignal(x));
+}
+
+PowerSpectrum WelchPsd::compute(const BandpassedSignal &x)
+{
     const std::size_t segments = segmentsIn(x.size());
     if (segments == 0)
         throw std::invalid_argument("Welch PSD: " + std::to_string(x.size()) + " samples, shorter than one " +
@@ -70,7 +75,8 @@ PowerSpectrum WelchPsd::compute(std::span<const double> x)
     const auto n = static_cast<Eigen::Index>(m_length);
     // Writes segment s, mean removed and windowed, to `to`; adds its mean square.
     const auto prepare = [&](std::size_t s, auto &&to) {
-        const double *seg = x.data() + s * step();
+        x.copyTo(s * step(), m_segment);
+        const double *seg = m_segment.data();
         double sum = 0.0;
         double squares = 0.0;
         for (std::size_t i = 0; i < m_length; ++i) {
@@ -80,7 +86,7 @@ PowerSpectrum WelchPsd::compute(std::span<const double> x)
         out.meanSquare += squares / double(m_length * segments);
         const double mean = sum / double(m_length); // detrend='constant'
         for (std::size_t i = 0; i < m_length; ++i)
-            to(i, (seg[i] - mean) * m_window[i]);
+            to(i, (seg[i] - mean) * m_window[i]); // may write seg[i] itself
     };
     if (!m_dft) {
         for (std::size_t s = 0; s < segments; ++s) {

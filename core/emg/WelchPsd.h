@@ -15,6 +15,7 @@
 // factor), O(N log N) per segment for any N. One object keeps its FFT plan and
 // scratch, so compute() is not const and one object serves one thread.
 
+#include "core/emg/BandpassedSignal.h"
 #include "core/emg/ComplexDft.h"
 
 #include <complex>
@@ -53,6 +54,8 @@ public:
     // samples must be finite (checked by the caller: SpectralFatigue names
     // the first one that is not).
     PowerSpectrum compute(std::span<const double> x);
+    // The same of a band-passed signal held as rectified samples and signs.
+    PowerSpectrum compute(const BandpassedSignal &x);
 
     std::size_t segmentLength() const { return m_length; }
     std::size_t step() const { return m_length - m_overlap; }

@@ -176,8 +176,9 @@ private slots:
         std::vector<std::size_t> visited;
         lean.processInPlace(std::vector<std::span<double>>(samples.begin(), samples.end()),
                             [&](std::size_t k, const EmgChannelResult &summary, std::span<const double> rect,
-                                std::span<const double> env) {
+                                std::span<const double> env, SignBits *signs) {
                                 visited.push_back(k);
+                                QVERIFY(!signs);                          // not asked for
                                 QCOMPARE(rect.data(), samples[k].data()); // the samples' own memory
                                 QVERIFY(std::equal(rect.begin(), rect.end(), expected[k].rectified.begin(),
                                                    expected[k].rectified.end()));
@@ -193,6 +194,38 @@ private slots:
         QCOMPARE(visited, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
         for (std::size_t k = 0; k < raw.size(); ++k)
             QVERIFY(samples[k] != raw[k]); // overwritten, as documented
+    }
+
+    void testInPlaceSignsGiveTheBandPassedSignalBack()
+    {
+        // The spectral stage of `sare emg summary` reads the band-passed signal
+        // from the rectified samples and their sign bits: it must be exact.
+        const double fs = 4000.0;
+        FastEmgPipeline full(EmgPipelineSettings{}, fs), lean(EmgPipelineSettings{}, fs);
+        lean.setKeepSigns(true);
+        const std::vector<std::vector<double>> raw = {emg(4000, fs, 31), emg(4000, fs, 32),
+                                                      emg(2999, fs, 33)};
+        const std::vector<EmgChannelResult> expected =
+            full.process(std::vector<std::span<const double>>(raw.begin(), raw.end()));
+        std::vector<std::vector<double>> samples = raw;
+        int negatives = 0;
+        lean.processInPlace(std::vector<std::span<double>>(samples.begin(), samples.end()),
+                            [&](std::size_t k, const EmgChannelResult &, std::span<const double> rect,
+                                std::span<const double>, SignBits *signs) {
+                                QVERIFY(signs);
+                                QCOMPARE(signs->size(), rect.size());
+                                const BandpassedSignal view(rect, *signs);
+                                std::vector<double> back(rect.size());
+                                view.copyTo(0, back);
+                                QVERIFY(std::equal(back.begin(), back.end(), expected[k].bandpassed.begin(),
+                                                   expected[k].bandpassed.end()));
+                                const BandpassedSignal tail = view.part(1000, 500);
+                                for (std::size_t i = 0; i < tail.size(); ++i) {
+                                    QCOMPARE(tail[i], expected[k].bandpassed[1000 + i]);
+                                    negatives += tail[i] < 0.0;
+                                }
+                            });
+        QVERIFY(negatives > 500); // about half of 3 x 500: the signs were really restored
     }
 
     void testInPlaceRefusesAShortChannelBeforeOverwritingAny()
