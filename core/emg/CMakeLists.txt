@@ -41,7 +41,9 @@ sare_core_library(sare_emg
     LiftPhaseEfficiency.h LiftPhaseEfficiency.cpp
     ComplexDft.h ComplexDft.cpp
     WelchPsd.h WelchPsd.cpp
+    BandpassedSignal.h
     SpectralFatigue.h SpectralFatigue.cpp
+    FatigueTrend.h FatigueTrend.cpp
   LIBS Boost::headers sare_model Eigen3::Eigen)
 # No FMA contraction anywhere (also on AArch64, where GCC would contract by
 # default): results stay those of the written operation order, as SciPy's.

@@ -3,11 +3,13 @@
 #include "core/emg/FastEmgPipeline.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
+#include <thread>
 
 namespace sare::emg {
 
@@ -73,6 +75,13 @@ FastEmgPipeline pipelineFor(const EmgPipelineSettings &settings, const EmgStages
     return std::move(*pipeline);
 }
 
+// The spectral stage reads the band-passed signal, so analyse() keeps it.
+EmgStages stagesFor(EmgStages stages, bool spectral)
+{
+    stages.bandpassed = stages.bandpassed || spectral;
+    return stages;
+}
+
 } // namespace
 
 EmgLiftAnalysis::EmgLiftAnalysis(const EmgPipelineSettings &pipeline, const LiftSegmenter &segmenter,
@@ -88,10 +97,12 @@ ChannelLiftAnalysis EmgLiftAnalysis::analyse(std::span<const double> raw, double
 {
     ChannelLiftAnalysis out;
     FastEmgPipeline pipeline(m_pipeline, sampleRateHz);
-    pipeline.setStages(m_stages);
+    pipeline.setStages(stagesFor(m_stages, m_spectral.has_value()));
     out.processed = pipeline.process(raw);
     requireFinite(out.processed, raw);
     measure(out, out.processed.rectified, out.processed.envelope, startOffsetS, lifts);
+    if (m_spectral)
+        measureSpectra(out, BandpassedSignal(out.processed.bandpassed));
     return out;
 }
 
@@ -101,7 +112,8 @@ EmgLiftAnalysis::analyse(const std::vector<EmgChannelInput> &channels,
 {
     std::vector<ChannelLiftAnalysis> out(channels.size());
     for (const auto &[rate, indices] : byRate(channels)) {
-        FastEmgPipeline pipeline = pipelineFor(m_pipeline, m_stages, rate, channels, indices);
+        FastEmgPipeline pipeline =
+            pipelineFor(m_pipeline, stagesFor(m_stages, m_spectral.has_value()), rate, channels, indices);
         std::vector<std::span<const double>> spans;
         for (std::size_t i : indices)
             spans.push_back(channels[i].samples);
@@ -115,6 +127,8 @@ EmgLiftAnalysis::analyse(const std::vector<EmgChannelInput> &channels,
             requireFinite(out[i].processed, channels[i].samples);
             measure(out[i], out[i].processed.rectified, out[i].processed.envelope, channels[i].startOffsetS,
                     lifts);
+            if (m_spectral)
+                measureSpectra(out[i], BandpassedSignal(out[i].processed.bandpassed));
         } catch (const std::invalid_argument &e) {
             throw EmgChannelError(i, e.what());
         }
@@ -124,30 +138,73 @@ EmgLiftAnalysis::analyse(const std::vector<EmgChannelInput> &channels,
 
 std::vector<ChannelLiftAnalysis>
 EmgLiftAnalysis::analyseInPlace(const std::vector<EmgChannelBuffer> &channels,
-                                const std::optional<std::vector<LiftWindow>> &lifts) const
+                                const std::optional<std::vector<LiftWindow>> &lifts,
+                                std::size_t spectralThreads) const
 {
     std::vector<ChannelLiftAnalysis> out(channels.size());
+    std::vector<SignBits> signsOf(m_spectral ? channels.size() : 0);
     for (const auto &[rate, ofRate] : byRate(channels)) {
         const std::vector<std::size_t> &indices =
             ofRate; // a lambda may not capture a structured binding (clang 14)
         FastEmgPipeline pipeline = pipelineFor(m_pipeline, EmgStages::liftsOnly(), rate, channels, indices);
+        pipeline.setKeepSigns(m_spectral.has_value());
         std::vector<std::span<double>> spans;
         for (std::size_t i : indices)
             spans.push_back(channels[i].samples);
-        pipeline.processInPlace(spans,
-                                [&](std::size_t k, const EmgChannelResult &summary,
-                                    std::span<const double> rectified, std::span<const double> envelope) {
-                                    const std::size_t i = indices[k];
-                                    out[i].processed = summary;
-                                    try {
-                                        requireFinite(summary, {});
-                                        measure(out[i], rectified, envelope, channels[i].startOffsetS, lifts);
-                                    } catch (const std::invalid_argument &e) {
-                                        throw EmgChannelError(i, e.what());
-                                    }
-                                });
+        pipeline.processInPlace(spans, [&](std::size_t k, const EmgChannelResult &summary,
+                                           std::span<const double> rectified,
+                                           std::span<const double> envelope, SignBits *signs) {
+            const std::size_t i = indices[k];
+            out[i].processed = summary;
+            if (signs)
+                signsOf[i] = std::move(*signs);
+            try {
+                requireFinite(summary, {});
+                measure(out[i], rectified, envelope, channels[i].startOffsetS, lifts);
+            } catch (const std::invalid_argument &e) {
+                throw EmgChannelError(i, e.what());
+            }
+        });
     }
+    if (m_spectral)
+        measureSpectraInPlace(out, channels, signsOf, spectralThreads);
     return out;
+}
+
+void EmgLiftAnalysis::measureSpectraInPlace(std::vector<ChannelLiftAnalysis> &out,
+                                            const std::vector<EmgChannelBuffer> &channels,
+                                            const std::vector<SignBits> &signs, std::size_t threads) const
+{
+    // After every channel's pipeline: the samples hold the rectified signals,
+    // which the spectra only read, so channels can share the threads (their
+    // spectra cost about what the rest of the analysis does).
+    std::atomic<std::size_t> next = 0;
+    std::vector<std::optional<std::string>> errors(channels.size());
+    const auto work = [&] {
+        for (std::size_t i = next++; i < channels.size(); i = next++) {
+            try {
+                measureSpectra(out[i], BandpassedSignal(channels[i].samples, signs[i]));
+            } catch (const std::invalid_argument &e) { // e.g. a window under 2 samples at this rate
+                errors[i] = e.what();
+            }
+        }
+    };
+    {
+        std::vector<std::jthread> helpers;
+        for (std::size_t t = 1; t < std::min(threads, channels.size()); ++t)
+            helpers.emplace_back(work);
+        work();
+    }
+    for (std::size_t i = 0; i < channels.size(); ++i)
+        if (errors[i])
+            throw EmgChannelError(i, *errors[i]);
+}
+
+void EmgLiftAnalysis::setSpectralFatigue(const std::optional<SpectralFatigueSettings> &settings)
+{
+    if (settings)
+        settings->validate();
+    m_spectral = settings;
 }
 
 void EmgLiftAnalysis::measure(ChannelLiftAnalysis &out, std::span<const double> rectified,
@@ -163,7 +220,8 @@ void EmgLiftAnalysis::measure(ChannelLiftAnalysis &out, std::span<const double> 
         if (samples.empty())
             continue;
         out.lifts.push_back({k + 1, LiftWindow::fromSamples(samples, sampleRateHz, startOffsetS), samples,
-                             measureLift(rectified, envelope, sampleRateHz, samples), std::nullopt});
+                             measureLift(rectified, envelope, sampleRateHz, samples), std::nullopt,
+                             std::nullopt});
     }
     if (out.lifts.empty())
         return;
@@ -206,6 +264,23 @@ void EmgLiftAnalysis::measureDetail(ChannelLiftAnalysis &out, std::span<const do
         iemgs.push_back(lift.metrics.iemg);
     }
     out.iemgCv = flagIemgOutliers(qualities, iemgs, m_detail->qualitySettings());
+}
+
+void EmgLiftAnalysis::measureSpectra(ChannelLiftAnalysis &out, const BandpassedSignal &bandpassed) const
+{
+    // One plan per channel: SpectralFatigue keeps FFT scratch, and channels
+    // may be analysed on several threads (analyseInPlaceOnThreads).
+    SpectralFatigue spectra(*m_spectral, out.processed.sampleRateHz);
+    out.spectral = spectra.analyse(bandpassed);
+    std::vector<FatiguePoint> points;
+    for (MeasuredLift &lift : out.lifts) {
+        lift.spectral = spectra.analyse(bandpassed.part(lift.samples.begin, lift.samples.size()));
+        if (lift.spectral->ok())
+            points.push_back({double(lift.index), 0.5 * (lift.window.startS + lift.window.endS),
+                              lift.spectral->indices->mdfHz, lift.spectral->indices->mnfHz});
+    }
+    if (!out.lifts.empty())
+        out.fatigue = fatigueTrendOf(std::move(points), m_confidenceLevel);
 }
 
 } // namespace sare::emg

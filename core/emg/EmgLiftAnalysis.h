@@ -10,11 +10,13 @@
 
 #include "core/emg/EmgChannelResult.h"
 #include "core/emg/EmgPipelineSettings.h"
+#include "core/emg/FatigueTrend.h"
 #include "core/emg/LiftDetail.h"
 #include "core/emg/LiftMetrics.h"
 #include "core/emg/LiftSegmenter.h"
 #include "core/emg/LiftWindow.h"
 #include "core/emg/SampleStatistics.h"
+#include "core/emg/SpectralFatigue.h"
 
 #include <optional>
 #include <span>
@@ -28,7 +30,8 @@ struct MeasuredLift {
     LiftWindow window;     // recording time of the lift's samples on this channel
     SampleRange samples;   // on this channel
     LiftMetrics metrics;
-    std::optional<LiftDetail> detail; // with setLiftDetail: phases, strain bins, MSAM force, flags
+    std::optional<LiftDetail> detail;        // with setLiftDetail: phases, strain bins, MSAM force, flags
+    std::optional<SpectralOutcome> spectral; // with setSpectralFatigue: MDF and MNF, or why not
 };
 
 struct ChannelLiftAnalysis {
@@ -41,6 +44,10 @@ struct ChannelLiftAnalysis {
     std::vector<double> cycleMean; // kCyclePoints values; empty without lifts
     std::vector<double> cycleSd;   // n - 1 per point; empty with fewer than 2 lifts
     std::optional<double> iemgCv;  // with setLiftDetail: SD / mean of the lifts' iEMG
+    // With setSpectralFatigue: the whole channel's MDF and MNF (or why not),
+    // and their trend over the lifts that have them (absent without lifts).
+    std::optional<SpectralOutcome> spectral;
+    std::optional<FatigueTrend> fatigue;
 };
 
 struct EmgChannelInput {
@@ -80,6 +87,11 @@ public:
     // Whole-channel stages `processed` keeps besides rectified and envelope
     // (default all; EmgStages::liftsOnly() for a summary of peaks and iEMGs).
     void setStages(const EmgStages &stages) { m_stages = stages; }
+    // Also MDF and MNF of the band-passed signal (SpectralFatigue), for the
+    // whole channel and each lift, and their trend (nullopt: off, the
+    // default). Throws std::invalid_argument for invalid settings.
+    void setSpectralFatigue(const std::optional<SpectralFatigueSettings> &settings);
+    const std::optional<SpectralFatigueSettings> &spectralFatigue() const { return m_spectral; }
     // Measure each lift's LiftDetail from the suit's channels too; both must
     // outlive the analyse calls (nullptr: no detail).
     void setLiftDetail(const LiftDetailAnalysis *detail, const SuitTraces *traces)
@@ -105,15 +117,22 @@ public:
     // are overwritten with the rectified signal. Peak memory is the samples
     // plus one channel's envelope, against three times the samples for
     // analyse(); what `sare emg summary` runs on recordings of any length.
-    std::vector<ChannelLiftAnalysis>
-    analyseInPlace(const std::vector<EmgChannelBuffer> &channels,
-                   const std::optional<std::vector<LiftWindow>> &lifts) const;
+    // With spectral fatigue on, the channels' spectra run last, on up to
+    // `spectralThreads` threads (the caller's included), one channel each.
+    std::vector<ChannelLiftAnalysis> analyseInPlace(const std::vector<EmgChannelBuffer> &channels,
+                                                    const std::optional<std::vector<LiftWindow>> &lifts,
+                                                    std::size_t spectralThreads = 1) const;
 
 private:
     // Lifts and statistics of a channel from its pipeline output.
     void measure(ChannelLiftAnalysis &out, std::span<const double> rectified,
                  std::span<const double> envelope, double startOffsetS,
                  const std::optional<std::vector<LiftWindow>> &lifts) const;
+    // MDF/MNF of the channel and its measured lifts, and their trend.
+    void measureSpectra(ChannelLiftAnalysis &out, const BandpassedSignal &bandpassed) const;
+    void measureSpectraInPlace(std::vector<ChannelLiftAnalysis> &out,
+                               const std::vector<EmgChannelBuffer> &channels,
+                               const std::vector<SignBits> &signs, std::size_t threads) const;
     void measureDetail(ChannelLiftAnalysis &out, std::span<const double> rectified,
                        std::span<const double> envelope, double startOffsetS) const;
 
@@ -123,6 +142,7 @@ private:
     EmgStages m_stages;
     const LiftDetailAnalysis *m_detail = nullptr;
     const SuitTraces *m_traces = nullptr;
+    std::optional<SpectralFatigueSettings> m_spectral;
 };
 
 } // namespace sare::emg

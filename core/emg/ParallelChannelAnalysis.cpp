@@ -17,12 +17,12 @@ struct GroupOutcome {
 
 void analyseGroup(const EmgLiftAnalysis &analysis, const std::vector<EmgChannelBuffer> &channels,
                   std::size_t first, std::size_t count, const std::optional<std::vector<LiftWindow>> &lifts,
-                  GroupOutcome &out)
+                  std::size_t spectralThreads, GroupOutcome &out)
 {
     const std::vector<EmgChannelBuffer> group(channels.begin() + std::ptrdiff_t(first),
                                               channels.begin() + std::ptrdiff_t(first + count));
     try {
-        out.results = analysis.analyseInPlace(group, lifts);
+        out.results = analysis.analyseInPlace(group, lifts, spectralThreads);
     } catch (const EmgChannelError &e) {
         out.error.emplace(first + e.channel(), e.what());
     } catch (...) {
@@ -42,8 +42,11 @@ std::vector<ChannelLiftAnalysis> analyseInPlaceOnThreads(const EmgLiftAnalysis &
     // (measured on a 2-channel recording) more wall time too.
     const std::size_t pairs = (channels.size() + 1) / 2;
     const std::size_t groups = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(pairs, 1));
+    // The spectral stage runs after a group's pipeline, one channel per
+    // thread: a group of one pair still uses two threads for it.
+    const std::size_t spectralThreads = std::max<std::size_t>(1, threads / groups);
     if (groups == 1)
-        return analysis.analyseInPlace(channels, lifts);
+        return analysis.analyseInPlace(channels, lifts, spectralThreads);
 
     // Consecutive groups of near-equal numbers of pairs; the earlier groups take the remainder.
     std::vector<GroupOutcome> outcomes(groups);
@@ -58,9 +61,11 @@ std::vector<ChannelLiftAnalysis> analyseInPlaceOnThreads(const EmgLiftAnalysis &
         std::vector<std::jthread> helpers;
         for (std::size_t g = 1; g < groups; ++g)
             helpers.emplace_back([&, g] {
-                analyseGroup(analysis, channels, spans[g].first, spans[g].second, lifts, outcomes[g]);
+                analyseGroup(analysis, channels, spans[g].first, spans[g].second, lifts, spectralThreads,
+                             outcomes[g]);
             });
-        analyseGroup(analysis, channels, spans[0].first, spans[0].second, lifts, outcomes[0]);
+        analyseGroup(analysis, channels, spans[0].first, spans[0].second, lifts, spectralThreads,
+                     outcomes[0]);
     } // the jthreads join here
 
     for (const GroupOutcome &o : outcomes)
