@@ -1,5 +1,7 @@
 #include "core/report/LiftDetailJson.h"
 
+#include "core/report/JsonFields.h"
+
 #include <QJsonArray>
 #include <QJsonValue>
 
@@ -9,6 +11,8 @@
 namespace sare::report {
 
 namespace {
+
+using Fields = JsonFields;
 
 QJsonValue optional(const std::optional<double> &v)
 {
@@ -62,70 +66,6 @@ QJsonValue groupPhaseJson(const std::optional<emg::GroupPhaseEfficiency> &g)
     o.insert("strain_bins", bins);
     return o;
 }
-
-// A strict view of one JSON object, naming the field in its errors.
-class Fields {
-public:
-    Fields(const QJsonObject &o, const QString &where) : m_o(o), m_where(where) {}
-    [[noreturn]] void fail(const QString &field, const char *what) const
-    {
-        throw std::invalid_argument(
-            QStringLiteral("trial result: %1.%2 %3").arg(m_where, field, QLatin1String(what)).toStdString());
-    }
-    QJsonValue value(const QString &f) const
-    {
-        if (!m_o.contains(f))
-            fail(f, "is missing");
-        return m_o.value(f);
-    }
-    bool isNull(const QString &f) const { return value(f).isNull(); }
-    double number(const QString &f) const
-    {
-        const QJsonValue v = value(f);
-        if (!v.isDouble())
-            fail(f, "is not a number");
-        return v.toDouble();
-    }
-    std::optional<double> optionalNumber(const QString &f) const
-    {
-        return isNull(f) ? std::nullopt : std::optional<double>(number(f));
-    }
-    int count(const QString &f) const
-    {
-        const double x = number(f);
-        if (x != std::floor(x) || x < 0 || x > 1e9)
-            fail(f, "is not a count");
-        return int(x);
-    }
-    std::string optionalText(const QString &f) const
-    {
-        const QJsonValue v = value(f);
-        if (v.isNull())
-            return {};
-        if (!v.isString())
-            fail(f, "is not a string");
-        return v.toString().toStdString();
-    }
-    Fields object(const QString &f) const
-    {
-        const QJsonValue v = value(f);
-        if (!v.isObject())
-            fail(f, "is not an object");
-        return Fields(v.toObject(), m_where + '.' + f);
-    }
-    QJsonArray array(const QString &f, qsizetype size) const
-    {
-        const QJsonValue v = value(f);
-        if (!v.isArray() || (size >= 0 && v.toArray().size() != size))
-            fail(f, size >= 0 ? "is not a list of the expected length" : "is not a list");
-        return v.toArray();
-    }
-    QString where() const { return m_where; }
-
-private:
-    QJsonObject m_o;
-    QString m_where;
-};
 
 std::optional<emg::SampleSummary> readSummary(const QJsonValue &v, const QString &where, double level)
 {

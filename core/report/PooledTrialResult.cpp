@@ -46,6 +46,12 @@ void checkSameAnalysis(const PooledSource &first, const PooledSource &s)
     const QString pipeline = pipelineDifference(s.result.pipeline, first.result.pipeline);
     if (!pipeline.isEmpty())
         refuse(QStringLiteral("analysed with other EMG pipeline settings (%1)").arg(pipeline));
+    // MDF/MNF slopes from other spectral settings are not on one scale either; a result made
+    // before the spectral stage has none, and its subjects only stay out of the fatigue comparison.
+    if (s.result.spectral && first.result.spectral &&
+        s.result.spectral->toJson() != first.result.spectral->toJson())
+        refuse(QStringLiteral("analysed with other spectral fatigue settings (%1 against %2)")
+                   .arg(s.result.spectral->describe(), first.result.spectral->describe()));
     if (s.result.normalisation != first.result.normalisation)
         refuse(QStringLiteral("normalised by %1 against %2")
                    .arg(emg::normalisationMethodName(s.result.normalisation),
@@ -89,6 +95,9 @@ PooledTrialResult poolTrialResults(std::span<const PooledSource> sources)
     TrialResult &pooled = out.pooled;
     pooled.normalisation = first.result.normalisation;
     pooled.pipeline = first.result.pipeline;
+    for (const PooledSource &s : sources)
+        if (!pooled.spectral)
+            pooled.spectral = s.result.spectral;
     pooled.confidenceLevel = first.result.confidenceLevel;
     QStringList protocols;
     QHash<QString, qint64> labelSession; // pooled label -> the session it came from

@@ -70,6 +70,10 @@ std::optional<GroupResult> groupResultOf(std::span<const SubjectResult> subjects
     group.iemgUnloaded = g.iemgUnloaded;
     group.phaseLoaded = groupPhaseOf(phaseLoaded, confidenceLevel);
     group.phaseUnloaded = groupPhaseOf(phaseUnloaded, confidenceLevel);
+    group.fatigueLoaded = fatigueComparisonOf(subjects, TrialScenario::LoadedAssisted,
+                                              TrialScenario::LoadedUnassisted, confidenceLevel);
+    group.fatigueUnloaded = fatigueComparisonOf(subjects, TrialScenario::UnloadedAssisted,
+                                                TrialScenario::UnloadedUnassisted, confidenceLevel);
     return group;
 }
 

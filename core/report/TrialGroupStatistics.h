@@ -1,7 +1,8 @@
 #pragma once
 // The group step of a trial result (DESIGN §9): over the subjects counted in the group (both
 // load conditions), eq. 9's E of each measure with mean ± SD, CI and the paired t-test
-// (core/emg/GroupEfficiency), and E by lift phase and strain bin. TrialResultBuilder ends with
+// (core/emg/GroupEfficiency), E by lift phase and strain bin, and the MDF/MNF slopes assisted
+// against unassisted (FatigueComparison.h). TrialResultBuilder ends with
 // it and a pooled study report (PooledTrialResult.h) runs it again over every site's subjects,
 // so one trial's group and a pooled group are the same computation.
 

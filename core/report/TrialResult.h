@@ -11,9 +11,12 @@
 #include "core/emg/AmplitudeNormalisation.h"
 #include "core/emg/Efficiency.h"
 #include "core/emg/EmgPipelineSettings.h"
+#include "core/emg/FatigueTrend.h"
 #include "core/emg/GroupEfficiency.h"
 #include "core/emg/LiftPhaseEfficiency.h"
 #include "core/emg/SampleStatistics.h"
+#include "core/emg/SpectralFatigue.h"
+#include "core/report/FatigueComparison.h"
 #include "core/trial/TrialScenario.h"
 
 #include <QString>
@@ -36,6 +39,11 @@ struct LiftResult {
     // From the run's suit channels (docs/reports.md, "Per-lift analyses"); empty / absent without them.
     QStringList flags; // LiftQuality::flags(): reported, never a reason to exclude
     std::optional<double> msamForceAtPeakN;
+    // Spectral fatigue indices of the lift's band-passed EMG, in Hz (never normalised; docs/reports.md,
+    // "Fatigue"); absent with the reason in spectralUnavailable (empty without the spectral stage).
+    std::optional<double> mdfHz;
+    std::optional<double> mnfHz;
+    QString spectralUnavailable;
 };
 
 struct ScenarioResult {
@@ -54,6 +62,9 @@ struct ScenarioResult {
     // Phases, strain bins, flags over the included lifts (normalised as peak and iEMG);
     // absent when the run's recording has no suit channels.
     std::optional<emg::ScenarioLiftDetail> detail;
+    // MDF and MNF over the included lifts that have them, by lift number and by time; absent
+    // without the spectral stage (an older result) or when the analysis failed.
+    std::optional<emg::FatigueTrend> fatigue;
 };
 
 struct SubjectResult {
@@ -86,6 +97,10 @@ struct GroupResult {
     // Over the group's subjects that have them; absent when none has.
     std::optional<emg::GroupPhaseEfficiency> phaseLoaded;
     std::optional<emg::GroupPhaseEfficiency> phaseUnloaded;
+    // MDF and MNF slopes, assisted against unassisted (FatigueComparison.h); absent when no
+    // subject in the group has a fatigue trend (a result made without the spectral stage).
+    std::optional<FatigueComparison> fatigueLoaded;
+    std::optional<FatigueComparison> fatigueUnloaded;
 };
 
 // The studio database's audit trail head when the result was made (docs/architecture.md, "Audit
@@ -100,6 +115,8 @@ struct TrialResult {
     QString protocol;
     emg::NormalisationMethod normalisation = emg::NormalisationMethod::None;
     emg::EmgPipelineSettings pipeline;
+    // The spectral fatigue stage's settings; absent when the result was made without it.
+    std::optional<emg::SpectralFatigueSettings> spectral;
     double confidenceLevel = 0.95;
     std::vector<SubjectResult> subjects;
     std::optional<GroupResult> group; // absent when no subject has both conditions

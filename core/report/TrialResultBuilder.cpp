@@ -57,6 +57,29 @@ std::optional<emg::PhaseEfficiency> phaseEfficiencyOf(const SubjectResult &s, Tr
     return emg::phaseEfficiency(*a->detail, *u->detail);
 }
 
+// A lift's MDF and MNF, or the analysis' reason why not ("lift 3: 0.18 s, shorter than ...").
+void recordSpectral(LiftResult &lr, const std::optional<emg::SpectralOutcome> &spectral)
+{
+    if (spectral && spectral->ok()) {
+        lr.mdfHz = spectral->indices->mdfHz;
+        lr.mnfHz = spectral->indices->mnfHz;
+    } else if (spectral && spectral->problem) {
+        lr.spectralUnavailable =
+            QString::fromStdString(spectral->problem->describe("lift " + std::to_string(lr.index)));
+    }
+}
+
+// The run's trend over its included lifts only (docs/reports.md, "Fatigue"): the analysis' own
+// trend covers every measured window, excluded lifts too. Lifts by the runner's number.
+emg::FatigueTrend fatigueTrendOfIncluded(const std::vector<LiftResult> &lifts, double level)
+{
+    std::vector<emg::FatiguePoint> points;
+    for (const LiftResult &l : lifts)
+        if (l.included && l.mdfHz && l.mnfHz)
+            points.push_back({double(l.index), 0.5 * (l.startS + l.endS), *l.mdfHz, *l.mnfHz});
+    return emg::fatigueTrendOf(std::move(points), level);
+}
+
 } // namespace
 
 std::vector<LiftInput> liftInputsOf(const trial::ScenarioRun &run)
@@ -138,6 +161,7 @@ ScenarioResult TrialResultBuilder::buildScenario(const SubjectInput &subject, co
         try {
             emg::EmgLiftAnalysis analysis(m_pipeline, emg::LiftSegmenter{}, m_confidenceLevel);
             analysis.setStages(emg::EmgStages::liftsOnly());
+            analysis.setSpectralFatigue(m_spectral);
             const emg::LiftDetailAnalysis detail;
             if (run.suit)
                 analysis.setLiftDetail(&detail, &*run.suit);
@@ -148,6 +172,7 @@ ScenarioResult TrialResultBuilder::buildScenario(const SubjectInput &subject, co
                 LiftResult &lr = r.lifts[measuredLift[m.index - 1]];
                 lr.peak = norm.apply(m.metrics.peak);
                 lr.iemg = norm.apply(m.metrics.iemg);
+                recordSpectral(lr, m.spectral);
                 if (m.detail) {
                     for (const std::string &f : m.detail->quality.flags())
                         lr.flags << QString::fromStdString(f);
@@ -173,18 +198,26 @@ ScenarioResult TrialResultBuilder::buildScenario(const SubjectInput &subject, co
             for (LiftResult &lr : r.lifts) {
                 lr.peak.reset();
                 lr.iemg.reset();
+                lr.mdfHz.reset();
+                lr.mnfHz.reset();
+                lr.spectralUnavailable = r.error;
             }
             exclude(0, r.error);
             return r;
         }
     }
-    for (LiftResult &lr : r.lifts)
+    for (LiftResult &lr : r.lifts) {
         if (lr.included && !lr.peak) { // inside the EMG's span but not one sample long
             lr.included = false;
             lr.exclusion = QStringLiteral("no EMG sample in the lift (%1 s to %2 s)")
                                .arg(seconds(lr.startS), seconds(lr.endS));
             exclude(lr.index, lr.exclusion);
         }
+        if (!lr.mdfHz && lr.spectralUnavailable.isEmpty())
+            lr.spectralUnavailable =
+                QStringLiteral("lift %1: not measured (%2)").arg(lr.index).arg(lr.exclusion);
+    }
+    r.fatigue = fatigueTrendOfIncluded(r.lifts, m_confidenceLevel);
     r.includedLifts = int(peaks.size());
     if (peaks.empty()) {
         exclude(0, QStringLiteral("no included lifts"));
@@ -211,6 +244,7 @@ TrialResult TrialResultBuilder::build(std::span<const SubjectInput> subjects) co
     result.protocol = m_protocol;
     result.normalisation = m_normalisation;
     result.pipeline = m_pipeline;
+    result.spectral = m_spectral;
     result.confidenceLevel = m_confidenceLevel;
 
     QSet<QString> codes;

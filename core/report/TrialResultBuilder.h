@@ -65,6 +65,8 @@ private:
     emg::NormalisationMethod m_normalisation;
     emg::EmgPipelineSettings m_pipeline;
     double m_confidenceLevel;
+    // MDF/MNF per lift and their trend (docs/reports.md, "Fatigue"): always on, default settings.
+    emg::SpectralFatigueSettings m_spectral;
 };
 
 } // namespace sare::report

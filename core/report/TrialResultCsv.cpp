@@ -126,6 +126,75 @@ QString groupRows(const GroupResult &g, const QString &level, const QString &sit
     return out;
 }
 
+// A run's MDF and MNF trend (docs/reports.md, "Fatigue"): slopes with n and CI, quarter change.
+QString fatigueRows(const SubjectResult &s, const ScenarioResult &sc, const CsvSites *sites)
+{
+    QString out;
+    const emg::FatigueTrend &t = *sc.fatigue;
+    const QString name = trial::scenarioName(sc.scenario);
+    const QString attempt = QString::number(sc.attempt);
+    for (const auto &[index, trend] : {std::pair{"mdf", &t.mdf}, std::pair{"mnf", &t.mnf}}) {
+        const QString prefix = QStringLiteral("fatigue.") + QLatin1String(index);
+        for (const auto &[unit, fit] :
+             {std::pair{"_hz_per_lift", &trend->perLift}, std::pair{"_hz_per_s", &trend->perSecond}}) {
+            Row r(QStringLiteral("scenario"), s.subject, name, attempt, {}, prefix + QLatin1String(unit));
+            if (*fit) {
+                r.value = number((*fit)->slope);
+                r.n = QString::number((*fit)->n);
+                r.ciLow = number((*fit)->ciLow);
+                r.ciHigh = number((*fit)->ciHigh);
+            }
+            r.note = QString::fromStdString(*fit ? t.ciAbsence() : t.slopeAbsence());
+            out += r.text(sites);
+        }
+        Row q(QStringLiteral("scenario"), s.subject, name, attempt, {},
+              prefix + QStringLiteral("_quarter_change_pct"));
+        q.value = number(trend->quarterChangePct);
+        q.n = QString::number(t.lifts);
+        q.note = QString::fromStdString(t.quarterAbsence());
+        out += q.text(sites);
+    }
+    return out;
+}
+
+// The group's MDF and MNF slopes per load condition: each condition's mean, then the paired test.
+QString groupFatigueRows(const GroupResult &g, const QString &level, const QString &site,
+                         const CsvSites *sites)
+{
+    QString out;
+    for (const auto &[condition, comparison] :
+         {std::pair{"loaded", &g.fatigueLoaded}, std::pair{"unloaded", &g.fatigueUnloaded}}) {
+        if (!*comparison)
+            continue;
+        for (const auto &[index, c] :
+             {std::pair{"mdf", &(*comparison)->mdf}, std::pair{"mnf", &(*comparison)->mnf}}) {
+            const QString measure = QStringLiteral("fatigue.%1_hz_per_lift_%2.").arg(index, condition);
+            for (const auto &[arm, summary_] : {std::pair{"assisted", &c->assistedSummary},
+                                                std::pair{"unassisted", &c->unassistedSummary}}) {
+                Row r(level, {}, {}, {}, {}, measure + QLatin1String(arm));
+                r.site = site;
+                if (*summary_)
+                    summary(r, **summary_);
+                r.note = c->missing.join(QStringLiteral("; "));
+                out += r.text(sites);
+            }
+            Row d(level, {}, {}, {}, {}, measure + QStringLiteral("difference"));
+            d.site = site;
+            if (c->test) {
+                d.value = number(c->test->meanDifference);
+                d.n = QString::number(c->test->n);
+                d.sd = number(c->test->sdDifference);
+                d.t = number(c->test->t);
+                d.df = number(c->test->degreesOfFreedom);
+                d.p = number(c->test->pTwoSided);
+            }
+            d.note = c->testUnavailable;
+            out += d.text(sites);
+        }
+    }
+    return out;
+}
+
 QByteArray writeCsv(const TrialResult &result, const CsvSites *sites)
 {
     QString out =
@@ -145,6 +214,16 @@ QByteArray writeCsv(const TrialResult &result, const CsvSites *sites)
                     r.note = l.exclusion;
                     out += r.text(sites);
                 }
+            if (result.spectral)
+                for (const LiftResult &l : sc.lifts)
+                    for (const bool mdf : {true, false}) {
+                        Row r(QStringLiteral("lift"), s.subject, name, attempt, QString::number(l.index),
+                              mdf ? QStringLiteral("mdf_hz") : QStringLiteral("mnf_hz"));
+                        r.value = number(mdf ? l.mdfHz : l.mnfHz);
+                        r.included = l.included ? QStringLiteral("1") : QStringLiteral("0");
+                        r.note = l.mdfHz ? l.exclusion : l.spectralUnavailable;
+                        out += r.text(sites);
+                    }
             for (const bool peak : {true, false}) {
                 Row r(QStringLiteral("scenario"), s.subject, name, attempt, {},
                       peak ? QStringLiteral("peak") : QStringLiteral("iemg"));
@@ -154,6 +233,8 @@ QByteArray writeCsv(const TrialResult &result, const CsvSites *sites)
                 r.note = sc.error;
                 out += r.text(sites);
             }
+            if (sc.fatigue)
+                out += fatigueRows(s, sc, sites);
         }
         const auto efficiency = [&](const QString &measure, const std::optional<emg::EfficiencyPair> &pair,
                                     bool peak) {
@@ -167,12 +248,16 @@ QByteArray writeCsv(const TrialResult &result, const CsvSites *sites)
         efficiency(QStringLiteral("iemg_loaded"), s.loaded, false);
         efficiency(QStringLiteral("iemg_unloaded"), s.unloaded, false);
     }
-    if (result.group)
+    if (result.group) {
         out += groupRows(*result.group, QStringLiteral("group"), {}, sites);
+        out += groupFatigueRows(*result.group, QStringLiteral("group"), {}, sites);
+    }
     if (sites)
         for (const auto &[site, group] : sites->groups)
-            if (group)
+            if (group) {
                 out += groupRows(*group, QStringLiteral("site"), site, sites);
+                out += groupFatigueRows(*group, QStringLiteral("site"), site, sites);
+            }
     if (hasShamRuns(result))
         out += shamRows(shamEfficiencyOf(result), sites);
     for (const Exclusion &e : result.exclusions) {

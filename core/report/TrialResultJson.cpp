@@ -1,5 +1,6 @@
 #include "core/report/TrialResultJson.h"
 
+#include "core/report/FatigueJson.h"
 #include "core/report/LiftDetailJson.h"
 #include "core/report/SampleSizeEstimate.h"
 #include "core/report/ShamEfficiency.h"
@@ -83,7 +84,7 @@ QJsonObject efficiencyJson(const SubjectResult &s)
             {"iemg_unloaded", part(s.unloaded, false)}};
 }
 
-QJsonObject scenarioJson(const ScenarioResult &r)
+QJsonObject scenarioJson(const ScenarioResult &r, bool resultHasSpectral)
 {
     QJsonArray lifts;
     for (const LiftResult &l : r.lifts) {
@@ -93,6 +94,7 @@ QJsonObject scenarioJson(const ScenarioResult &r)
             {"peak", optional(l.peak)}, {"iemg", optional(l.iemg)},
             {"included", l.included},   {"exclusion", l.included ? QJsonValue() : QJsonValue(l.exclusion)}};
         insertLiftDetail(lift, l, r.detail.has_value());
+        insertLiftSpectral(lift, l, resultHasSpectral);
         lifts.append(lift);
     }
     QJsonArray mean, sd;
@@ -113,6 +115,7 @@ QJsonObject scenarioJson(const ScenarioResult &r)
                   {"error", r.error.isEmpty() ? QJsonValue() : QJsonValue(r.error)},
                   {"lifts", lifts}};
     insertScenarioDetail(o, r);
+    insertScenarioFatigue(o, r);
     return o;
 }
 
@@ -130,6 +133,7 @@ QJsonObject groupJson(const GroupResult &group)
                                              {"iemg_loaded", measureJson(group.iemgLoaded)},
                                              {"iemg_unloaded", measureJson(group.iemgUnloaded)}}}};
     insertGroupPhaseEfficiency(g, group);
+    insertGroupFatigue(g, group);
     return g;
 }
 
@@ -139,7 +143,7 @@ QJsonObject toJson(const TrialResult &result)
     for (const SubjectResult &s : result.subjects) {
         QJsonArray scenarios;
         for (const ScenarioResult &r : s.scenarios)
-            scenarios.append(scenarioJson(r));
+            scenarios.append(scenarioJson(r, result.spectral.has_value()));
         QJsonObject subject{{"subject", s.subject},
                             {"subject_number", s.subjectNumber},
                             {"normalisation_reference", s.normalisationReference},
@@ -163,10 +167,13 @@ QJsonObject toJson(const TrialResult &result)
                     {"normalisation", emg::normalisationMethodName(result.normalisation)},
                     {"confidence_level", result.confidenceLevel},
                     {"pipeline", result.pipeline.toJson()},
-                    {"methods", result.pipeline.describe()},
+                    {"methods", result.spectral ? result.pipeline.describe() + QLatin1Char(' ') +
+                                                      result.spectral->describe()
+                                                : result.pipeline.describe()},
                     {"subjects", subjects},
                     {"group", group},
                     {"exclusions", exclusions}};
+    insertSpectralSettings(out, result);
     // Only with sham runs: a trial of the paper's four scenarios prints as before.
     if (hasShamRuns(result))
         out.insert("sham", shamEfficiencyJson(shamEfficiencyOf(result)));

@@ -1,6 +1,7 @@
 // trialResultFromJson: the strict reader of what TrialResultJson.cpp writes.
 #include "core/report/TrialResultJson.h"
 
+#include "core/report/FatigueJson.h"
 #include "core/report/LiftDetailJson.h"
 
 #include <QJsonArray>
@@ -185,9 +186,11 @@ ScenarioResult scenario(const Reader &r, double level)
         lr.included = l.boolean(QStringLiteral("included"));
         lr.exclusion = l.optionalText(QStringLiteral("exclusion"));
         readLiftDetail(l.raw(), l.path(), lr);
+        readLiftSpectral(l.raw(), l.path(), lr);
         s.lifts.push_back(lr);
     }
     readScenarioDetail(r.raw(), r.path(), s);
+    readScenarioFatigue(r.raw(), r.path(), level, s);
     return s;
 }
 
@@ -235,6 +238,7 @@ TrialResult trialResultFromJson(const QJsonObject &json)
         root.fail(QStringLiteral("normalisation"), "is not none or mvc");
     r.confidenceLevel = root.number(QStringLiteral("confidence_level"));
     r.pipeline = pipeline(root.object(QStringLiteral("pipeline")));
+    readSpectralSettings(json, r); // absent in a result made before the spectral stage
 
     const QJsonArray subjects = root.array(QStringLiteral("subjects"));
     for (qsizetype i = 0; i < subjects.size(); ++i) {
@@ -265,6 +269,7 @@ TrialResult trialResultFromJson(const QJsonObject &json)
         gr.iemgLoaded = measure(e.object(QStringLiteral("iemg_loaded")), r.confidenceLevel);
         gr.iemgUnloaded = measure(e.object(QStringLiteral("iemg_unloaded")), r.confidenceLevel);
         readGroupPhaseEfficiency(g.raw(), g.path(), r.confidenceLevel, gr);
+        readGroupFatigue(g.raw(), g.path(), r.confidenceLevel, gr);
         r.group = gr;
     }
     const QJsonArray exclusions = root.array(QStringLiteral("exclusions"));
