@@ -50,7 +50,10 @@ add_library(sare_report_pdf STATIC
   report/ReportTables.h report/ReportTables.cpp report/ReportSampleSizeTable.cpp report/ReportShamTable.cpp
   report/LiftDetailTables.h report/LiftDetailTables.cpp
   report/ReportFigureData.h report/ReportFigureData.cpp
+  report/ChartAxes.h report/ChartAxes.cpp
   report/ReportPainting.h report/ReportPainting.cpp
+  report/FatigueTables.h report/FatigueTables.cpp
+  report/FatigueFigure.h report/FatigueFigure.cpp
   report/PdfPageFlow.h report/PdfPageFlow.cpp
   report/EfficiencyReportPdf.h report/EfficiencyReportPdf.cpp
   report/PooledReportTables.h report/PooledReportTables.cpp)
@@ -60,6 +63,7 @@ target_link_libraries(sare_ui PUBLIC sare_report_pdf)
 target_sources(sare_ui PRIVATE
   report/ReportTableModel.h report/ReportTableModel.cpp
   report/LiftDetailPanel.h report/LiftDetailPanel.cpp
+  report/FatiguePanel.h report/FatiguePanel.cpp
   report/EfficiencyBarPlot.h report/EfficiencyBarPlot.cpp
   report/StoredSessionPicker.h report/StoredSessionPicker.cpp
   report/StoredRunEmgPanel.h report/StoredRunEmgPanel.cpp

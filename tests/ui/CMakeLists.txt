@@ -32,6 +32,8 @@ sare_add_qtest(tst_reportsscreensham SOURCES tst_reportsscreensham.cpp LIBS sare
 # Per-lift analyses (issue 19): the report's phase / strain-bin / flag tables and the Reports tab
 sare_add_qtest(tst_liftdetailtables SOURCES tst_liftdetailtables.cpp LIBS sare_report_pdf LABEL ui)
 sare_add_qtest(tst_liftdetailpanel SOURCES tst_liftdetailpanel.cpp LIBS sare_ui LABEL ui)
+sare_add_qtest(tst_fatiguereport SOURCES tst_fatiguereport.cpp LIBS sare_report_pdf LABEL ui)
+sare_add_qtest(tst_fatiguepanel SOURCES tst_fatiguepanel.cpp LIBS sare_ui LABEL ui)
 # Trials screen on the simulated suit (issue 11, trialgui helper's lines)
 sare_add_qtest(tst_trialscreen SOURCES tst_trialscreen.cpp TrialScreenRig.h LIBS sare_studio_composition sare_ui LABEL ui TIMEOUT 120)
 # The Trials screen registers its trials in the studio database (trialsdb helper's lines)

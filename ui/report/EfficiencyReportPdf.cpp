@@ -1,5 +1,6 @@
 #include "ui/report/EfficiencyReportPdf.h"
 
+#include "ui/report/FatigueFigure.h"
 #include "ui/report/LiftDetailTables.h"
 #include "ui/report/PdfPageFlow.h"
 #include "ui/report/ReportFigureData.h"
@@ -197,6 +198,24 @@ void liftDetailSection(PdfPageFlow &flow, const TrialResult &result)
     }
 }
 
+// MDF per lift (Figure 4), the slopes per run and the group's paired comparison (docs/reports.md,
+// "Fatigue"); a result made without the spectral stage prints as before.
+void fatigueSection(PdfPageFlow &flow, const TrialResult &result)
+{
+    if (!FatigueText::hasFatigue(result))
+        return;
+    const double height = flow.pt(190);
+    flow.heading(ReportText::tr("Figure 4. Median frequency (MDF) of the EMG per lift"), height);
+    const QRectF r = flow.reserve(height);
+    paintFatigueFigure(flow.painter(), r, flow.pt(1), FatigueText::mdfCurves(result));
+    flow.paragraph(
+        ReportText::tr("Line: mean MDF across subjects of the included lifts with that number; band: "
+                       "± SD across subjects (two or more). A muscle that tires shows a falling MDF."),
+        7.5, QColor(60, 60, 60));
+    flow.table(FatigueText::slopeTable(result));
+    flow.table(FatigueText::comparisonTable(result));
+}
+
 int render(const TrialResult &result, const ReportContext &context, int totalPages, QByteArray &out)
 {
     QBuffer buffer(&out);
@@ -232,6 +251,7 @@ int render(const TrialResult &result, const ReportContext &context, int totalPag
     envelopeFigure(flow, result);
     flow.table(ReportText::scenarioTable(result));
     liftDetailSection(flow, result);
+    fatigueSection(flow, result);
     flow.table(ReportText::exclusionTable(result));
     flow.table(ReportText::settingsTable(result));
     flow.finish();

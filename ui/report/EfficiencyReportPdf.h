@@ -4,7 +4,8 @@
 // the group E table (eq. 9: mean +- SD, CI, paired t-test, n) with the
 // paper's values for reference, the bar chart of E, the per-subject and
 // scenario tables, the envelope over the lift cycle per scenario (or the
-// per-lift amplitudes when the result has no envelopes), the exclusions and
+// per-lift amplitudes when the result has no envelopes), the fatigue section
+// (MDF per lift, slopes, paired comparison), the exclusions and
 // the analysis settings. Every number comes from the TrialResult through
 // ReportText, as on the Reports screen. Needs a QGuiApplication (fonts).
 

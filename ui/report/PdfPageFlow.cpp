@@ -105,7 +105,8 @@ void PdfPageFlow::title(const QString &text)
 
 void PdfPageFlow::heading(const QString &text, double keepWithNext)
 {
-    const double h = paragraphHeight(text, 11.5) + pt(6);
+    // Measured in the bold face it is drawn in: a title that fits in the regular face may wrap in bold.
+    const double h = paragraphHeight(text, 11.5, true) + pt(6);
     ensure(pt(10) + h + keepWithNext);
     if (!m_fresh)
         m_y += pt(10);
@@ -117,11 +118,11 @@ void PdfPageFlow::heading(const QString &text, double keepWithNext)
     m_fresh = false;
 }
 
-double PdfPageFlow::paragraphHeight(const QString &text, double sizePt)
+double PdfPageFlow::paragraphHeight(const QString &text, double sizePt, bool bold)
 {
     QPainter &p = m_painter;
     p.save();
-    p.setFont(font(sizePt));
+    p.setFont(font(sizePt, bold));
     const QRectF r = p.boundingRect(QRectF(0, 0, m_content.width(), m_content.height() * 4), text,
                                     wrapping(Qt::AlignLeft));
     p.restore();

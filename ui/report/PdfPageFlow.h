@@ -46,7 +46,7 @@ public:
     void title(const QString &text);
     void heading(const QString &text, double keepWithNext);
     void paragraph(const QString &text, double sizePt = 9.0, const QColor &color = Qt::black);
-    double paragraphHeight(const QString &text, double sizePt);
+    double paragraphHeight(const QString &text, double sizePt, bool bold = false);
     void keyValues(const QList<QStringList> &pairs);
     void table(const ReportTable &table);
     QRectF reserve(double height); // a figure's rectangle, full width, at the cursor

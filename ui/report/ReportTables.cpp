@@ -258,6 +258,8 @@ ReportTable ReportText::settingsTable(const TrialResult &result)
         {tr("Statistics"), tr("mean ± SD (n − 1), %1 % CI (Student's t), paired t-test, two-sided")
                                .arg(result.confidenceLevel * 100.0, 0, 'g', 3)},
     };
+    if (result.spectral) // docs/reports.md, "Fatigue"
+        t.rows.append({tr("Spectral fatigue"), result.spectral->describe()});
     t.note = p.describe();
     return t;
 }

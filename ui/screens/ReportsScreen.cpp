@@ -6,6 +6,7 @@
 #include "core/trialdb/SessionProvenance.h"
 #include "ui/report/EfficiencyBarPlot.h"
 #include "ui/report/EfficiencyReportPdf.h"
+#include "ui/report/FatiguePanel.h"
 #include "ui/report/LiftDetailPanel.h"
 #include "ui/report/ReportTableModel.h"
 #include "ui/report/StoredLiftExclusionPanel.h"
@@ -106,6 +107,8 @@ ReportsScreen::ReportsScreen(QWidget *parent) : QWidget(parent)
     m_notes.append(note);
     m_liftDetail = new LiftDetailPanel(this);
     m_tabs->addTab(m_liftDetail, tr("Lift phases"));
+    m_fatigue = new FatiguePanel(this); // docs/reports.md, "Fatigue"
+    m_tabs->addTab(m_fatigue, tr("Fatigue"));
     m_tabs->addTab(tablePage(m_settings, QStringLiteral("reportsSettingsTable"), &note), tr("Settings"));
     m_notes.append(note);
     m_tabs->addTab(tablePage(m_sampleSize, QStringLiteral("reportsSampleSizeTable"), &note),
@@ -277,6 +280,7 @@ void ReportsScreen::showResult(const report::TrialResult &result)
         header->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     }
     m_liftDetail->setResult(result);
+    m_fatigue->setResult(result);
     m_compactTable->resizeRowsToContents();
     m_compactTable->setFixedHeight(m_compactTable->horizontalHeader()->sizeHint().height() +
                                    m_compactTable->verticalHeader()->length() +

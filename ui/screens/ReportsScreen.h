@@ -1,7 +1,7 @@
 #pragma once
 // Screen "reports": opens a trial's results.json (or the trial's output
 // directory), shows the report's tables (the same ReportText tables the PDF
-// prints) and the E bar chart, and exports the report as PDF, CSV or JSON.
+// prints), the E bar chart and the fatigue figure, and exports the report as PDF, CSV or JSON.
 // Exports are atomic (QSaveFile) and never replace the results file shown.
 // With the studio database it lists the stored trial sessions and opens one,
 // its result built from the recordings the database lists, on a worker thread
@@ -36,6 +36,7 @@ namespace sare::ui {
 
 class EfficiencyBarPlot;
 class ReportTableModel;
+class FatiguePanel;
 class LiftDetailPanel;
 class StoredLiftExclusionPanel;
 class StoredRunEmgPanel;
@@ -93,6 +94,7 @@ public:
     EfficiencyBarPlot *barPlot() const { return m_plot; }
     QTabWidget *tabs() const { return m_tabs; }
     LiftDetailPanel *liftDetail() const { return m_liftDetail; }
+    FatiguePanel *fatigue() const { return m_fatigue; } // the "Fatigue" tab
 
 Q_SIGNALS:
     // A stored session's result is shown (ok), or could not be had (lastError() says why).
@@ -152,6 +154,7 @@ private:
     ReportTableModel *m_sham = nullptr; // E_sham, its tab hidden without sham runs
     int m_shamTab = -1;
     LiftDetailPanel *m_liftDetail = nullptr; // the "Lift phases" tab
+    FatiguePanel *m_fatigue = nullptr;       // the "Fatigue" tab
     QList<QLabel *> m_notes;                 // one per table page, in the order of the models
     EfficiencyBarPlot *m_plot = nullptr;
     QTableView *m_compactTable = nullptr;            // the group table above the chart
