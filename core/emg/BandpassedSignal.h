@@ -6,6 +6,7 @@
 // so the spectrum of the view equals that of the band-passed samples bit for
 // bit, at 1/64 of their memory instead of a second copy.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -30,6 +31,7 @@ public:
         m_words[i >> 6] |= std::uint64_t(negative) << (i & 63);
     }
     bool negative(std::size_t i) const { return (m_words[i >> 6] >> (i & 63)) & 1u; }
+    std::uint64_t word(std::size_t w) const { return m_words[w]; } // samples 64 w .. 64 w + 63
     std::size_t size() const { return m_size; }
 
 private:
@@ -87,9 +89,17 @@ public:
                 out[i] = v[i];
             return;
         }
-        for (std::size_t i = 0; i < out.size(); ++i)
-            out[i] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v[i]) ^
-                                           (std::uint64_t(m_signs->negative(m_offset + begin + i)) << 63));
+        // A word of sign bits at a time.
+        std::size_t bit = m_offset + begin;
+        for (std::size_t i = 0; i < out.size();) {
+            const std::uint64_t word = m_signs->word(bit >> 6) >> (bit & 63);
+            const std::size_t take = std::min<std::size_t>(64 - (bit & 63), out.size() - i);
+            for (std::size_t j = 0; j < take; ++j)
+                out[i + j] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v[i + j]) ^
+                                                   (((word >> j) & 1u) << 63));
+            i += take;
+            bit += take;
+        }
     }
 
 private:

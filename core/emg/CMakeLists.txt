@@ -39,6 +39,8 @@ sare_core_library(sare_emg
     LiftQualityFlags.h LiftQualityFlags.cpp
     LiftDetail.h LiftDetail.cpp
     LiftPhaseEfficiency.h LiftPhaseEfficiency.cpp
+    Lanes.h
+    LaneFft.h LaneFft.cpp
     ComplexDft.h ComplexDft.cpp
     WelchPsd.h WelchPsd.cpp
     BandpassedSignal.h

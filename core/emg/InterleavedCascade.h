@@ -11,36 +11,13 @@
 // transposed direct form II from SciPy's initial state; after them the
 // DF-I history (x, y of the last two samples) describes the same state exactly.
 
+#include "core/emg/Lanes.h"
 #include "core/emg/SecondOrderSections.h"
 #include "core/emg/SosFilter.h"
 
 #include <array>
-#include <cstring>
 
 namespace sare::emg::detail {
-
-typedef double Lanes __attribute__((vector_size(16)));
-typedef long long LaneMask __attribute__((vector_size(16)));
-
-inline Lanes broadcast(double v)
-{
-    return Lanes{v, v};
-}
-inline Lanes loadPair(const double *p)
-{
-    Lanes v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-inline void storePair(double *p, Lanes v)
-{
-    std::memcpy(p, &v, sizeof v);
-}
-inline Lanes absolute(Lanes v)
-{
-    const LaneMask noSign = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
-    return (Lanes)((LaneMask)v & noSign);
-}
 
 template <int S> class InterleavedCascade {
 public:

@@ -1,5 +1,6 @@
 #include "core/emg/SpectralFatigue.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -182,6 +183,24 @@ SpectralFatigue::SpectralFatigue(const SpectralFatigueSettings &settings, double
     : m_settings(checked(settings, sampleRateHz)), m_sampleRateHz(sampleRateHz),
       m_psd(settings.segmentLength(sampleRateHz), settings.overlapSamples(sampleRateHz), sampleRateHz)
 {
+    // The bins the indices read, found as spectralIndicesOf finds them (the
+    // same frequency expression), so the PSD need not fold the others.
+    PowerSpectrum probe;
+    probe.sampleRateHz = sampleRateHz;
+    probe.segmentLength = m_psd.segmentLength();
+    m_lastBin = probe.segmentLength / 2;
+    std::size_t first = m_lastBin + 1, last = 0;
+    for (std::size_t k = 0; k <= probe.segmentLength / 2; ++k) {
+        const double f = probe.frequencyHz(k);
+        if (f >= settings.bandLowHz && f <= settings.bandHighHz) {
+            first = std::min(first, k);
+            last = k;
+        }
+    }
+    if (first <= last) {
+        m_firstBin = first;
+        m_lastBin = last;
+    }
 }
 
 SpectralProblem SpectralFatigue::problem(SpectralProblem::Kind kind) const
@@ -218,7 +237,8 @@ SpectralOutcome SpectralFatigue::analyse(const BandpassedSignal &bandpassed)
         p.value = bandpassed[i];
         return {std::nullopt, p};
     }
-    SpectralOutcome out = spectralIndicesOf(m_psd.compute(bandpassed), m_settings, m_sampleRateHz);
+    SpectralOutcome out =
+        spectralIndicesOf(m_psd.compute(bandpassed, m_firstBin, m_lastBin), m_settings, m_sampleRateHz);
     if (out.problem) {
         const SpectralProblem::Kind kind = out.problem->kind;
         out.problem = problem(kind);

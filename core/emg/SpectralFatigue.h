@@ -109,6 +109,8 @@ private:
     SpectralFatigueSettings m_settings;
     double m_sampleRateHz;
     WelchPsd m_psd;
+    std::size_t m_firstBin = 0; // the band's bins (all when none is in it)
+    std::size_t m_lastBin = 0;
 };
 
 } // namespace sare::emg

@@ -10,13 +10,16 @@
 // sym=False), |rfft|^2 / (fs sum w^2), every bin but DC and (N even) Nyquist
 // doubled, the mean over segments. Bin k is at k fs / N Hz, k = 0 .. N/2.
 //
-// The FFT is Eigen's (unsupported/Eigen/FFT, kissfft backend, mixed radix;
-// ComplexDft adds Bluestein's algorithm for lengths with a large prime
-// factor), O(N log N) per segment for any N. One object keeps its FFT plan and
-// scratch, so compute() is not const and one object serves one thread.
+// The FFT: LaneFft (a mixed-radix SIMD FFT, a transform per lane, each
+// carrying two real segments as z = a + i b) when N has no prime factor but
+// 2, 3 and 5; else ComplexDft (Eigen's kissfft, with Bluestein's algorithm
+// for a large prime factor). O(N log N) per segment for any N. One object
+// keeps its FFT plan and scratch, so compute() is not const and one object
+// serves one thread.
 
 #include "core/emg/BandpassedSignal.h"
 #include "core/emg/ComplexDft.h"
+#include "core/emg/LaneFft.h"
 
 #include <complex>
 #include <cstddef>
@@ -54,8 +57,11 @@ public:
     // samples must be finite (checked by the caller: SpectralFatigue names
     // the first one that is not).
     PowerSpectrum compute(std::span<const double> x);
-    // The same of a band-passed signal held as rectified samples and signs.
-    PowerSpectrum compute(const BandpassedSignal &x);
+    // The same of a band-passed signal held as rectified samples and signs,
+    // and only bins firstBin .. lastBin (clamped to N/2; the others stay 0):
+    // the spectral indices read the band's bins alone.
+    PowerSpectrum compute(const BandpassedSignal &x, std::size_t firstBin = 0,
+                          std::size_t lastBin = std::size_t(-1));
 
     std::size_t segmentLength() const { return m_length; }
     std::size_t step() const { return m_length - m_overlap; }
@@ -64,13 +70,12 @@ public:
     const std::vector<double> &window() const { return m_window; }
 
 private:
-    struct Fft;
     std::size_t m_length;
     std::size_t m_overlap;
     double m_sampleRateHz;
     std::vector<double> m_window;
     double m_scale;                    // 1 / (fs sum w^2)
-    std::unique_ptr<Fft> m_fft;        // the real-input FFT, when N suits it
+    std::unique_ptr<LaneFft> m_lanes;  // N of 2s, 3s and 5s: two segments per lane per call
     std::unique_ptr<ComplexDft> m_dft; // otherwise: two segments per complex DFT
     std::vector<double> m_segment;
     std::vector<std::complex<double>> m_complexIn;

@@ -8,6 +8,7 @@ sare_add_qtest(tst_samplestatistics SOURCES tst_samplestatistics.cpp LIBS sare_e
 sare_add_qtest(tst_emgliftanalysis SOURCES tst_emgliftanalysis.cpp LIBS sare_emg)
 sare_add_qtest(tst_emgliftspectra SOURCES tst_emgliftspectra.cpp LIBS sare_emg)
 sare_add_qtest(tst_fatiguetrend SOURCES tst_fatiguetrend.cpp LIBS sare_emg)
+sare_add_qtest(tst_lanefft SOURCES tst_lanefft.cpp LIBS sare_emg)
 # A recording's channels on several threads: the one-thread results to the bit (issue 21)
 sare_add_qtest(tst_parallelchannelanalysis SOURCES tst_parallelchannelanalysis.cpp LIBS sare_emg)
 # emg-dsp: filter design, filtering, EMG pipeline (golden vectors in tests/data/emg)

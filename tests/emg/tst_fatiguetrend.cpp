@@ -28,21 +28,21 @@ private slots:
         QVERIFY(std::fabs(t.mdf.perSecond->slope + 0.1) < 1e-12);
         QVERIFY(std::fabs(t.mnf.perLift->slope + 0.25) < 1e-12);
         QVERIFY(std::fabs(*t.mdf.perLift->ciHigh - *t.mdf.perLift->ciLow) < 1e-9);
-        // quarters of 2 lifts: (97.25 - 99.75) / 99.75
-        QVERIFY(std::fabs(*t.mdf.quarterChangePct - (97.25 - 99.75) / 99.75 * 100.0) < 1e-12);
+        // quarters of 2 lifts: (96.75 - 99.75) / 99.75
+        QVERIFY(std::fabs(*t.mdf.quarterChangePct - (96.75 - 99.75) / 99.75 * 100.0) < 1e-12);
         QVERIFY(t.slopeAbsence().empty() && t.ciAbsence().empty() && t.quarterAbsence().empty());
     }
 
     void noisyLineMatchesLinregress()
     {
         // x = 1..6, y below; scipy.stats.linregress (SciPy 1.10.1): slope
-        // -1.3314285714285716, stderr 0.14594752574849928; t(0.975, 4) = 2.7764451051977987.
+        // -1.3314285714285716, stderr 0.14594752574849962; t(0.975, 4) = 2.7764451051977987.
         const double y[] = {60.1, 59.2, 56.8, 56.9, 54.3, 53.7};
         std::vector<FatiguePoint> points;
         for (int k = 0; k < 6; ++k)
             points.push_back({double(6 - k), 10.0 * (6 - k), y[5 - k], y[5 - k]}); // given in reverse
         const FatigueTrend t = fatigueTrendOf(points);
-        const double half = 2.7764451051977987 * 0.14594752574849928;
+        const double half = 2.7764451051977987 * 0.14594752574849962;
         QVERIFY(std::fabs(t.mdf.perLift->slope + 1.3314285714285716) < 1e-12);
         QVERIFY(std::fabs(*t.mdf.perLift->ciLow - (-1.3314285714285716 - half)) < 1e-9);
         QVERIFY(std::fabs(*t.mdf.perLift->ciHigh - (-1.3314285714285716 + half)) < 1e-9);

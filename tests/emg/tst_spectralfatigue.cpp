@@ -171,7 +171,7 @@ void TestSpectralFatigue::tooShortForOneWindow()
 void TestSpectralFatigue::emptySignal()
 {
     SpectralFatigue fatigue(SpectralFatigueSettings{}, 2000.0);
-    const SpectralOutcome out = fatigue.analyse({});
+    const SpectralOutcome out = fatigue.analyse(std::span<const double>());
     QVERIFY(!out.ok() && !out.indices);
     QCOMPARE(out.problem->kind, SpectralProblem::Kind::Empty);
     QCOMPARE(QString::fromStdString(out.problem->describe("channel LES-right")),
