@@ -25,13 +25,9 @@ public:
         m_words.assign((n + 63) / 64, 0);
         m_size = n;
     }
-    // For a sample of a freshly reset vector (bits are only ever set).
-    void markNegative(std::size_t i, bool negative)
-    {
-        m_words[i >> 6] |= std::uint64_t(negative) << (i & 63);
-    }
     bool negative(std::size_t i) const { return (m_words[i >> 6] >> (i & 63)) & 1u; }
     std::uint64_t word(std::size_t w) const { return m_words[w]; } // samples 64 w .. 64 w + 63
+    void setWord(std::size_t w, std::uint64_t bits) { m_words[w] = bits; }
     std::size_t size() const { return m_size; }
 
 private:

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -150,11 +151,23 @@ void bandPassRectify(const SosCascade &sos, PairInput in, PairOutput rect, const
             a.reset(n);
             if (&b != &a)
                 b.reset(n);
+            // The pass runs from the last sample down: a word of bits is
+            // gathered in registers and stored once it is complete.
+            std::size_t word = (n - 1) >> 6;
+            std::uint64_t bitsA = 0, bitsB = 0;
             backwardPass<S>(sos, unit, forward, tail, n, [&](std::size_t i, Lanes y) {
-                a.markNegative(i, y[0] < 0.0);
-                b.markNegative(i, y[1] < 0.0);
+                if ((i >> 6) != word) {
+                    a.setWord(word, bitsA);
+                    b.setWord(word, bitsB);
+                    word = i >> 6;
+                    bitsA = bitsB = 0;
+                }
+                bitsA |= std::uint64_t(y[0] < 0.0) << (i & 63);
+                bitsB |= std::uint64_t(y[1] < 0.0) << (i & 63);
                 rectify(i, y);
             });
+            a.setWord(word, bitsA);
+            b.setWord(word, bitsB);
         } else {
             backwardPass<S>(sos, unit, forward, tail, n, rectify);
         }
