@@ -20,6 +20,7 @@ add_executable(sare
   cli/EmgSummaryOptions.h cli/EmgSummaryOptions.cpp
   cli/EmgFileSummary.h cli/EmgFileSummary.cpp
   cli/EmgSummaryOutput.h cli/EmgSummaryOutput.cpp
+  cli/EmgSpectralOutput.h cli/EmgSpectralOutput.cpp
   cli/EmgSummaryRows.h cli/EmgSummaryRows.cpp
   cli/EmgSummaryInputs.h cli/EmgSummaryInputs.cpp
   cli/EmgBatchSummary.h cli/EmgBatchSummary.cpp

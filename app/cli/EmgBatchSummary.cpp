@@ -1,6 +1,7 @@
 #include "app/cli/EmgBatchSummary.h"
 
 #include "app/cli/CommandLine.h"
+#include "app/cli/EmgSummaryOutput.h"
 #include "app/cli/EmgSummaryRows.h"
 
 #include <QElapsedTimer>
@@ -37,9 +38,10 @@ QString failureText(const QString &file, const QString &message)
 
 class Batch {
 public:
-    Batch(const EmgFileSummariser &summariser, const QStringList &files, int jobs, bool json)
-        : m_summariser(summariser), m_files(files), m_json(json), m_outcomes(std::size_t(files.size())),
-          m_workers(std::min<int>(jobs, int(files.size()))), m_spareThreads(jobs - m_workers)
+    Batch(const EmgFileSummariser &summariser, const QStringList &files, int jobs, bool json, bool fatigue)
+        : m_summariser(summariser), m_files(files), m_json(json), m_fatigue(fatigue),
+          m_outcomes(std::size_t(files.size())), m_workers(std::min<int>(jobs, int(files.size()))),
+          m_spareThreads(jobs - m_workers)
     {
     }
 
@@ -84,11 +86,14 @@ private:
         timer.start();
         try {
             const EmgFileSummary s = m_summariser.summarise(file, threads);
-            o.rows = m_json ? emgSummaryJsonLines(file, s) : emgSummaryCsvRows(file, s);
+            o.rows = m_json ? emgSummaryJsonLines(file, s, m_fatigue) : emgSummaryCsvRows(file, s);
             o.channels = s.results.size();
             for (const emg::SkippedChannel &k : s.selection.skipped)
                 o.notes +=
                     QStringLiteral("  %1: skipped channel '%2': %3\n").arg(file, k.name, k.reason).toUtf8();
+            if (!m_json) // a JSON line holds the reasons itself; a CSV row has only an empty cell
+                for (const QString &problem : fileSpectralProblems(s))
+                    o.notes += QStringLiteral("  %1: no MDF/MNF: %2\n").arg(file, problem).toUtf8();
         } catch (const EmgSummaryFailure &e) {
             o.failed = true;
             o.notes = QStringLiteral("  failed: %1\n").arg(failureText(file, e.message())).toUtf8();
@@ -141,6 +146,7 @@ private:
     const EmgFileSummariser &m_summariser;
     const QStringList &m_files;
     const bool m_json;
+    const bool m_fatigue;
     std::vector<std::optional<FileOutcome>> m_outcomes;
     const int m_workers;
     std::mutex m_mutex;
@@ -153,8 +159,8 @@ private:
 
 } // namespace
 
-EmgBatchSummary::EmgBatchSummary(const EmgFileSummariser &summariser, int jobs, bool json)
-    : m_summariser(summariser), m_jobs(std::max(1, jobs)), m_json(json)
+EmgBatchSummary::EmgBatchSummary(const EmgFileSummariser &summariser, int jobs, bool json, bool fatigue)
+    : m_summariser(summariser), m_jobs(std::max(1, jobs)), m_json(json), m_fatigue(fatigue)
 {
 }
 
@@ -162,7 +168,7 @@ int EmgBatchSummary::run(const QStringList &files, int earlierFailures)
 {
     QElapsedTimer timer;
     timer.start();
-    const int failed = files.isEmpty() ? 0 : Batch(m_summariser, files, m_jobs, m_json).run();
+    const int failed = files.isEmpty() ? 0 : Batch(m_summariser, files, m_jobs, m_json, m_fatigue).run();
     const int allFailed = failed + earlierFailures;
     const QString line = QStringLiteral("sare emg summary: %1 of %2 inputs summarised, %3 failed, %4 s "
                                         "(--jobs %5)\n")

@@ -16,6 +16,7 @@ namespace sare::cli {
 EmgFileSummariser::EmgFileSummariser(const EmgSummaryOptions &options)
     : m_options(options), m_analysis(options.pipeline, emg::LiftSegmenter(options.strain, options.onset))
 {
+    m_analysis.setSpectralFatigue(options.spectral);
 }
 
 EmgFileSummary EmgFileSummariser::summarise(const QString &path, std::size_t threads) const

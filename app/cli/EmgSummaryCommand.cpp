@@ -1,8 +1,8 @@
-// sare emg summary: per channel and per lift peak, iEMG and duration of one
-// recording, or one row per file and channel of many (DESIGN §8, §10;
-// docs/reports.md, "Batch summary"). Parsing and dispatch only: the analysis is
-// EmgFileSummariser (core/emg/EmgLiftAnalysis underneath), the batch
-// EmgBatchSummary, the single file's output EmgSummaryOutput.
+// sare emg summary: per channel and per lift peak, iEMG, duration, MDF and MNF
+// of one recording, or one row per file and channel of many (DESIGN §8, §10;
+// docs/reports.md, "Batch summary" and "Spectral fatigue indices"). Parsing and dispatch only: the analysis
+// is EmgFileSummariser (core/emg/EmgLiftAnalysis underneath), the batch EmgBatchSummary, the single file's
+// output EmgSummaryOutput.
 
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
@@ -17,6 +17,7 @@
 #include <QFile>
 #include <QThread>
 
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -30,7 +31,8 @@ const char *const kUsage =
 Filters each EMG channel (band-pass, full-wave rectification, envelope
 low-pass, all zero-phase), splits it into lifts and prints the whole-channel
 and per-lift peak (max of the envelope), iEMG (trapezoidal integral of the
-rectified signal, unit x s) and duration.
+rectified signal, unit x s), duration, and the median (MDF) and mean (MNF)
+frequency of the band-passed signal's Welch spectrum.
 
 Input:
   --input FILE              LabChart text, EDF/EDF+ or CSV recording (a
@@ -78,11 +80,33 @@ Pipeline (as sare emg filter):
   --notch HZ                add a notch at HZ (off)   --notch-q Q  (30)
   --rectification full-wave
 
+Spectral fatigue indices (on by default):
+  --spectral-window S       Welch window (0.25); a channel or lift shorter
+                            than two windows gets no MDF/MNF, with the reason
+  --spectral-overlap F      overlap of the windows, a fraction from 0 to
+                            below 1 (0.5)
+  --spectral-low HZ         band of the MDF/MNF (default the band-pass's,
+  --spectral-high HZ        --bandpass-low and --bandpass-high)
+  --no-spectral             skip MDF and MNF (a little faster)
+  --fatigue                 per channel the trend of MDF and MNF over the
+                            lifts: least-squares slope against lift number
+                            (Hz/lift) and time (Hz/min) with its 95 % CI,
+                            and the change from the first quarter of the
+                            lifts to the last, in %
+  A channel or lift without MDF/MNF (too short, sampled too slowly for the
+  band) is named on stderr with the reason; the exit status stays 0.
+
 Output:
-  --json                    one JSON object: file, settings, channels[] with
-                            name, unit, fs_hz, samples, peak, iemg, lifts[]
-                            (index, start_s, end_s, duration_s, peak, iemg) and
-                            statistics across lifts (mean, sd, 95 % CI), and
+  --json                    one JSON object: file, settings (spectral: the
+                            Welch settings), channels[] with name, unit,
+                            fs_hz, samples, peak, iemg, mdf_hz, mnf_hz
+                            (null, and spectral_problem says why), lifts[]
+                            (index, start_s, end_s, duration_s, peak, iemg,
+                            mdf_hz, mnf_hz, spectral_problem), statistics
+                            across lifts (mean, sd, 95 % CI), with --fatigue
+                            fatigue (mdf and mnf: per_lift and per_minute
+                            slope, ci95_low, ci95_high; quarter_change_pct;
+                            the reason for each absent piece), and
                             skipped[] (name, reason))
 
 Batch (several inputs, a directory or -): one row per file and channel on
@@ -92,11 +116,13 @@ it are done:
                             iemg,lifts,unit,format,start_offset_s,
                             peak_time_s,lift_peak_mean,lift_peak_sd,
                             lift_iemg_mean,lift_iemg_sd,lift_duration_mean_s,
-                            lift_duration_sd_s,iemg_cv; every number in the
+                            lift_duration_sd_s,iemg_cv,mdf_hz,mnf_hz;
+                            every number in the
                             shortest text that reads back as the same double;
                             an absent value is empty
   --json                    JSON lines: per file and channel the object of
-                            channels[] above plus "file"
+                            channels[] above plus "file" (--fatigue: with
+                            its fatigue object; a CSV row has no room for it)
 On stderr, as each file finishes: "[3/20] FILE: 2 channels, 0.41 s", the
 channels it skipped and why, or "FAILED" and the reason; then one line
 counting the files summarised and failed. A file that fails (unreadable, no
@@ -126,9 +152,11 @@ int runEmgSummary(const QStringList &args)
     QStringList inputs;
     int jobs = cores;
     bool json = false;
+    bool fatigue = false;
     try {
-        const CommandLine cl(
-            args, emgSummaryValueOptions() << QStringLiteral("input") << QStringLiteral("jobs"), {"json"});
+        const CommandLine cl(args,
+                             emgSummaryValueOptions() << QStringLiteral("input") << QStringLiteral("jobs"),
+                             emgSummaryFlags() << QStringLiteral("json") << QStringLiteral("fatigue"));
         if (!cl.positional().isEmpty())
             throw UsageError(QStringLiteral("unexpected argument '%1'").arg(cl.positional().first()));
         cl.requiredText("input");
@@ -141,6 +169,13 @@ int runEmgSummary(const QStringList &args)
         options = parseEmgSummaryOptions(cl);
         jobs = cl.integer("jobs", cores, 1, 1024);
         json = cl.flag("json");
+        fatigue = cl.flag("fatigue");
+        if (fatigue && !options.spectral)
+            throw UsageError(QStringLiteral("--fatigue needs MDF and MNF: drop --no-spectral"));
+        if (fatigue && !json && isEmgSummaryBatch(inputs))
+            throw UsageError(
+                QStringLiteral("--fatigue in a batch needs --json (a CSV row has no room for the "
+                               "trend)"));
     } catch (const UsageError &e) {
         return usageFailure(e.message(), usage);
     }
@@ -157,16 +192,21 @@ int runEmgSummary(const QStringList &args)
             expandEmgSummaryInputs(inputs, inputs.contains(QStringLiteral("-")) ? readStdin() : QByteArray());
         for (const QString &problem : expanded.problems)
             runtimeFailure(problem);
-        return EmgBatchSummary(*summariser, jobs, json).run(expanded.files, int(expanded.problems.size()));
+        return EmgBatchSummary(*summariser, jobs, json, fatigue)
+            .run(expanded.files, int(expanded.problems.size()));
     }
 
     const QString &input = inputs.first();
     try {
         const EmgFileSummary summary = summariser->summarise(input, std::size_t(jobs));
-        if (json)
-            printJson(fileSummaryJson(input, summary, *summariser));
-        else
-            printText(fileSummaryText(input, summary, *summariser));
+        if (json) {
+            printJson(fileSummaryJson(input, summary, *summariser, fatigue));
+        } else {
+            printText(fileSummaryText(input, summary, *summariser, fatigue));
+            // JSON carries the reasons in spectral_problem; the text table has only a "-".
+            for (const QString &problem : fileSpectralProblems(summary))
+                std::fprintf(stderr, "sare: warning: no MDF/MNF for %s\n", qPrintable(problem));
+        }
         return ExitOk;
     } catch (const EmgSummaryFailure &e) {
         return runtimeFailure(e.message());

@@ -1,5 +1,7 @@
 #include "app/cli/EmgSummaryOptions.h"
 
+#include <stdexcept>
+
 namespace sare::cli {
 
 namespace {
@@ -65,18 +67,64 @@ emg::StrainSegmentationSettings strainSettings(const CommandLine &cl)
     return s;
 }
 
+// Welch's window, overlap and band for MDF and MNF (docs/architecture.md,
+// "Spectral fatigue indices"); the band follows the band-pass unless given.
+std::optional<emg::SpectralFatigueSettings> spectralSettings(const CommandLine &cl,
+                                                             const emg::EmgPipelineSettings &pipeline)
+{
+    static const QStringList kSpectralOptions{"spectral-window", "spectral-overlap", "spectral-low",
+                                              "spectral-high"};
+    if (cl.flag("no-spectral")) {
+        for (const QString &name : kSpectralOptions)
+            if (cl.has(name))
+                throw UsageError(QStringLiteral("--%1 and --no-spectral contradict each other").arg(name));
+        return std::nullopt;
+    }
+    emg::SpectralFatigueSettings s;
+    s.windowS = cl.number("spectral-window", s.windowS, 1e-6, 3600.0);
+    s.overlapFraction = cl.number("spectral-overlap", s.overlapFraction, 0.0, 1.0);
+    if (s.overlapFraction >= 1.0)
+        throw UsageError(
+            QStringLiteral("--spectral-overlap (%1) must be below 1: the windows would not advance")
+                .arg(s.overlapFraction));
+    s.bandLowHz = cl.number("spectral-low", pipeline.bandPassLowHz, 0.0, 1e9);
+    s.bandHighHz = cl.number("spectral-high", pipeline.bandPassHighHz, 1e-6, 1e9);
+    if (s.bandLowHz >= s.bandHighHz)
+        throw UsageError(
+            QStringLiteral("the MDF/MNF band is upside down: --spectral-low (%1 Hz) must be below "
+                           "--spectral-high (%2 Hz)%3")
+                .arg(s.bandLowHz)
+                .arg(s.bandHighHz)
+                .arg(cl.has("spectral-low") && cl.has("spectral-high")
+                         ? QString()
+                         : QStringLiteral(" (the one not given follows the band-pass)")));
+    try {
+        s.validate();
+    } catch (const std::invalid_argument &e) {
+        throw UsageError(QStringLiteral("spectral fatigue: %1").arg(QString::fromUtf8(e.what())));
+    }
+    return s;
+}
+
 } // namespace
+
+QStringList emgSummaryFlags()
+{
+    return {"no-spectral"};
+}
 
 QStringList emgSummaryValueOptions()
 {
-    return {"format",           "channel",         "fs",
-            "strain-channel",   "strain-polarity", "strain-upper",
-            "strain-lower",     "min-lift-s",      "onset-rule",
-            "onset-k",          "onset-fraction",  "baseline-window",
-            "baseline-s",       "min-active-s",    "merge-gap-s",
-            "bandpass-low",     "bandpass-high",   "bandpass-order",
-            "envelope-lowpass", "envelope-order",  "notch",
-            "notch-q",          "rms-window-ms",   "rectification"};
+    return {"format",           "channel",          "fs",
+            "strain-channel",   "strain-polarity",  "strain-upper",
+            "strain-lower",     "min-lift-s",       "onset-rule",
+            "onset-k",          "onset-fraction",   "baseline-window",
+            "baseline-s",       "min-active-s",     "merge-gap-s",
+            "bandpass-low",     "bandpass-high",    "bandpass-order",
+            "envelope-lowpass", "envelope-order",   "notch",
+            "notch-q",          "rms-window-ms",    "rectification",
+            "spectral-window",  "spectral-overlap", "spectral-low",
+            "spectral-high"};
 }
 
 EmgSummaryOptions parseEmgSummaryOptions(const CommandLine &cl)
@@ -96,6 +144,7 @@ EmgSummaryOptions parseEmgSummaryOptions(const CommandLine &cl)
     o.pipeline = pipelineSettings(cl);
     o.onset = onsetSettings(cl);
     o.strain = strainSettings(cl);
+    o.spectral = spectralSettings(cl, o.pipeline);
     return o;
 }
 

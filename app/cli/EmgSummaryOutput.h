@@ -7,16 +7,21 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 
 namespace sare::cli {
 
-// One channel's object: name, unit, fs_hz, samples, peak, iemg, lifts[], statistics...
-QJsonObject channelJson(const storage::Channel &channel, const emg::ChannelLiftAnalysis &analysis);
+// One channel's object: name, unit, fs_hz, samples, peak, iemg, mdf_hz, mnf_hz,
+// lifts[], statistics...; `fatigue` adds the trend of MDF and MNF (--fatigue).
+QJsonObject channelJson(const storage::Channel &channel, const emg::ChannelLiftAnalysis &analysis,
+                        bool fatigue);
 // The whole --json object of one file.
 QJsonObject fileSummaryJson(const QString &input, const EmgFileSummary &summary,
-                            const EmgFileSummariser &summariser);
+                            const EmgFileSummariser &summariser, bool fatigue);
 // The text form of one file.
 QString fileSummaryText(const QString &input, const EmgFileSummary &summary,
-                        const EmgFileSummariser &summariser);
+                        const EmgFileSummariser &summariser, bool fatigue);
+// Why channels or lifts of the file have no MDF/MNF, one sentence each (for stderr).
+QStringList fileSpectralProblems(const EmgFileSummary &summary);
 
 } // namespace sare::cli

@@ -52,7 +52,7 @@ QByteArray emgSummaryCsvHeader()
 {
     return "file,channel,fs_hz,samples,peak,iemg,lifts,unit,format,start_offset_s,peak_time_s,"
            "lift_peak_mean,lift_peak_sd,lift_iemg_mean,lift_iemg_sd,lift_duration_mean_s,lift_duration_sd_s,"
-           "iemg_cv\n";
+           "iemg_cv,mdf_hz,mnf_hz\n";
 }
 
 QByteArray emgSummaryCsvRows(const QString &file, const EmgFileSummary &summary)
@@ -83,16 +83,24 @@ QByteArray emgSummaryCsvRows(const QString &file, const EmgFileSummary &summary)
         appendStatistics(out, a.durationAcrossLifts);
         out += ',';
         appendOptional(out, a.iemgCv);
+        // Empty without the spectral stage or with a reason (stderr has the reason).
+        const bool indices = a.spectral && a.spectral->indices;
+        out += ',';
+        if (indices)
+            appendNumber(out, a.spectral->indices->mdfHz);
+        out += ',';
+        if (indices)
+            appendNumber(out, a.spectral->indices->mnfHz);
         out += '\n';
     }
     return out;
 }
 
-QByteArray emgSummaryJsonLines(const QString &file, const EmgFileSummary &summary)
+QByteArray emgSummaryJsonLines(const QString &file, const EmgFileSummary &summary, bool fatigue)
 {
     QByteArray out;
     for (std::size_t k = 0; k < summary.results.size(); ++k) {
-        QJsonObject o = channelJson(summary.channel(k), summary.results[k]);
+        QJsonObject o = channelJson(summary.channel(k), summary.results[k], fatigue);
         o[QStringLiteral("file")] = file;
         out += QJsonDocument(o).toJson(QJsonDocument::Compact) + '\n';
     }

@@ -14,6 +14,7 @@ namespace sare::cli {
 QByteArray emgSummaryCsvHeader();
 // One line per summarised channel of `summary`, each ending in '\n'.
 QByteArray emgSummaryCsvRows(const QString &file, const EmgFileSummary &summary);
-QByteArray emgSummaryJsonLines(const QString &file, const EmgFileSummary &summary);
+// `fatigue`: each line's channel object has the trend of MDF and MNF (--fatigue).
+QByteArray emgSummaryJsonLines(const QString &file, const EmgFileSummary &summary, bool fatigue);
 
 } // namespace sare::cli

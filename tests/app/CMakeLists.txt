@@ -14,6 +14,8 @@ sare_add_qtest(tst_safeoutputreplace
 sare_add_qtest(tst_emgsummaryselection SOURCES tst_emgsummaryselection.cpp LIBS Qt6::Core LABEL app)
 # sare emg summary over many files: --input repeated, a directory, stdin; --jobs (issue 21, part 3)
 sare_add_qtest(tst_emgbatchsummarycli SOURCES tst_emgbatchsummarycli.cpp LIBS Qt6::Core LABEL app)
+# MDF/MNF per channel and lift, --fatigue, and their reasons when absent (issue 24, parts 2 and 5)
+sare_add_qtest(tst_emgsummaryspectralcli SOURCES tst_emgsummaryspectralcli.cpp LIBS sare_emg LABEL app)
 # Per-lift phases, strain bins, MSAM force at the EMG peak and flags on simulated recordings (issue 19)
 sare_add_qtest(tst_emgliftdetailcli SOURCES tst_emgliftdetailcli.cpp LIBS Qt6::Core LABEL app)
 sare_add_qtest(tst_trialliftdetailcli SOURCES tst_trialliftdetailcli.cpp LIBS Qt6::Core LABEL app)
