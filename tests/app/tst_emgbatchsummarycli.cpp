@@ -302,7 +302,9 @@ private Q_SLOTS:
         QVERIFY2(text.exitCode == 0, text.err.constData());
         QVERIFY2(text.out.startsWith((m_files[0] + " (csv)\nEMG A [mV]").toUtf8()), text.out.constData());
         QVERIFY(text.out.contains("\nmethods: "));
-        QVERIFY(text.err.isEmpty()); // no progress for one file
+        // No progress for one file: stderr holds only the lifts too short for MDF/MNF (a burst cut by t = 0).
+        for (const QByteArray &line : lines(text.err))
+            QVERIFY2(line.startsWith("sare: warning: no MDF/MNF for lift "), line.constData());
         const Run json = runSare({"emg", "summary", "--input", m_files[0], "--json"});
         const QJsonObject o = QJsonDocument::fromJson(json.out).object();
         QCOMPARE(o.value("file").toString(), m_files[0]);
