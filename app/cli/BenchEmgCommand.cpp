@@ -24,7 +24,8 @@ zero-phase, rectification, envelope zero-phase, iEMG, peak; then again with
 the moving RMS) on synthetic recordings held in memory, best of R runs
 (default 3; repetitions reuse the output buffers), and the whole analysis of
 `sare emg summary` after the import (EmgLiftAnalysis: the same engine, lifts,
-statistics; summary_ns_per_sample). Checks both against the plain
+statistics; summary_ns_per_sample; and with MDF/MNF per channel and lift,
+summary_with_spectra_ns_per_sample). Checks both against the plain
 implementation on the same data (exit 1 if they differ by more than
 1e-11 x RMS) and prints ns per sample per channel for each. ns_per_sample
 is CPU time of the (single) thread; wall_ns_per_sample is elapsed time, which
@@ -102,25 +103,27 @@ int runBenchEmg(const QStringList &args)
         const double worst = b.maxDifferenceRms;
         auto ns = [&](double seconds) { return b.nsPerSample(seconds, channels); };
         if (json) {
-            printJson(
-                QJsonObject{{QStringLiteral("samples"), double(b.samples)},
-                            {QStringLiteral("channels"), channels},
-                            {QStringLiteral("fs_hz"), fs},
-                            {QStringLiteral("seconds"), b.seconds},
-                            {QStringLiteral("ns_per_sample"), ns(b.seconds)},
-                            {QStringLiteral("wall_seconds"), b.wallSeconds},
-                            {QStringLiteral("wall_ns_per_sample"), ns(b.wallSeconds)},
-                            {QStringLiteral("repeat"), repeat},
-                            {QStringLiteral("cold_ns_per_sample"), ns(b.coldSeconds)},
-                            {QStringLiteral("with_moving_rms_ns_per_sample"), ns(b.withMovingRmsSeconds)},
-                            {QStringLiteral("summary_seconds"), b.summarySeconds},
-                            {QStringLiteral("summary_ns_per_sample"), ns(b.summarySeconds)},
-                            {QStringLiteral("plain_seconds"), b.plainSeconds},
-                            {QStringLiteral("plain_ns_per_sample"), ns(b.plainSeconds)},
-                            {QStringLiteral("max_difference_rms"), worst},
-                            {QStringLiteral("tolerance_rms"), kTolerance},
-                            {QStringLiteral("agrees"), agrees},
-                            {QStringLiteral("settings"), b.pipeline.toJson()}});
+            printJson(QJsonObject{
+                {QStringLiteral("samples"), double(b.samples)},
+                {QStringLiteral("channels"), channels},
+                {QStringLiteral("fs_hz"), fs},
+                {QStringLiteral("seconds"), b.seconds},
+                {QStringLiteral("ns_per_sample"), ns(b.seconds)},
+                {QStringLiteral("wall_seconds"), b.wallSeconds},
+                {QStringLiteral("wall_ns_per_sample"), ns(b.wallSeconds)},
+                {QStringLiteral("repeat"), repeat},
+                {QStringLiteral("cold_ns_per_sample"), ns(b.coldSeconds)},
+                {QStringLiteral("with_moving_rms_ns_per_sample"), ns(b.withMovingRmsSeconds)},
+                {QStringLiteral("summary_seconds"), b.summarySeconds},
+                {QStringLiteral("summary_ns_per_sample"), ns(b.summarySeconds)},
+                {QStringLiteral("summary_with_spectra_seconds"), b.summaryWithSpectraSeconds},
+                {QStringLiteral("summary_with_spectra_ns_per_sample"), ns(b.summaryWithSpectraSeconds)},
+                {QStringLiteral("plain_seconds"), b.plainSeconds},
+                {QStringLiteral("plain_ns_per_sample"), ns(b.plainSeconds)},
+                {QStringLiteral("max_difference_rms"), worst},
+                {QStringLiteral("tolerance_rms"), kTolerance},
+                {QStringLiteral("agrees"), agrees},
+                {QStringLiteral("settings"), b.pipeline.toJson()}});
         } else {
             printText(QStringLiteral("EMG engine, %1 channel(s) x %2 samples at %3 Hz (%4 min)\n"
                                      "fast:  %5 s CPU, %6 ns per sample per channel (best of %7; wall %8 ns; "
@@ -128,8 +131,10 @@ int runBenchEmg(const QStringList &args)
                                      "fast with moving RMS: %10 ns per sample per channel\n"
                                      "emg summary analysis (engine + lifts + statistics): %11 ns per sample "
                                      "per channel\n"
-                                     "plain: %12 s CPU, %13 ns per sample per channel (with moving RMS)\n"
-                                     "max difference fast vs plain: %14 x RMS (tolerance %15)")
+                                     "  with MDF/MNF per channel and lift: %12 ns per sample per channel "
+                                     "(+%13 %)\n"
+                                     "plain: %14 s CPU, %15 ns per sample per channel (with moving RMS)\n"
+                                     "max difference fast vs plain: %16 x RMS (tolerance %17)")
                           .arg(channels)
                           .arg(b.samples)
                           .arg(fs)
@@ -141,6 +146,9 @@ int runBenchEmg(const QStringList &args)
                           .arg(ns(b.coldSeconds), 0, 'f', 3)
                           .arg(ns(b.withMovingRmsSeconds), 0, 'f', 3)
                           .arg(ns(b.summarySeconds), 0, 'f', 3)
+                          .arg(ns(b.summaryWithSpectraSeconds), 0, 'f', 3)
+                          .arg(100.0 * (b.summaryWithSpectraSeconds - b.summarySeconds) / b.summarySeconds, 0,
+                               'f', 0)
                           .arg(b.plainSeconds, 0, 'f', 4)
                           .arg(ns(b.plainSeconds), 0, 'f', 3)
                           .arg(worst, 0, 'g', 3)

@@ -66,7 +66,8 @@ EmgBenchmarkResult EmgBenchmark::run(const EmgBenchmarkSettings &b)
     // pipeline rather than the kernel handing out fresh pages; the first
     // (cold) run is reported too.
     std::vector<EmgChannelResult> fastResults;
-    out.seconds = out.wallSeconds = out.withMovingRmsSeconds = out.summarySeconds = INFINITY;
+    out.seconds = out.wallSeconds = out.withMovingRmsSeconds = out.summarySeconds =
+        out.summaryWithSpectraSeconds = INFINITY;
     for (int r = 0; r < b.repeat; ++r) {
         QElapsedTimer timer;
         const double cpuStart = threadCpuSeconds();
@@ -92,6 +93,17 @@ EmgBenchmarkResult EmgBenchmark::run(const EmgBenchmarkSettings &b)
     for (const auto &span : spans)
         inputs.push_back({span, fs, 0.0});
     std::vector<ChannelLiftAnalysis> analysed;
+    // First, and dropped before the plain run: it also keeps the band-passed
+    // signals, which the spectra read (peakBytes() holds it).
+    EmgLiftAnalysis withSpectra = analysis;
+    withSpectra.setSpectralFatigue(SpectralFatigueSettings{});
+    for (int r = 0; r < b.repeat; ++r) {
+        analysed.clear();
+        const double cpuStart = threadCpuSeconds();
+        analysed = withSpectra.analyse(inputs, std::nullopt);
+        out.summaryWithSpectraSeconds =
+            std::min(out.summaryWithSpectraSeconds, threadCpuSeconds() - cpuStart);
+    }
     for (int r = 0; r < b.repeat; ++r) {
         analysed.clear();
         const double cpuStart = threadCpuSeconds();

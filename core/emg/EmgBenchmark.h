@@ -1,10 +1,11 @@
 #pragma once
 // `sare bench emg`: times the EMG engine every command runs (FastEmgPipeline)
 // and the whole analysis of `sare emg summary` after the import
-// (EmgLiftAnalysis), on synthetic lifting EMG held in memory, and checks both
-// against the plain EmgPipeline on the same data. Lives in core so the CLI
-// only formats. Times are CPU time of the calling thread (on a shared machine
-// wall time also counts other processes' turns); best of `repeat` runs.
+// (EmgLiftAnalysis, with and without its spectral stage), on synthetic lifting
+// EMG held in memory, and checks both against the plain EmgPipeline on the
+// same data. Lives in core so the CLI only formats. Times are CPU time of the
+// calling thread (on a shared machine wall time also counts other processes'
+// turns); best of `repeat` runs.
 
 #include "core/emg/EmgPipelineSettings.h"
 
@@ -24,9 +25,12 @@ struct EmgBenchmarkResult {
     double coldSeconds = 0.0;          // the first run, fresh output buffers
     double withMovingRmsSeconds = 0.0; // engine with the default 100 ms moving RMS
     double summarySeconds = 0.0;       // EmgLiftAnalysis as `emg summary` runs it, fresh results
-    double plainSeconds = 0.0;         // EmgPipeline, once per channel
-    double maxDifferenceRms = 0.0;     // worst of engine and summary vs plain, x RMS
-    EmgPipelineSettings pipeline;      // the defaults, as the commands use them
+    // The same with the spectral stage (MDF/MNF per channel and lift, their
+    // trend: issue 24), which `emg summary` runs by default.
+    double summaryWithSpectraSeconds = 0.0;
+    double plainSeconds = 0.0;     // EmgPipeline, once per channel
+    double maxDifferenceRms = 0.0; // worst of engine and summary vs plain, x RMS
+    EmgPipelineSettings pipeline;  // the defaults, as the commands use them
 
     double nsPerSample(double s, int channels) const;
 };
