@@ -43,3 +43,18 @@ add_custom_target(bench_push_throughput
   DEPENDS sare
   USES_TERMINAL
   COMMENT "sare db push: sessions per second with their recordings")
+
+# What MDF and MNF cost `sare emg summary` (issue 24, part 4: at most 30 %): a
+# 10-minute 2-channel 10 kHz recording as CSV and EDF, the summary with and
+# without --no-spectral interleaved, and scipy.signal.welch over the same
+# channels and lifts in one process, same MDF/MNF checked to 1e-9 (see the
+# script's header). Needs numpy, python3-scipy and python3-pandas; a target, never a ctest.
+#   cmake --build build/release --target bench_emg_fatigue_cost
+if(SARE_BENCH_PYTHON)
+  add_custom_target(bench_emg_fatigue_cost
+    COMMAND ${SARE_BENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/emg_fatigue_cost.py
+            --sare $<TARGET_FILE:sare> --workdir ${CMAKE_CURRENT_BINARY_DIR}
+    DEPENDS sare
+    USES_TERMINAL
+    COMMENT "sare emg summary's spectral stage: its cost, and MDF/MNF against scipy.signal.welch")
+endif()
