@@ -10,7 +10,7 @@ or
 Issue 24, part 4: the spectral stage may cost at most 30 % on top of `sare emg
 summary` on a 10-minute, 2-channel, 10 kHz recording. This script writes such
 a recording (bursty noise, a lift every 4 s, as emg_batch_vs_scipy.py writes
-it) as CSV and as EDF, then per format, in one run and interleaved (so both
+it) as CSV and as EDF+ (16-bit, 1 s records, an annotation signal), then per format, in one run and interleaved (so both
 sides see the same machine load), times best of --repeat:
   - `sare emg summary --input FILE --json` (the users' path: spectra on);
   - the same with `--no-spectral`;
@@ -48,6 +48,36 @@ def write_csv(path, t, channels, rows_per_chunk=200000):
             part = [t[at:at + rows_per_chunk]] + [c[at:at + rows_per_chunk] for c in channels]
             flat = np.column_stack(part).ravel().tolist()
             f.write(("%.4f,%.6f,%.6f\n" * len(part[0])) % tuple(flat))
+
+
+def write_edf_plus(path, channels):
+    """EDF+C: emg_batch_vs_scipy.write_edf's signals and 1 s records plus the
+    "EDF Annotations" signal each EDF+ record starts with (its time-keeping
+    TAL "+<onset>" 0x14 0x14 0x00), as the PowerLab's EDF+ export carries."""
+    fs, ns, n = batch.FS, len(channels) + 1, len(channels[0])
+    records, tal_samples = n // fs, 16  # 32 bytes: room for "+599" and its separators
+    field = batch.edf_field
+    head = b"".join([field("0", 8), field("X X X X", 80), field("Startdate 01-JAN-2026 X X X", 80),
+                     field("01.01.26", 8), field("00.00.00", 8), field(str(256 * (ns + 1)), 8),
+                     field("EDF+C", 44), field(str(records), 8), field("1", 8), field(str(ns), 4)])
+    emg = len(channels)
+    columns = [["EMG %d" % (i + 1) for i in range(emg)] + ["EDF Annotations"],
+               ["AgAgCl electrode"] * emg + [""], ["mV"] * emg + [""],
+               [str(batch.PHYS_MIN)] * emg + ["-1"], [str(batch.PHYS_MAX)] * emg + ["1"],
+               [str(batch.DIG_MIN)] * ns, [str(batch.DIG_MAX)] * ns,
+               ["HP:0Hz LP:0Hz"] * emg + [""], [str(fs)] * emg + [str(tal_samples)], [""] * ns]
+    for values, width in zip(columns, [16, 80, 8, 8, 8, 8, 8, 80, 8, 32]):
+        head += b"".join(field(v, width) for v in values)
+    scale = (batch.DIG_MAX - batch.DIG_MIN) / (batch.PHYS_MAX - batch.PHYS_MIN)
+    digital = [np.clip(np.round((x[:records * fs] - batch.PHYS_MIN) * scale + batch.DIG_MIN),
+                       batch.DIG_MIN, batch.DIG_MAX).astype("<i2").reshape(records, fs) for x in channels]
+    tal = np.zeros((records, 2 * tal_samples), dtype=np.uint8)
+    for r in range(records):
+        text = b"+%d\x14\x14\x00" % r
+        tal[r, :len(text)] = np.frombuffer(text, dtype=np.uint8)
+    with open(path, "wb") as f:
+        f.write(head)
+        f.write(np.concatenate([d.view(np.uint8) for d in digital] + [tal], axis=1).tobytes())
 
 
 def indices(x, fs, welch):
@@ -119,12 +149,12 @@ def main():
         n = int(round(args.minutes * 60.0 * batch.FS))
         t0 = time.perf_counter()
         t, channels = batch.signals(2024, n)
-        paths = {"csv": os.path.join(tmp, "trial.csv"), "edf": os.path.join(tmp, "trial.edf")}
+        paths = {"csv": os.path.join(tmp, "trial.csv"), "edf+": os.path.join(tmp, "trial.edf")}
         write_csv(paths["csv"], t, channels)
-        batch.write_edf(paths["edf"], channels)
-        print("2 channels x %d samples at 10 kHz (%.1f min): CSV %.0f MB, EDF %.0f MB (written in %.0f s); "
+        write_edf_plus(paths["edf+"], channels)
+        print("2 channels x %d samples at 10 kHz (%.1f min): CSV %.0f MB, EDF+ %.0f MB (written in %.0f s); "
               "%d cores [load %.1f]"
-              % (n, args.minutes, os.path.getsize(paths["csv"]) / 1e6, os.path.getsize(paths["edf"]) / 1e6,
+              % (n, args.minutes, os.path.getsize(paths["csv"]) / 1e6, os.path.getsize(paths["edf+"]) / 1e6,
                  time.perf_counter() - t0, os.cpu_count() or 1, os.getloadavg()[0]))
         print("%-4s %-34s %9s %9s" % ("", "", "wall s", "CPU s"))
         worst_all = 0.0
@@ -137,7 +167,7 @@ def main():
             on_wall, on_cpu = min(r[0] for r in with_spectra), min(r[1] for r in with_spectra)
             off_wall, off_cpu = min(r[0] for r in without), min(r[1] for r in without)
             summary = json.loads(with_spectra[0][2])
-            reader = readers["read_edf"] if fmt == "edf" else readers["read_csv"]
+            reader = readers["read_edf"] if fmt == "edf+" else readers["read_csv"]
             py_wall, py_cpu, worst, signals_n, samples = scipy_side(path, summary, args.repeat, reader)
             worst_all = max(worst_all, worst)
             lifts = sum(len(c["lifts"]) for c in summary["channels"])
