@@ -87,8 +87,9 @@ Spectral fatigue indices (on by default):
                             below 1 (0.5)
   --spectral-low HZ         band of the MDF/MNF (default the band-pass's,
   --spectral-high HZ        --bandpass-low and --bandpass-high)
-  --no-spectral             skip MDF and MNF (the costliest stage: see
-                            docs/architecture.md, "Fatigue trend")
+  --no-spectral             skip MDF and MNF (what they cost:
+                            docs/architecture.md, "Spectral stage of the
+                            EMG summary")
   --fatigue                 per channel the trend of MDF and MNF over the
                             lifts: least-squares slope against lift number
                             (Hz/lift) and time (Hz/min) with its 95 % CI,

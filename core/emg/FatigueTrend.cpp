@@ -117,7 +117,10 @@ std::string FatigueTrend::ciAbsence() const
 
 std::string FatigueTrend::quarterAbsence() const
 {
-    return mdf.quarterChangePct ? std::string() : liftsWord(lifts) + "; quarters need 4";
+    if (mdf.quarterChangePct)
+        return {};
+    return lifts < 4 ? liftsWord(lifts) + "; quarters need 4"
+                     : "the first quarter's mean MDF is not positive; no change in per cent of it";
 }
 
 } // namespace sare::emg
