@@ -212,7 +212,7 @@ void insertLiftSpectral(QJsonObject &lift, const LiftResult &l, bool resultHasSp
         return;
     lift.insert("mdf_hz", optional(l.mdfHz));
     lift.insert("mnf_hz", optional(l.mnfHz));
-    lift.insert("spectral_unavailable", l.mdfHz ? QJsonValue() : optionalText(l.spectralUnavailable));
+    lift.insert("spectral_problem", l.mdfHz ? QJsonValue() : optionalText(l.spectralUnavailable));
 }
 
 void insertScenarioFatigue(QJsonObject &scenario, const ScenarioResult &r)
@@ -264,7 +264,7 @@ void readLiftSpectral(const QJsonObject &lift, const QString &where, LiftResult 
     l.mnfHz = f.optionalNumber("mnf_hz");
     if (l.mdfHz.has_value() != l.mnfHz.has_value())
         f.fail("mdf_hz", "is given without mnf_hz or the other way round");
-    l.spectralUnavailable = QString::fromStdString(f.optionalText("spectral_unavailable"));
+    l.spectralUnavailable = QString::fromStdString(f.optionalText("spectral_problem"));
 }
 
 void readScenarioFatigue(const QJsonObject &scenario, const QString &where, double confidenceLevel,

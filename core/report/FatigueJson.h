@@ -1,6 +1,6 @@
 #pragma once
 // results.json's spectral fatigue (docs/reports.md, "Fatigue"; issue 24): the root's "spectral"
-// settings, a lift's "mdf_hz", "mnf_hz" and "spectral_unavailable", a run's "fatigue" trend and
+// settings, a lift's "mdf_hz", "mnf_hz" and "spectral_problem", a run's "fatigue" trend and
 // the group's "fatigue" comparison. Written only where the result has them, so a result made
 // without the spectral stage reads back to the same bytes; read strictly, naming the field.
 

@@ -107,7 +107,7 @@ QJsonObject withoutSpectral(QJsonObject j, const sare::emg::EmgPipelineSettings 
             QJsonArray lifts = o[QStringLiteral("lifts")].toArray();
             for (QJsonValueRef l : lifts) {
                 QJsonObject lo = l.toObject();
-                for (const char *k : {"mdf_hz", "mnf_hz", "spectral_unavailable"})
+                for (const char *k : {"mdf_hz", "mnf_hz", "spectral_problem"})
                     lo.remove(QLatin1String(k));
                 l = lo;
             }
@@ -180,7 +180,7 @@ private slots:
         const QJsonObject j = toJson(r);
         const QJsonObject lift6 = j["subjects"][0]["scenarios"][0]["lifts"][5].toObject();
         QVERIFY(lift6["mdf_hz"].isNull() && lift6["mnf_hz"].isNull());
-        QCOMPARE(lift6["spectral_unavailable"].toString(), shortLift.spectralUnavailable);
+        QCOMPARE(lift6["spectral_problem"].toString(), shortLift.spectralUnavailable);
         const QJsonObject f = j["subjects"][0]["scenarios"][0]["fatigue"].toObject();
         QCOMPARE(f["lifts"].toInt(), 4);
         QCOMPARE(f["mdf"]["per_lift"]["slope"].toDouble(), fit->slope);

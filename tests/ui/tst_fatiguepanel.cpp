@@ -109,7 +109,7 @@ private slots:
                 QJsonArray lifts = o[QStringLiteral("lifts")].toArray();
                 for (QJsonValueRef l : lifts) {
                     QJsonObject lo = l.toObject();
-                    for (const char *k : {"mdf_hz", "mnf_hz", "spectral_unavailable"})
+                    for (const char *k : {"mdf_hz", "mnf_hz", "spectral_problem"})
                         lo.remove(QLatin1String(k));
                     l = lo;
                 }
