@@ -4,6 +4,7 @@ add_library(sare_sim STATIC
   ClosedLoopRun.cpp
   FaultInjection.cpp
   LiftTrajectory.cpp
+  MuscleFatigueModel.cpp
   Scenario.cpp
   SimulatedSuit.cpp
   SksSensorNode.cpp

@@ -9,7 +9,10 @@ namespace sare::sim {
 
 namespace {
 constexpr double kButterworthQ = 0.70710678118654752; // 1/sqrt(2)
-}
+// The spectral scale is applied in steps of 1e-4 (0.01 Hz of a 100 Hz MDF): the filters are
+// redesigned only when S crosses a step, and each step's unit gain is measured once.
+constexpr double kScaleSteps = 10000.0;
+} // namespace
 
 SyntheticEmg::Biquad SyntheticEmg::lowPass(double cutoffHz, double fs)
 {
@@ -50,23 +53,55 @@ SyntheticEmg::SyntheticEmg(const SyntheticEmgConfig &config)
     if (!(fs > 0) || !(config.bandLowHz > 0) || !(config.bandHighHz > config.bandLowHz) ||
         !(config.bandHighHz < fs / 2))
         throw std::invalid_argument("SyntheticEmg: band must satisfy 0 < low < high < fs/2");
-    // High-pass once (2nd order), low-pass twice (4th order): a surface-EMG-like spectrum.
-    m_stages[0] = highPass(config.bandLowHz, fs);
-    m_stages[1] = lowPass(config.bandHighHz, fs);
-    m_stages[2] = lowPass(config.bandHighHz, fs);
-
-    // White noise of unit variance comes out with variance sum(h^2): measure the
-    // impulse response once so the shaped noise has unit RMS.
-    Biquad probe[3] = {m_stages[0], m_stages[1], m_stages[2]};
-    double energy = 0.0;
-    for (int n = 0; n < int(fs * 2); ++n) {
-        double y = n == 0 ? 1.0 : 0.0;
-        for (auto &stage : probe)
-            y = stage.process(y);
-        energy += y * y;
-    }
-    m_unitGain = 1.0 / std::sqrt(energy);
+    design(1.0);
+    if (config.muscleFatigue)
+        m_fatigue.emplace(config.fatigue);
     m_nextBeatS = 0.2 + 0.5 * m_beatRandom.uniform();
+}
+
+void SyntheticEmg::design(double scale)
+{
+    // High-pass once (2nd order), low-pass twice (4th order): a surface-EMG-like spectrum, its
+    // corners at `scale` times the fresh band (the scaling model: frequencies in proportion to CV).
+    const double fs = m_config.sampleRateHz;
+    const Biquad fresh[3] = {highPass(m_config.bandLowHz * scale, fs),
+                             lowPass(m_config.bandHighHz * scale, fs),
+                             lowPass(m_config.bandHighHz * scale, fs)};
+    // The filters keep their state: the scale moves one small step at a time.
+    for (int i = 0; i < 3; ++i) {
+        const double z1 = m_stages[i].z1, z2 = m_stages[i].z2;
+        m_stages[i] = fresh[i];
+        m_stages[i].z1 = z1;
+        m_stages[i].z2 = z2;
+    }
+    const long key = std::lround(scale * kScaleSteps);
+    auto gain = m_unitGains.find(key);
+    if (gain == m_unitGains.end()) {
+        // White noise of unit variance comes out with variance sum(h^2): measure the
+        // impulse response once so the shaped noise has unit RMS.
+        Biquad probe[3] = {fresh[0], fresh[1], fresh[2]};
+        double energy = 0.0;
+        for (int n = 0; n < int(fs * 2); ++n) {
+            double y = n == 0 ? 1.0 : 0.0;
+            for (auto &stage : probe)
+                y = stage.process(y);
+            energy += y * y;
+        }
+        gain = m_unitGains.emplace(key, 1.0 / std::sqrt(energy)).first;
+    }
+    m_unitGain = gain->second;
+    m_appliedScale = scale;
+    // Lindstrom & Magnusson's P_S(f) = S^-2 P(f / S) holds S^-1 times the fresh power.
+    m_fatigueGain = m_config.fatigueScalesAmplitude ? 1.0 / std::sqrt(scale) : 1.0;
+}
+
+void SyntheticEmg::followFatigue(double activation)
+{
+    m_fatigue->advance(activation, 1.0 / m_config.sampleRateHz);
+    const double scale =
+        double(std::lround(m_fatigue->conductionVelocityRatio() * kScaleSteps)) / kScaleSteps;
+    if (scale != m_appliedScale)
+        design(scale);
 }
 
 double SyntheticEmg::shapedNoise()
@@ -115,7 +150,13 @@ void SyntheticEmg::generate(double activationFrom, double activationTo, std::spa
     for (std::size_t i = 0; i < n; ++i) {
         const double activation = n > 1 ? a0 + (a1 - a0) * double(i) / double(n - 1) : a1;
         const double timeS = double(m_sampleIndex) / fs;
-        double v = activation * m_config.fullActivationRmsV * shapedNoise();
+        double v;
+        if (m_fatigue) {
+            followFatigue(activation);
+            v = activation * m_config.fullActivationRmsV * m_fatigueGain * shapedNoise();
+        } else {
+            v = activation * m_config.fullActivationRmsV * shapedNoise();
+        }
         v += m_config.noiseFloorRmsV * m_floorRandom.gaussian();
         if (m_config.mainsAmplitudeV != 0.0)
             v += m_config.mainsAmplitudeV *

@@ -5,11 +5,22 @@
 // ECG (QRS-like pulses). Deterministic from a seed. Output in volts. The EMG
 // goes to the recorder (it is a separate acquisition, as the paper's PowerLab),
 // never onto the CAN bus.
+//
+// With muscleFatigue on, the activation history drives a MuscleFatigueModel
+// (docs/architecture.md, "Muscle fatigue in the synthetic EMG"): its conduction
+// velocity ratio S = CV/CV0 compresses the spectrum, the shaping filters' corner
+// frequencies moving to S times their fresh values, and (fatigueScalesAmplitude)
+// raises the activation-driven RMS by S^-1/2, as the scaling model
+// P_S(f) = S^-2 P(f / S) implies (Lindstrom & Magnusson 1977, Proc IEEE 65:653-662).
+// Off, the samples are bit-identical to the generator without the model.
 
+#include "devices/sim/MuscleFatigueModel.h"
 #include "devices/sim/SimRandom.h"
 
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <unordered_map>
 
 namespace sare::sim {
 
@@ -24,6 +35,9 @@ struct SyntheticEmgConfig {
     double ecgAmplitudeV = 0.0; // R-peak amplitude; 0 = off; e.g. 40e-6
     double heartRateHz = 1.2;
     std::uint64_t seed = 1;
+    bool muscleFatigue = false; // off: the fixed spectrum (the simulated suit turns it on: ClosedLoopOptions)
+    bool fatigueScalesAmplitude = true;
+    MuscleFatigueParameters fatigue;
 };
 
 class SyntheticEmg {
@@ -36,8 +50,11 @@ public:
 
     const SyntheticEmgConfig &config() const { return m_config; }
     std::int64_t samplesGenerated() const { return m_sampleIndex; }
-    // Expected RMS of the activation-driven part alone (what an envelope follows).
+    // Expected RMS of the activation-driven part alone (what an envelope follows), fresh.
     double expectedRmsV(double activation) const;
+    // CV/CV0 the spectrum is scaled by now (1 without fatigue), quantised as applied.
+    double spectralScale() const { return m_appliedScale; }
+    const MuscleFatigueModel *fatigueModel() const { return m_fatigue ? &*m_fatigue : nullptr; }
 
 private:
     struct Biquad {
@@ -54,6 +71,8 @@ private:
     };
     static Biquad lowPass(double cutoffHz, double fs);
     static Biquad highPass(double cutoffHz, double fs);
+    void design(double scale);
+    void followFatigue(double activation);
     double shapedNoise();
     double ecgAt(double timeS);
     double qrsShape(double dtS) const;
@@ -64,6 +83,10 @@ private:
     SimRandom m_beatRandom;
     Biquad m_stages[3];
     double m_unitGain = 1.0; // scales shaped noise to unit RMS
+    std::optional<MuscleFatigueModel> m_fatigue;
+    double m_appliedScale = 1.0;
+    double m_fatigueGain = 1.0;                   // S^-1/2 or 1
+    std::unordered_map<long, double> m_unitGains; // by quantised scale step: impulse energies measured once
     std::int64_t m_sampleIndex = 0;
     double m_previousBeatS = -1.0;
     double m_nextBeatS = 0.3;

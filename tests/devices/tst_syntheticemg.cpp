@@ -1,4 +1,7 @@
-// SyntheticEmg: amplitude follows activation, deterministic by seed, artefacts where asked.
+// SyntheticEmg: amplitude follows activation, deterministic by seed, artefacts where asked;
+// with muscle fatigue the spectrum compresses by CV/CV0, without it nothing changes.
+#include "core/emg/FastEmgPipeline.h"
+#include "core/emg/SpectralFatigue.h"
 #include "devices/sim/SyntheticEmg.h"
 
 #include <QtTest>
@@ -105,6 +108,120 @@ private slots:
             }
         }
         QVERIFY2(peaks >= 10 && peaks <= 14, qPrintable(QString::number(peaks))); // ~1.2 Hz over 10 s
+    }
+
+    void testFatigueOffGivesTheFixedSpectrumGeneratorsSamples()
+    {
+        // Pinned from the generator before the fatigue model existed (main at c685466, same
+        // config and activation course): fatigue off must not change a bit, whatever its
+        // parameters say.
+        SyntheticEmgConfig c;
+        c.seed = 7;
+        c.mainsAmplitudeV = 10e-6;
+        c.ecgAmplitudeV = 40e-6;
+        c.fatigue.recoveryHalfTimeS = 1.0;
+        c.fatigue.referenceSlopePerS = 0.01;
+        SyntheticEmg emg(c);
+        std::vector<double> out(10);
+        double sumOfSquares = 0.0;
+        std::vector<double> picks;
+        for (int b = 0; b < 3000; ++b) {
+            emg.generate(0.5 + 0.4 * std::sin(b * 0.003), 0.5 + 0.4 * std::sin((b + 1) * 0.003), out);
+            for (double v : out)
+                sumOfSquares += v * v;
+            if (b % 1000 == 999)
+                picks.push_back(out[9]);
+        }
+        QCOMPARE(sumOfSquares, 0x1.f4e7041235894p-10);
+        QCOMPARE(picks,
+                 (std::vector<double>{0x1.822a4dd9c0305p-13, 0x1.24883f5c7ff8p-12, -0x1.203800a8833bep-13}));
+        QCOMPARE(emg.spectralScale(), 1.0);
+        QVERIFY(!emg.fatigueModel());
+    }
+
+    void testFatigueCompressesTheSpectrumByTheConductionVelocityRatio()
+    {
+        // 60 s of 60 % activation. The last 10 s of the tired EMG against the same 10 s of a
+        // fixed-spectrum generator with the same seed (the same white noise) whose band is the
+        // fresh one times the CV ratio of that stretch: the same spectrum, and an RMS larger by
+        // the ratio's inverse square root (P_S(f) = S^-2 P(f / S)). No noise floor, whole spectrum.
+        SyntheticEmgConfig c;
+        c.muscleFatigue = true;
+        c.noiseFloorRmsV = 0.0;
+        c.seed = 11;
+        SyntheticEmg emg(c);
+        const std::vector<double> fresh = generate(emg, 0.6, 10.0);
+        generate(emg, 0.6, 40.0);
+        const double first = emg.spectralScale();
+        const std::vector<double> tired = generate(emg, 0.6, 10.0);
+        const double scale = 0.5 * (first + emg.spectralScale()); // the stretch's middle
+        QVERIFY2(scale < 0.85, qPrintable(QString::number(scale)));
+
+        SyntheticEmgConfig fixed = c;
+        fixed.muscleFatigue = false;
+        fixed.bandLowHz *= scale;
+        fixed.bandHighHz *= scale;
+        SyntheticEmg reference(fixed);
+        generate(reference, 0.6, 50.0);
+        const std::vector<double> expected = generate(reference, 0.6, 10.0);
+
+        sare::emg::SpectralFatigueSettings wholeSpectrum;
+        wholeSpectrum.bandLowHz = 1.0;
+        wholeSpectrum.bandHighHz = 0.499 * c.sampleRateHz;
+        sare::emg::SpectralFatigue spectral(wholeSpectrum, c.sampleRateHz);
+        const auto mdf = [&](std::span<const double> x) {
+            const auto outcome = spectral.analyse(x);
+            if (!outcome.ok())
+                qFatal("no MDF");
+            return outcome.indices->mdfHz;
+        };
+        const QString what = QStringLiteral("MDF fresh %1 Hz, tired %2 Hz, fixed band x %3: %4 Hz")
+                                 .arg(mdf(fresh))
+                                 .arg(mdf(tired))
+                                 .arg(scale)
+                                 .arg(mdf(expected));
+        qInfo("%s", qPrintable(what));
+        QVERIFY2(std::abs(mdf(tired) / mdf(expected) - 1.0) < 0.01, qPrintable(what));
+        QVERIFY2(std::abs(rms(tired) / rms(expected) * std::sqrt(scale) - 1.0) < 0.01,
+                 qPrintable(QString::number(rms(tired) / rms(expected))));
+        // Against the fresh stretch (other noise, and S falling from 1 to 0.95 within it).
+        QVERIFY2(mdf(tired) / mdf(fresh) < 0.9, qPrintable(what));
+
+        // The 50-400 Hz band-passed signal, as the analysis sees it: the fixed spectrum is
+        // nearly flat there, so its MDF moves less than in proportion, but it moves.
+        sare::emg::FastEmgPipeline pipeline(sare::emg::EmgPipelineSettings{}, c.sampleRateHz);
+        sare::emg::SpectralFatigue analysisBand(sare::emg::SpectralFatigueSettings{}, c.sampleRateHz);
+        const auto bandMdf = [&](const std::vector<double> &x) {
+            const auto outcome = analysisBand.analyse(pipeline.process(x).bandpassed);
+            return outcome.ok() ? outcome.indices->mdfHz : 0.0;
+        };
+        const double bandFresh = bandMdf(fresh), bandTired = bandMdf(tired);
+        qInfo("50-400 Hz band: MDF %g -> %g Hz", bandFresh, bandTired);
+        QVERIFY(bandTired < bandFresh - 3.0);
+    }
+
+    void testFatigueWithoutAmplitudeScalingKeepsTheRms()
+    {
+        SyntheticEmgConfig c;
+        c.muscleFatigue = true;
+        c.fatigueScalesAmplitude = false;
+        SyntheticEmg emg(c);
+        const double fresh = rms(generate(emg, 0.6, 5.0), 5000);
+        generate(emg, 0.6, 40.0);
+        const double tired = rms(generate(emg, 0.6, 5.0));
+        QVERIFY(emg.spectralScale() < 0.85);
+        QVERIFY2(std::abs(tired / fresh - 1.0) < 0.03, qPrintable(QString::number(tired / fresh)));
+    }
+
+    void testFatigueIsDeterministicFromTheSeed()
+    {
+        SyntheticEmgConfig c;
+        c.muscleFatigue = true;
+        c.seed = 5;
+        SyntheticEmg a(c), b(c);
+        QCOMPARE(generate(a, 0.7, 20.0), generate(b, 0.7, 20.0));
+        QCOMPARE(a.spectralScale(), b.spectralScale());
+        QVERIFY(a.spectralScale() < 0.95);
     }
 
     void testRejectsBandAboveNyquist()
