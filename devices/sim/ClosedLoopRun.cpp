@@ -112,8 +112,9 @@ SimulatedSuitConfig simulatedSuitConfig(const ClosedLoopOptions &o)
     c.subject.liftSeed = streamSeed(o, 1, o.pairedLifts ? Keyed::AcrossScenarios : Keyed::ByScenario);
     c.sks.seed = streamSeed(o, 2);
     c.sks.sampleRateHz = o.sksRateHz;
-    c.emg.seed = streamSeed(o, 3);
+    c.emg.seed = streamSeed(o, 3, o.pairedEmgNoise ? Keyed::AcrossScenarios : Keyed::ByScenario);
     c.emg.fullActivationRmsV *= c.subject.emgGain;
+    c.emg.muscleFatigue = o.muscleFatigue;
     if (o.emgArtefacts) {
         c.emg.mainsAmplitudeV = 10e-6;
         c.emg.ecgAmplitudeV = 40e-6;

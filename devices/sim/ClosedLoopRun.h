@@ -38,6 +38,10 @@ struct ClosedLoopOptions {
     // Off by default (runs share nothing); the null test uses it to isolate the suit's effect
     // from the subject's lift-to-lift variability.
     bool pairedLifts = false;
+    // Paired EMG noise: the EMG's white-noise stream keyed by (subject, trial) alone, so an
+    // assisted and an unassisted run shape the same noise (common random numbers): what differs
+    // between their spectra is what the activation made of them. Off by default.
+    bool pairedEmgNoise = false;
     SubjectModel subjectModel;              // physiology, sources in resources/subjects/
     control::ControllerSettings controller; // the host's settings (strategy etc.)
     bool msamDecoupled = false;             // assisted scenario with the MSAM not attached (null test)
@@ -46,6 +50,9 @@ struct ClosedLoopOptions {
     bool realTime = false;                      // 1x; otherwise fast lockstep (SimulatedSuit.h)
     QString connection = QStringLiteral("sim"); // "sim" (private bus) or "sim:PORT" (virtualcan)
     bool emgArtefacts = false;                  // mains hum and ECG in the EMG
+    // The subject's EMG spectrum follows its activation history (MuscleFatigueModel): MDF falls
+    // over a long run, less when the assist lowers the activation (issue 24).
+    bool muscleFatigue = true;
     double sksRateHz = 500.0;
     double armAtS = 0.5;       // assisted scenarios: operator arms here (retried until accepted)
     double firstLiftAtS = 1.0; // upright until the first lift

@@ -22,6 +22,8 @@ sare_add_qtest(tst_sessionrecorder SOURCES tst_sessionrecorder.cpp LIBS sare_run
 # sanitizer presets (core, devices) leave it to the release build; tst_closedloop runs the
 # same closed loop under ASan and TSan.
 sare_add_qtest(tst_emergentefficiency SOURCES tst_emergentefficiency.cpp EfficiencyRuns.h LIBS sare_sim sare_emg LABEL physics)
+# MDF per lift falls over a long unassisted run, less with the assist: from activation (issue 24)
+sare_add_qtest(tst_simulatedfatigue SOURCES tst_simulatedfatigue.cpp LIBS sare_sim sare_emg LABEL physics)
 sare_add_qtest(tst_subjectmodel SOURCES tst_subjectmodel.cpp LIBS sare_sim LABEL devices)
 # The subject-model file checked where it enters: each kind of bad file, ranges, corners (issue 23)
 sare_add_qtest(tst_subjectmodelfile SOURCES tst_subjectmodelfile.cpp LIBS sare_sim LABEL devices)
