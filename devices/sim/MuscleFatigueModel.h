@@ -23,12 +23,15 @@
 // IEEE Trans Biomed Eng 28:515-523), so S carries all of the MDF decline: CV
 // itself is reported to fall less than MDF (MUAP shape changes add to the shift;
 // Merletti, Knaflitz & De Luca 1990, J Appl Physiol 69:1810-1820, not verified
-// here), so read S as the effective spectral scale. k is derived from the protocol, not chosen: the model,
-// run through the source's test (reference activation for reference duration from fresh), must give the
-// source's least-squares slope; recovery during the contraction is part of the model, so k exceeds slope /
-// activation. That the decline rate is linear in activation is the model's assumption (MDF slopes grow with
-// force level, Nanthavanil & Deivanayagam 1989, Int J Ind Ergon 4:213-224; the form of that growth is not
-// verified here).
+// here), so read S as the effective spectral scale.
+// k is derived from the protocol, not chosen: the model, run through the source's
+// test (reference activation for reference duration from fresh), must give the
+// source's least-squares slope; recovery during the contraction is part of the
+// model, so k exceeds slope / activation. That the decline rate is linear in
+// activation is the model's assumption (MDF slopes grow with force level,
+// Nanthavanil & Deivanayagam 1989, Int J Ind Ergon 4:213-224; the form of that
+// growth is not verified here). The numbers are read from the papers' abstracts;
+// the scaling-model papers are cited for the form, not read here.
 
 namespace sare::sim {
 

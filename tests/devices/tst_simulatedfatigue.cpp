@@ -77,7 +77,7 @@ FatigueRun run(Scenario scenario, bool muscleFatigue = true)
     ClosedLoopOptions o;
     o.scenario = scenario;
     o.durationS = kRunS;
-    o.subjectSeed = 1; // the default subject
+    o.subjectSeed = 1;       // the default subject
     o.pairedLifts = true;    // the same lifts with and without the suit
     o.pairedEmgNoise = true; // and the same white noise under the EMG's spectrum
     o.muscleFatigue = muscleFatigue;
