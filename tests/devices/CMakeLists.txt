@@ -3,7 +3,9 @@ sare_add_qtest(tst_livesignalbuffer SOURCES tst_livesignalbuffer.cpp LIBS sare_d
 sare_add_qtest(tst_crc8j1850 SOURCES tst_crc8j1850.cpp LIBS sare_devices LABEL devices)
 sare_add_qtest(tst_framecodec SOURCES tst_framecodec.cpp LIBS sare_devices LABEL devices)
 sare_add_qtest(tst_dbcagreement SOURCES tst_dbcagreement.cpp LIBS sare_devices LABEL devices)
-sare_add_qtest(tst_syntheticemg SOURCES tst_syntheticemg.cpp LIBS sare_sim LABEL devices)
+sare_add_qtest(tst_syntheticemg SOURCES tst_syntheticemg.cpp LIBS sare_sim sare_emg LABEL devices)
+# The EMG's fatigue model: its sources' protocol, recovery, bounds (issue 24)
+sare_add_qtest(tst_musclefatiguemodel SOURCES tst_musclefatiguemodel.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_virtualsubject SOURCES tst_virtualsubject.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_cuedlifts SOURCES tst_cuedlifts.cpp LIBS sare_sim LABEL devices)
 sare_add_qtest(tst_simulatedsuit SOURCES tst_simulatedsuit.cpp LIBS sare_sim LABEL devices)
@@ -20,6 +22,8 @@ sare_add_qtest(tst_sessionrecorder SOURCES tst_sessionrecorder.cpp LIBS sare_run
 # sanitizer presets (core, devices) leave it to the release build; tst_closedloop runs the
 # same closed loop under ASan and TSan.
 sare_add_qtest(tst_emergentefficiency SOURCES tst_emergentefficiency.cpp EfficiencyRuns.h LIBS sare_sim sare_emg LABEL physics)
+# MDF per lift falls over a long unassisted run, less with the assist: from activation (issue 24)
+sare_add_qtest(tst_simulatedfatigue SOURCES tst_simulatedfatigue.cpp LIBS sare_sim sare_emg LABEL physics)
 sare_add_qtest(tst_subjectmodel SOURCES tst_subjectmodel.cpp LIBS sare_sim LABEL devices)
 # The subject-model file checked where it enters: each kind of bad file, ranges, corners (issue 23)
 sare_add_qtest(tst_subjectmodelfile SOURCES tst_subjectmodelfile.cpp LIBS sare_sim LABEL devices)
