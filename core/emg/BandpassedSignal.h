@@ -77,26 +77,7 @@ public:
     }
 
     // Copies samples [begin, begin + out.size()) into out.
-    void copyTo(std::size_t begin, std::span<double> out) const
-    {
-        const double *v = m_values.data() + begin;
-        if (!m_signs) {
-            for (std::size_t i = 0; i < out.size(); ++i)
-                out[i] = v[i];
-            return;
-        }
-        // A word of sign bits at a time.
-        std::size_t bit = m_offset + begin;
-        for (std::size_t i = 0; i < out.size();) {
-            const std::uint64_t word = m_signs->word(bit >> 6) >> (bit & 63);
-            const std::size_t take = std::min<std::size_t>(64 - (bit & 63), out.size() - i);
-            for (std::size_t j = 0; j < take; ++j)
-                out[i + j] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v[i + j]) ^
-                                                   (((word >> j) & 1u) << 63));
-            i += take;
-            bit += take;
-        }
-    }
+    void copyTo(std::size_t begin, std::span<double> out) const;
 
 private:
     std::span<const double> m_values;

@@ -43,7 +43,7 @@ sare_core_library(sare_emg
     LaneFft.h LaneFft.cpp
     ComplexDft.h ComplexDft.cpp
     WelchPsd.h WelchPsd.cpp
-    BandpassedSignal.h
+    BandpassedSignal.h BandpassedSignal.cpp
     SpectralFatigue.h SpectralFatigue.cpp
     FatigueTrend.h FatigueTrend.cpp
   LIBS Boost::headers sare_model Eigen3::Eigen)

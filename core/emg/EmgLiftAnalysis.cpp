@@ -271,10 +271,11 @@ void EmgLiftAnalysis::measureSpectra(ChannelLiftAnalysis &out, const BandpassedS
     // One plan per channel: SpectralFatigue keeps FFT scratch, and channels
     // may be analysed on several threads (analyseInPlaceOnThreads).
     SpectralFatigue spectra(*m_spectral, out.processed.sampleRateHz);
-    out.spectral = spectra.analyse(bandpassed);
+    // Finite: requireFinite passed, and the iEMG sums every |sample|.
+    out.spectral = spectra.analyseFinite(bandpassed);
     std::vector<FatiguePoint> points;
     for (MeasuredLift &lift : out.lifts) {
-        lift.spectral = spectra.analyse(bandpassed.part(lift.samples.begin, lift.samples.size()));
+        lift.spectral = spectra.analyseFinite(bandpassed.part(lift.samples.begin, lift.samples.size()));
         if (lift.spectral->ok())
             points.push_back({double(lift.index), 0.5 * (lift.window.startS + lift.window.endS),
                               lift.spectral->indices->mdfHz, lift.spectral->indices->mnfHz});

@@ -222,6 +222,16 @@ SpectralOutcome SpectralFatigue::analyse(std::span<const double> bandpassed)
 
 SpectralOutcome SpectralFatigue::analyse(const BandpassedSignal &bandpassed)
 {
+    return analyse(bandpassed, false);
+}
+
+SpectralOutcome SpectralFatigue::analyseFinite(const BandpassedSignal &bandpassed)
+{
+    return analyse(bandpassed, true);
+}
+
+SpectralOutcome SpectralFatigue::analyse(const BandpassedSignal &bandpassed, bool knownFinite)
+{
     if (m_sampleRateHz / 2.0 <= m_settings.bandHighHz)
         return {std::nullopt, problem(SpectralProblem::Kind::SampleRateTooLow)};
     if (bandpassed.empty())
@@ -231,7 +241,8 @@ SpectralOutcome SpectralFatigue::analyse(const BandpassedSignal &bandpassed)
         p.durationS = double(bandpassed.size()) / m_sampleRateHz;
         return {std::nullopt, p};
     }
-    if (const std::size_t i = bandpassed.firstNonFinite(); i < bandpassed.size()) {
+    if (const std::size_t i = knownFinite ? bandpassed.size() : bandpassed.firstNonFinite();
+        i < bandpassed.size()) {
         SpectralProblem p = problem(SpectralProblem::Kind::NonFinite);
         p.sampleIndex = i;
         p.value = bandpassed[i];

@@ -96,6 +96,9 @@ public:
 
     SpectralOutcome analyse(std::span<const double> bandpassed);
     SpectralOutcome analyse(const BandpassedSignal &bandpassed);
+    // The same for samples the caller knows are finite (EmgLiftAnalysis: the
+    // channel's iEMG, a sum over every |sample|, is), without checking them.
+    SpectralOutcome analyseFinite(const BandpassedSignal &bandpassed);
     // The PSD analyse() uses; the caller checks finiteness and length first.
     PowerSpectrum spectrum(std::span<const double> bandpassed) { return m_psd.compute(bandpassed); }
 
@@ -104,6 +107,7 @@ public:
     double sampleRateHz() const { return m_sampleRateHz; }
 
 private:
+    SpectralOutcome analyse(const BandpassedSignal &bandpassed, bool knownFinite);
     SpectralProblem problem(SpectralProblem::Kind kind) const;
 
     SpectralFatigueSettings m_settings;
