@@ -233,7 +233,8 @@ def main():
         goals_met = True
         for fmt, d in dirs.items():
             paths = sorted(os.path.join(d, p) for p in os.listdir(d))
-            sare_s, sare_cpu, out = best([args.sare, "emg", "summary", "--input", d, "--jobs", str(cores)],
+            # --no-spectral: the Python side computes no MDF/MNF (emg_fatigue_cost.py times those).
+            sare_s, sare_cpu, out = best([args.sare, "emg", "summary", "--input", d, "--jobs", str(cores), "--no-spectral"],
                                          args.repeat)
             one_s, one_cpu, one_out = best([sys.executable, script, "1"] + paths, args.repeat)
             pool_s, pool_cpu, pool_out = best([sys.executable, script, str(cores)] + paths, args.repeat)

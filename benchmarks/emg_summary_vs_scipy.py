@@ -133,7 +133,8 @@ def main():
         print("CSV: 2 channels x %d samples at 10 kHz (%.1f min), %.1f MB (written in %.1f s)"
               % (n, args.minutes, size_mb, time.perf_counter() - t0))
 
-        summary = best_of([run_measured([args.sare, "emg", "summary", "--input", csv, "--json"])
+        # --no-spectral: the script's pipeline computes no MDF/MNF (emg_fatigue_cost.py times those).
+        summary = best_of([run_measured([args.sare, "emg", "summary", "--input", csv, "--json", "--no-spectral"])
                            for _ in range(args.repeat)])
         sare = {c["name"]: c for c in json.loads(summary.out)["channels"]}
         line("sare emg summary:", summary, args.repeat)
