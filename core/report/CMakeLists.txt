@@ -9,7 +9,7 @@ sare_core_library(sare_report
     TrialResultJson.h TrialResultJson.cpp TrialResultJsonReader.cpp
     TrialResultCsv.h TrialResultCsv.cpp
     SampleSizeEstimate.h SampleSizeEstimate.cpp
-    JsonFields.h LiftDetailJson.h LiftDetailJson.cpp
+    JsonFields.h SampleSummaryJson.h SampleSummaryJson.cpp LiftDetailJson.h LiftDetailJson.cpp
     RecordedSuitTraces.h RecordedSuitTraces.cpp
     ShamEfficiency.h ShamEfficiency.cpp
   LIBS sare_emg sare_trial Boost::headers)

@@ -1,5 +1,7 @@
 #include "core/report/FatigueJson.h"
 
+#include "core/report/SampleSummaryJson.h"
+
 #include "core/report/JsonFields.h"
 
 #include <QJsonArray>
@@ -51,17 +53,6 @@ QJsonObject indexTrendJson(const emg::IndexTrend &t)
             {"quarter_change_pct", optional(t.quarterChangePct)}};
 }
 
-QJsonValue summaryJson(const std::optional<emg::SampleSummary> &s)
-{
-    if (!s)
-        return QJsonValue();
-    return QJsonObject{{"n", qint64(s->n)},
-                       {"mean", s->mean},
-                       {"sd", optional(s->sd)},
-                       {"ci_low", optional(s->ciLow)},
-                       {"ci_high", optional(s->ciHigh)}};
-}
-
 QJsonValue slopeComparisonJson(const SlopeComparison &c)
 {
     QJsonArray subjects, assisted, unassisted;
@@ -82,8 +73,8 @@ QJsonValue slopeComparisonJson(const SlopeComparison &c)
                        {"subjects", subjects},
                        {"assisted", assisted},
                        {"unassisted", unassisted},
-                       {"assisted_summary", summaryJson(c.assistedSummary)},
-                       {"unassisted_summary", summaryJson(c.unassistedSummary)},
+                       {"assisted_summary", sampleSummaryJson(c.assistedSummary)},
+                       {"unassisted_summary", sampleSummaryJson(c.unassistedSummary)},
                        {"t_test", test},
                        {"t_test_unavailable", optionalText(c.testUnavailable)},
                        {"missing", QJsonArray::fromStringList(c.missing)}};
@@ -121,23 +112,6 @@ emg::IndexTrend readIndexTrend(const JsonFields &f)
     return t;
 }
 
-std::optional<emg::SampleSummary> readSummary(const JsonFields &parent, const QString &field, double level)
-{
-    if (parent.isNull(field))
-        return std::nullopt;
-    const JsonFields f = parent.object(field);
-    emg::SampleSummary s;
-    s.n = std::size_t(f.count("n"));
-    s.mean = f.number("mean");
-    s.sd = f.optionalNumber("sd");
-    s.confidenceLevel = level;
-    s.ciLow = f.optionalNumber("ci_low");
-    s.ciHigh = f.optionalNumber("ci_high");
-    if (s.ciLow && s.ciHigh)
-        s.ciHalfWidth = (*s.ciHigh - *s.ciLow) / 2.0;
-    return s;
-}
-
 std::vector<double> readNumbers(const JsonFields &f, const QString &field)
 {
     std::vector<double> out;
@@ -170,8 +144,8 @@ SlopeComparison readSlopeComparison(const JsonFields &f, double level)
     if (c.assisted.size() != c.subjects.size() || c.unassisted.size() != c.subjects.size() ||
         f.count("n") != int(c.subjects.size()))
         f.fail("subjects", "does not match assisted, unassisted and n in length");
-    c.assistedSummary = readSummary(f, "assisted_summary", level);
-    c.unassistedSummary = readSummary(f, "unassisted_summary", level);
+    c.assistedSummary = readSampleSummary(f, "assisted_summary", level);
+    c.unassistedSummary = readSampleSummary(f, "unassisted_summary", level);
     if (!f.isNull("t_test")) {
         const JsonFields t = f.object("t_test");
         const double nan = std::numeric_limits<double>::quiet_NaN();

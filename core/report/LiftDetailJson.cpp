@@ -1,6 +1,7 @@
 #include "core/report/LiftDetailJson.h"
 
 #include "core/report/JsonFields.h"
+#include "core/report/SampleSummaryJson.h"
 
 #include <QJsonArray>
 #include <QJsonValue>
@@ -22,17 +23,6 @@ QJsonValue optional(const std::optional<double> &v)
 QJsonValue optionalText(const std::string &s)
 {
     return s.empty() ? QJsonValue() : QJsonValue(QString::fromStdString(s));
-}
-
-QJsonValue summaryJson(const std::optional<emg::SampleSummary> &s)
-{
-    if (!s)
-        return QJsonValue();
-    return QJsonObject{{"n", qint64(s->n)},
-                       {"mean", s->mean},
-                       {"sd", optional(s->sd)},
-                       {"ci_low", optional(s->ciLow)},
-                       {"ci_high", optional(s->ciHigh)}};
 }
 
 QJsonValue phaseEfficiencyJson(const std::optional<emg::PhaseEfficiency> &e)
@@ -58,33 +48,14 @@ QJsonValue groupPhaseJson(const std::optional<emg::GroupPhaseEfficiency> &g)
         return QJsonValue();
     QJsonObject o;
     for (emg::LiftPhase p : emg::kLiftPhases)
-        o.insert(emg::liftPhaseName(p), QJsonObject{{"peak", summaryJson(g->phasePeak[std::size_t(p)])},
-                                                    {"iemg", summaryJson(g->phaseIemg[std::size_t(p)])}});
+        o.insert(emg::liftPhaseName(p),
+                 QJsonObject{{"peak", sampleSummaryJson(g->phasePeak[std::size_t(p)])},
+                             {"iemg", sampleSummaryJson(g->phaseIemg[std::size_t(p)])}});
     QJsonArray bins;
     for (const auto &b : g->strainBins)
-        bins.append(summaryJson(b));
+        bins.append(sampleSummaryJson(b));
     o.insert("strain_bins", bins);
     return o;
-}
-
-std::optional<emg::SampleSummary> readSummary(const QJsonValue &v, const QString &where, double level)
-{
-    if (v.isNull())
-        return std::nullopt;
-    if (!v.isObject())
-        throw std::invalid_argument(
-            QStringLiteral("trial result: %1 is not an object").arg(where).toStdString());
-    const Fields f(v.toObject(), where);
-    emg::SampleSummary s;
-    s.n = std::size_t(f.count("n"));
-    s.mean = f.number("mean");
-    s.sd = f.optionalNumber("sd");
-    s.confidenceLevel = level;
-    s.ciLow = f.optionalNumber("ci_low");
-    s.ciHigh = f.optionalNumber("ci_high");
-    if (s.ciLow && s.ciHigh)
-        s.ciHalfWidth = (*s.ciHigh - *s.ciLow) / 2.0;
-    return s;
 }
 
 std::optional<emg::PhaseEfficiency> readPhaseEfficiency(const Fields &parent, const QString &field)
@@ -120,13 +91,13 @@ std::optional<emg::GroupPhaseEfficiency> readGroupPhase(const Fields &parent, co
     emg::GroupPhaseEfficiency g;
     for (emg::LiftPhase p : emg::kLiftPhases) {
         const Fields pf = f.object(QString::fromLatin1(emg::liftPhaseName(p)));
-        g.phasePeak[std::size_t(p)] = readSummary(pf.value("peak"), pf.where() + ".peak", level);
-        g.phaseIemg[std::size_t(p)] = readSummary(pf.value("iemg"), pf.where() + ".iemg", level);
+        g.phasePeak[std::size_t(p)] = readSampleSummary(pf.value("peak"), pf.where() + ".peak", level);
+        g.phaseIemg[std::size_t(p)] = readSampleSummary(pf.value("iemg"), pf.where() + ".iemg", level);
     }
     const QJsonArray bins = f.array("strain_bins", qsizetype(emg::kStrainBins));
     for (qsizetype b = 0; b < bins.size(); ++b)
         g.strainBins[std::size_t(b)] =
-            readSummary(bins.at(b), f.where() + QStringLiteral(".strain_bins[%1]").arg(b), level);
+            readSampleSummary(bins.at(b), f.where() + QStringLiteral(".strain_bins[%1]").arg(b), level);
     return g;
 }
 

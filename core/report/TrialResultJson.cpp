@@ -1,5 +1,7 @@
 #include "core/report/TrialResultJson.h"
 
+#include "core/report/SampleSummaryJson.h"
+
 #include "core/report/FatigueJson.h"
 #include "core/report/LiftDetailJson.h"
 #include "core/report/SampleSizeEstimate.h"
@@ -17,20 +19,6 @@ namespace {
 QJsonValue optional(const std::optional<double> &v)
 {
     return v ? QJsonValue(*v) : QJsonValue();
-}
-
-QJsonObject summaryJson(const emg::SampleSummary &s)
-{
-    return {{"n", qint64(s.n)},
-            {"mean", s.mean},
-            {"sd", optional(s.sd)},
-            {"ci_low", optional(s.ciLow)},
-            {"ci_high", optional(s.ciHigh)}};
-}
-
-QJsonValue summaryJson(const std::optional<emg::SampleSummary> &s)
-{
-    return s ? QJsonValue(summaryJson(*s)) : QJsonValue();
 }
 
 // JSON has no NaN or infinity: such a t or p (identical or all-zero differences) is null.
@@ -59,7 +47,7 @@ QJsonObject sampleSizeJson(const SampleSizeEstimate &e)
 
 QJsonObject measureJson(const emg::MeasureResult &m)
 {
-    QJsonObject o = summaryJson(m.efficiency);
+    QJsonObject o = sampleSummaryJson(m.efficiency);
     if (m.tTest)
         o.insert("t_test", QJsonObject{{"n", qint64(m.tTest->n)},
                                        {"mean_difference", m.tTest->meanDifference},
@@ -108,8 +96,8 @@ QJsonObject scenarioJson(const ScenarioResult &r, bool resultHasSpectral)
                   {"channel", r.channel},
                   {"lifts_included", r.includedLifts},
                   {"lifts_excluded", int(r.lifts.size()) - r.includedLifts},
-                  {"peak", summaryJson(r.peak)},
-                  {"iemg", summaryJson(r.iemg)},
+                  {"peak", sampleSummaryJson(r.peak)},
+                  {"iemg", sampleSummaryJson(r.iemg)},
                   {"cycle_envelope_mean", mean},
                   {"cycle_envelope_sd", sd},
                   {"error", r.error.isEmpty() ? QJsonValue() : QJsonValue(r.error)},

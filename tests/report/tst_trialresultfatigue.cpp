@@ -4,6 +4,7 @@
 // against unassisted slopes equals a hand computation; results.json round-trips and a results.json
 // written before the spectral stage still reads; a pooled group carries the same comparison.
 #include "SyntheticTrial.h"
+#include "tests/report/PreSpectralResultJson.h"
 
 #include "core/report/PooledTrialResult.h"
 #include "core/report/TrialGroupStatistics.h"
@@ -92,35 +93,11 @@ SubjectResult slopeSubject(const QString &code, double loadedAssisted, std::opti
     return s;
 }
 
-// Every key the spectral stage adds, taken out: what a results.json written before it holds.
+// What a results.json written before the spectral stage holds.
 QJsonObject withoutSpectral(QJsonObject j, const sare::emg::EmgPipelineSettings &pipeline)
 {
-    j.remove(QStringLiteral("spectral"));
+    j = withoutSpectralKeys(j);
     j[QStringLiteral("methods")] = pipeline.describe();
-    QJsonArray subjects = j[QStringLiteral("subjects")].toArray();
-    for (QJsonValueRef s : subjects) {
-        QJsonObject so = s.toObject();
-        QJsonArray scenarios = so[QStringLiteral("scenarios")].toArray();
-        for (QJsonValueRef sc : scenarios) {
-            QJsonObject o = sc.toObject();
-            o.remove(QStringLiteral("fatigue"));
-            QJsonArray lifts = o[QStringLiteral("lifts")].toArray();
-            for (QJsonValueRef l : lifts) {
-                QJsonObject lo = l.toObject();
-                for (const char *k : {"mdf_hz", "mnf_hz", "spectral_problem"})
-                    lo.remove(QLatin1String(k));
-                l = lo;
-            }
-            o[QStringLiteral("lifts")] = lifts;
-            sc = o;
-        }
-        so[QStringLiteral("scenarios")] = scenarios;
-        s = so;
-    }
-    j[QStringLiteral("subjects")] = subjects;
-    QJsonObject g = j[QStringLiteral("group")].toObject();
-    g.remove(QStringLiteral("fatigue"));
-    j[QStringLiteral("group")] = g;
     return j;
 }
 

@@ -3,6 +3,7 @@
 // and figure curves; one written before the spectral stage shows why there is nothing.
 // Screenshot at 1024x640.
 #include "core/report/TrialResultJson.h"
+#include "tests/report/PreSpectralResultJson.h"
 #include "tests/report/SyntheticFatigue.h"
 #include "ui/WindowCapture.h"
 #include "ui/report/FatiguePanel.h"
@@ -97,32 +98,7 @@ private slots:
     void testAnOlderResultSaysWhyThereIsNothing()
     {
         // results.json as written before the spectral stage: no "spectral", no "fatigue", no MDF.
-        QJsonObject j = toJson(fatigueResult());
-        j.remove(QStringLiteral("spectral"));
-        QJsonArray subjects = j[QStringLiteral("subjects")].toArray();
-        for (QJsonValueRef s : subjects) {
-            QJsonObject so = s.toObject();
-            QJsonArray scenarios = so[QStringLiteral("scenarios")].toArray();
-            for (QJsonValueRef sc : scenarios) {
-                QJsonObject o = sc.toObject();
-                o.remove(QStringLiteral("fatigue"));
-                QJsonArray lifts = o[QStringLiteral("lifts")].toArray();
-                for (QJsonValueRef l : lifts) {
-                    QJsonObject lo = l.toObject();
-                    for (const char *k : {"mdf_hz", "mnf_hz", "spectral_problem"})
-                        lo.remove(QLatin1String(k));
-                    l = lo;
-                }
-                o[QStringLiteral("lifts")] = lifts;
-                sc = o;
-            }
-            so[QStringLiteral("scenarios")] = scenarios;
-            s = so;
-        }
-        j[QStringLiteral("subjects")] = subjects;
-        QJsonObject g = j[QStringLiteral("group")].toObject();
-        g.remove(QStringLiteral("fatigue"));
-        j[QStringLiteral("group")] = g;
+        const QJsonObject j = withoutSpectralKeys(toJson(fatigueResult()));
         QTemporaryDir dir;
         ui::ReportsScreen screen;
         QVERIFY(screen.openResults(writeJson(dir, QStringLiteral("results.json"), j)));
