@@ -12,6 +12,7 @@
 // nothing in the EMG model knows the scenario.
 
 #include "core/emg/FastEmgPipeline.h"
+#include "core/emg/SampleStatistics.h"
 #include "core/emg/SpectralFatigue.h"
 #include "core/storage/EdfReader.h"
 #include "devices/sim/ClosedLoopRun.h"
@@ -33,16 +34,6 @@ struct Line {
     double ciLow = 0.0; // 95 % confidence interval of the slope
     double ciHigh = 0.0;
 };
-
-// Two-sided 97.5 % quantile of Student's t (Cornish-Fisher expansion around the normal's
-// 1.959964; better than 1e-3 for 10 or more degrees of freedom).
-double tQuantile975(double dof)
-{
-    const double z = 1.959963984540054;
-    const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
-    return z + (z3 + z) / (4 * dof) + (5 * z5 + 16 * z3 + 3 * z) / (96 * dof * dof) +
-           (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * dof * dof * dof);
-}
 
 // Least-squares slope common to several runs, each with its own intercept (x and y per run),
 // with its 95 % confidence interval (N - runs - 1 degrees of freedom).
@@ -72,7 +63,7 @@ Line fit(const std::vector<std::vector<double>> &xs, const std::vector<std::vect
             ssr += r * r;
         }
     const double dof = double(count) - double(xs.size()) - 1.0;
-    const double half = tQuantile975(dof) * std::sqrt(ssr / dof / sxx);
+    const double half = emg::studentTCritical(0.95, dof) * std::sqrt(ssr / dof / sxx);
     l.ciLow = l.slope - half;
     l.ciHigh = l.slope + half;
     return l;
