@@ -12,6 +12,7 @@ constexpr double kButterworthQ = 0.70710678118654752; // 1/sqrt(2)
 // The spectral scale is applied in steps of 1e-4 (0.01 Hz of a 100 Hz MDF): the filters are
 // redesigned only when S crosses a step, and each step's unit gain is measured once.
 constexpr double kScaleSteps = 10000.0;
+constexpr std::size_t kGainTableSteps = 64; // unit gains measured from minimumRatio() to 1
 } // namespace
 
 SyntheticEmg::Biquad SyntheticEmg::lowPass(double cutoffHz, double fs)
@@ -54,8 +55,16 @@ SyntheticEmg::SyntheticEmg(const SyntheticEmgConfig &config)
         !(config.bandHighHz < fs / 2))
         throw std::invalid_argument("SyntheticEmg: band must satisfy 0 < low < high < fs/2");
     design(1.0);
-    if (config.muscleFatigue)
+    if (config.muscleFatigue) {
         m_fatigue.emplace(config.fatigue);
+        // The unit gain of every scale the model can reach, measured here once: measuring
+        // it on the way (2 s of impulse response per new step) stalled the real-time
+        // simulation for milliseconds whenever the scale moved.
+        const double lowest = m_fatigue->minimumRatio();
+        for (std::size_t i = 0; i <= kGainTableSteps; ++i)
+            m_gainTable.push_back(
+                measuredUnitGain(lowest + (1.0 - lowest) * double(i) / double(kGainTableSteps)));
+    }
     m_nextBeatS = 0.2 + 0.5 * m_beatRandom.uniform();
 }
 
@@ -74,25 +83,37 @@ void SyntheticEmg::design(double scale)
         m_stages[i].z1 = z1;
         m_stages[i].z2 = z2;
     }
-    const long key = std::lround(scale * kScaleSteps);
-    auto gain = m_unitGains.find(key);
-    if (gain == m_unitGains.end()) {
-        // White noise of unit variance comes out with variance sum(h^2): measure the
-        // impulse response once so the shaped noise has unit RMS.
-        Biquad probe[3] = {fresh[0], fresh[1], fresh[2]};
-        double energy = 0.0;
-        for (int n = 0; n < int(fs * 2); ++n) {
-            double y = n == 0 ? 1.0 : 0.0;
-            for (auto &stage : probe)
-                y = stage.process(y);
-            energy += y * y;
-        }
-        gain = m_unitGains.emplace(key, 1.0 / std::sqrt(energy)).first;
-    }
-    m_unitGain = gain->second;
+    m_unitGain = m_gainTable.empty() ? measuredUnitGain(scale) : tabulatedUnitGain(scale);
     m_appliedScale = scale;
     // Lindstrom & Magnusson's P_S(f) = S^-2 P(f / S) holds S^-1 times the fresh power.
     m_fatigueGain = m_config.fatigueScalesAmplitude ? 1.0 / std::sqrt(scale) : 1.0;
+}
+
+double SyntheticEmg::measuredUnitGain(double scale) const
+{
+    // White noise of unit variance comes out with variance sum(h^2): measure the
+    // impulse response so the shaped noise has unit RMS.
+    const double fs = m_config.sampleRateHz;
+    Biquad probe[3] = {highPass(m_config.bandLowHz * scale, fs), lowPass(m_config.bandHighHz * scale, fs),
+                       lowPass(m_config.bandHighHz * scale, fs)};
+    double energy = 0.0;
+    for (int n = 0; n < int(fs * 2); ++n) {
+        double y = n == 0 ? 1.0 : 0.0;
+        for (auto &stage : probe)
+            y = stage.process(y);
+        energy += y * y;
+    }
+    return 1.0 / std::sqrt(energy);
+}
+
+double SyntheticEmg::tabulatedUnitGain(double scale) const
+{
+    // Linear between the measured scales: the gain varies smoothly, about as S^-1/2.
+    const double lowest = m_fatigue->minimumRatio();
+    const double at = std::clamp((scale - lowest) / (1.0 - lowest), 0.0, 1.0) * double(kGainTableSteps);
+    const std::size_t i = std::min(std::size_t(at), kGainTableSteps - 1);
+    const double f = at - double(i);
+    return m_gainTable[i] + f * (m_gainTable[i + 1] - m_gainTable[i]);
 }
 
 void SyntheticEmg::followFatigue(double activation)

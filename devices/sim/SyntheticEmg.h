@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
-#include <unordered_map>
+#include <vector>
 
 namespace sare::sim {
 
@@ -72,6 +72,8 @@ private:
     static Biquad lowPass(double cutoffHz, double fs);
     static Biquad highPass(double cutoffHz, double fs);
     void design(double scale);
+    double measuredUnitGain(double scale) const;
+    double tabulatedUnitGain(double scale) const;
     void followFatigue(double activation);
     double shapedNoise();
     double ecgAt(double timeS);
@@ -85,8 +87,8 @@ private:
     double m_unitGain = 1.0; // scales shaped noise to unit RMS
     std::optional<MuscleFatigueModel> m_fatigue;
     double m_appliedScale = 1.0;
-    double m_fatigueGain = 1.0;                   // S^-1/2 or 1
-    std::unordered_map<long, double> m_unitGains; // by quantised scale step: impulse energies measured once
+    double m_fatigueGain = 1.0;      // S^-1/2 or 1
+    std::vector<double> m_gainTable; // with fatigue: unit gains over the reachable scales
     std::int64_t m_sampleIndex = 0;
     double m_previousBeatS = -1.0;
     double m_nextBeatS = 0.3;
