@@ -99,6 +99,9 @@ public:
     ActuatorCommand estop(EStopSource source, TimeUs now);
     // The source released its stop (required for the operator's; a node's also ages out).
     void clearEStop(EStopSource source, TimeUs now);
+    // The command last returned went out on the bus at `busUs` (the host's clock as it wrote
+    // it): the tracking check judges a status only against commands that had reached the node.
+    void commandSent(TimeUs busUs) { m_safety.onCommandSent(busUs); }
 
     // Settings are validated by ControllerParameters. The controller decides from the diff
     // against its own settings which changes need it disarmed (SettingsFields.h) and refuses

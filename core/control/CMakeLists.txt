@@ -7,6 +7,7 @@ sare_core_library(sare_control
     SettingsFields.h SettingsFields.cpp
     StrainFunction.h
     StrainTracker.h StrainTracker.cpp
+    CommandReference.h CommandReference.cpp
     SafetyMonitor.h SafetyMonitor.cpp
     AssistController.h AssistController.cpp
     ControllerParameters.h ControllerParameters.cpp

@@ -94,8 +94,9 @@ void SafetyMonitor::onActuatorStatus(const ActuatorStatus &status)
     if (!(std::abs(status.thrustN) <= m_settings.thrustLimitN))
         raise(FaultCode::OverThrust, now, status.thrustN, m_settings.thrustLimitN);
 
-    if (m_commandSeen && m_lastCommand.mode == ActuatorMode::Position) {
-        m_trackingErrorMm = std::abs(m_lastCommand.targetStrokeMm - status.positionMm);
+    // Judged against what the node had been told by the time it sent this status.
+    if (const std::optional<double> referenceMm = m_reference.strokeAt(now, status.positionMm)) {
+        m_trackingErrorMm = std::abs(*referenceMm - status.positionMm);
         const bool over = !(m_trackingErrorMm <= m_settings.trackingErrorLimitMm);
         if (over && !m_trackingOver)
             m_trackingSinceUs = now;
@@ -104,13 +105,17 @@ void SafetyMonitor::onActuatorStatus(const ActuatorStatus &status)
     check(now);
 }
 
-void SafetyMonitor::onCommand(const ActuatorCommand &command, TimeUs)
+void SafetyMonitor::onCommand(const ActuatorCommand &command, TimeUs now)
 {
     // Tracking is judged against Position commands only: Hold and Home let the node move by itself.
     if (command.mode != ActuatorMode::Position)
         m_trackingOver = false;
-    m_commandSeen = true;
-    m_lastCommand = command;
+    m_reference.issued(command, now);
+}
+
+void SafetyMonitor::onCommandSent(TimeUs busUs)
+{
+    m_reference.sent(busUs);
 }
 
 void SafetyMonitor::onFrameRejected(FrameRejectReason, TimeUs now)

@@ -11,13 +11,16 @@
 //   out of range/node   immediate, on the sample
 //   link errors         immediate, on the link_error_threshold-th reject in the window
 //   actuator fault bits, over-pressure, over-thrust: immediate, on the status
-//   tracking error      tracking_error_time_ms of |command - position| > limit
+//   tracking error      tracking_error_time_ms of |reference - position| > limit, the
+//                       reference following the commands as they reached the bus
+//                       (CommandReference)
 //   status lost         status_timeout_ms after the last status
 //   e-stop              immediate; a node's stop counts as pressed while its frames
 //                       repeat (estop_release_ms), the operator's until clearEStop()
 // Silence and status-lost supervision start with the first sample/status:
 // before that the controller refuses to arm.
 
+#include "core/control/CommandReference.h"
 #include "core/control/ControllerSettings.h"
 #include "core/control/FaultCode.h"
 #include "core/control/SuitSignals.h"
@@ -37,6 +40,9 @@ public:
     void onActuatorStatus(const ActuatorStatus &status); // time = status.receivedUs
     void onFrameRejected(FrameRejectReason reason, TimeUs now);
     void onCommand(const ActuatorCommand &command, TimeUs now); // what the controller sent
+    // That newest command went out on the bus at `busUs` (the time source's now when it was
+    // written; later than `now` above when the host is working through a backlog).
+    void onCommandSent(TimeUs busUs);
     void estop(EStopSource source, TimeUs now);
     void clearEStop(EStopSource source, TimeUs now);
     void check(TimeUs now); // timeouts, when no input arrives
@@ -67,7 +73,7 @@ public:
     const ActuatorStatus &lastStatus() const { return m_lastStatus; }
     TimeUs lastSampleUs() const { return m_lastSampleUs; }
     int rejectedFramesInWindow(TimeUs now) const;
-    // Last evaluated |commanded - actual| stroke, and since when it has been above the limit.
+    // Last evaluated |reference - actual| stroke, and since when it has been above the limit.
     double trackingErrorMm() const { return m_trackingErrorMm; }
     bool trackingOverLimit() const { return m_trackingOver; }
     TimeUs trackingOverSinceUs() const { return m_trackingSinceUs; }
@@ -102,8 +108,7 @@ private:
     ActuatorStatus m_lastStatus;
     bool m_statusExcused = false;
 
-    bool m_commandSeen = false;
-    ActuatorCommand m_lastCommand;
+    CommandReference m_reference;
     bool m_trackingOver = false; // last evaluated |error| above limit
     TimeUs m_trackingSinceUs = 0;
     double m_trackingErrorMm = 0.0;

@@ -104,6 +104,8 @@ void ControlLoop::send(const control::ActuatorCommand &command, TimeUs now)
 {
     m_framesWritten.fetch_add(1, std::memory_order_release);
     m_link.sendCommand(command);
+    // Later than `now` while this thread works through frames that waited for it.
+    m_controller.commandSent(m_time.nowUs());
     m_lastControlUs = now;
     if (devices::LiveSignals *live = m_outputs.live) // Hold and Home command no stroke: a gap, not a 0
         live->strokeCommandMm.push(double(now) * 1e-6, command.mode == control::ActuatorMode::Position

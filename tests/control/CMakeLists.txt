@@ -2,6 +2,7 @@
 sare_add_qtest(tst_assistcontroller SOURCES tst_assistcontroller.cpp SuitLoop.h LIBS sare_control LABEL core)
 sare_add_qtest(tst_safetymonitor SOURCES tst_safetymonitor.cpp SuitLoop.h LIBS sare_control LABEL core)
 sare_add_qtest(tst_safetymonitorstalls SOURCES tst_safetymonitorstalls.cpp LIBS sare_control LABEL core)
+sare_add_qtest(tst_trackingreference SOURCES tst_trackingreference.cpp LIBS sare_control LABEL core)
 sare_add_qtest(tst_controllerparameters SOURCES tst_controllerparameters.cpp LIBS sare_control LABEL core)
 sare_add_qtest(tst_parameterchangeset SOURCES tst_parameterchangeset.cpp LIBS sare_control LABEL core)
 sare_add_qtest(tst_controllerallocation SOURCES tst_controllerallocation.cpp SuitLoop.h LIBS sare_control LABEL core)
