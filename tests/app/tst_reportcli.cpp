@@ -6,11 +6,13 @@
 #include "core/report/TrialResultCsv.h"
 #include "core/report/TrialResultJson.h"
 #include "tests/app/SareCli.h"
+#include "tests/report/SyntheticFatigue.h"
 #include "tests/report/SyntheticTrial.h"
 
 #include <QFile>
 #include <QJsonDocument>
 #include <QProcessEnvironment>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -151,6 +153,39 @@ private slots:
                   "iEMG, unloaded: n = 3 subjects for 80 % power (paired t, α = 0.05, observed d = "
                   "8.87); with the paper's 23.6 ± 9 %: n = 4 (d = 2.62)\n")})
             QVERIFY2(text.contains(wanted), qPrintable(wanted + QStringLiteral(" not in:\n") + text));
+    }
+
+    // The fatigue comparison of the PDF's table, a line per condition and index, when the result
+    // has spectral indices: these subjects' MDF falls 1.0-1.4 Hz per lift assisted and 3.4-4.0
+    // unassisted (SyntheticFatigue.h), so assisted minus unassisted is positive.
+    void testTextOutputHasTheFatigueComparison()
+    {
+        std::vector<SubjectInput> inputs;
+        for (int i = 0; i < 3; ++i)
+            inputs.push_back(test::fatigueSubject(QStringLiteral("S%1").arg(i + 1), 100 + 10 * i,
+                                                  -1.0 - 0.2 * i, -4.0 + 0.3 * i));
+        const TrialResult result =
+            TrialResultBuilder(QStringLiteral("fatigue"), sare::emg::NormalisationMethod::None).build(inputs);
+        const QString input = m_dir.filePath(QStringLiteral("fatigue.json"));
+        QVERIFY(writeBytes(input, QJsonDocument(toJson(result)).toJson()));
+        const auto r = runSare({QStringLiteral("report"), QStringLiteral("--input"), input,
+                                QStringLiteral("--pdf"), m_dir.filePath(QStringLiteral("fatigue.pdf"))});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QString text = QString::fromUtf8(r.out);
+        QVERIFY2(
+            text.contains(QStringLiteral("MDF and MNF slopes (Hz per lift), assisted against unassisted")),
+            qPrintable(text));
+        for (const QString &condition : {QStringLiteral("Loaded"), QStringLiteral("Unloaded")}) {
+            const QRegularExpression line(
+                condition + QStringLiteral(R"( MDF: assisted (-?[0-9.]+) ± [0-9.]+, unassisted )"
+                                           R"((-?[0-9.]+) ± [0-9.]+, difference ([0-9.]+) \(n 3, )"
+                                           R"(t\(2\) = [0-9.]+, p [^)]+\)\n)"));
+            const QRegularExpressionMatch m = line.match(text);
+            QVERIFY2(m.hasMatch(), qPrintable(condition + QStringLiteral(" MDF line not in:\n") + text));
+            QVERIFY(m.captured(1).toDouble() < 0.0);
+            QVERIFY(m.captured(2).toDouble() < m.captured(1).toDouble());
+            QVERIFY(m.captured(3).toDouble() > 1.0);
+        }
     }
 
     void testRefusesToOverwrite()

@@ -58,9 +58,14 @@ FatiguePanel::FatiguePanel(QWidget *parent) : QWidget(parent)
         view->verticalHeader()->hide();
         view->setAlternatingRowColors(true);
         view->setWordWrap(true);
-        // Columns as wide as their headers and numbers, the last one taking what is left.
+        // Columns as wide as their headers and numbers; the first (what a row is, left-aligned
+        // text) takes what is left, so no right-aligned number drifts away from its header.
         view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-        view->horizontalHeader()->setStretchLastSection(true);
+        view->horizontalHeader()->setStretchLastSection(false);
+        connect(model, &QAbstractItemModel::modelReset, view, [view] {
+            if (view->model()->columnCount() > 0)
+                view->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+        });
         view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
         auto *note = new QLabel(tables);
         note->setWordWrap(true);
