@@ -1,9 +1,11 @@
 #include "devices/InProcessCanBus.h"
 
 #include <QCanBus>
-#include <QVariant>
 #include <QHash>
+#include <QPointer>
 #include <QSocketNotifier>
+#include <QThread>
+#include <QVariant>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -77,6 +79,33 @@ void InProcessCanBus::drainPending(QCanBusDevice *device)
 {
     if (auto *d = qobject_cast<InProcessCanDevice *>(device))
         d->drainIncoming();
+}
+
+int InProcessCanBus::drainOnThisThread(const QString &busName)
+{
+    // Taken under the lock, drained outside it: a drain runs the readers' handlers, which write.
+    QList<QPointer<InProcessCanDevice>> devices;
+    {
+        Registry &r = registry();
+        const std::lock_guard lock(r.mutex);
+        for (InProcessCanDevice *d : r.buses.value(busName))
+            if (d->thread() == QThread::currentThread())
+                devices.append(d);
+    }
+    int drains = 0;
+    for (int round = 0; round < 16; ++round) {
+        bool any = false;
+        for (const QPointer<InProcessCanDevice> &d : devices) {
+            if (d && d->hasIncoming()) {
+                d->drainIncoming();
+                any = true;
+                ++drains;
+            }
+        }
+        if (!any)
+            break;
+    }
+    return drains;
 }
 
 InProcessCanDevice::InProcessCanDevice(const QString &busName, QObject *parent)
@@ -178,6 +207,12 @@ bool InProcessCanDevice::deliver(const QCanBusFrame &frame)
         return false;
     m_wakePending = true; // one wake-up per batch, not per frame
     return true;
+}
+
+bool InProcessCanDevice::hasIncoming()
+{
+    const std::lock_guard lock(m_incomingMutex);
+    return !m_incoming.isEmpty();
 }
 
 void InProcessCanDevice::onWake()

@@ -41,6 +41,7 @@ public:
     // Any thread, under the bus lock (the bus calls it); true when the reader must be woken.
     bool deliver(const QCanBusFrame &frame);
     void drainIncoming(); // own thread: take what was delivered now
+    bool hasIncoming();   // any thread: something delivered is not yet taken
 
 protected:
     bool open() override;
@@ -68,6 +69,10 @@ int deviceCount(const QString &busName); // open devices on a bus
 // On the device's thread: frames the bus holds for it become readable now (an in-process device
 // takes its deliveries; any other device has nothing held back).
 void drainPending(QCanBusDevice *device);
+// On this thread: every device of the bus that reads on it takes its deliveries, again until none
+// has any, so frames and the answers they cause pass without a round of the event loop (a
+// lockstep barrier; the devices' wake-ups stay pending and find nothing). Returns the drains.
+int drainOnThisThread(const QString &busName);
 constexpr const char *kPluginName = "inprocess";
 } // namespace InProcessCanBus
 

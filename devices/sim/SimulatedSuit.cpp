@@ -265,6 +265,8 @@ FastRunResult SimulatedSuit::runFast(double durationS, const std::function<bool(
     }
     m_endUs = m_nextStepUs + TimeUs(std::llround(durationS * 1e6));
     const TimeUs chunkUs = std::max(m_stepUs, TimeUs(std::llround(chunkMs * 1000.0)));
+    QElapsedTimer eventsRun; // since this thread's last round of events
+    constexpr qint64 kEventRoundNs = 1'000'000;
     TimeUs chunkEndUs = m_nextStepUs + chunkUs;
     while (m_nextStepUs <= m_endUs) {
         if (m_stop && m_stop()) {
@@ -282,8 +284,17 @@ FastRunResult SimulatedSuit::runFast(double durationS, const std::function<bool(
         QElapsedTimer waited;
         waited.start();
         int spins = 0;
+        const auto *inProcess = qobject_cast<devices::InProcessCanDevice *>(m_device);
         for (;;) {
+            // On this process's bus the host's link usually reads on this thread too: its frames
+            // and its answers pass at once, and one round of events still runs the timers.
+            if (inProcess) {
+                devices::InProcessCanBus::drainOnThisThread(inProcess->busName());
+                if (delivered() && eventsRun.isValid() && eventsRun.nsecsElapsed() < kEventRoundNs)
+                    break;
+            }
             QCoreApplication::processEvents(QEventLoop::AllEvents);
+            eventsRun.start();
             if (delivered())
                 break;
             if (waited.elapsed() > stallTimeoutMs) {
