@@ -328,6 +328,7 @@ int runTrialRun(const QStringList &args)
                 {"simulation_wall_s", simulateWallS},
                 {"wall_s", totalWallS},
                 {"suit_speedup", simulateWallS > 0 ? suitS / simulateWallS : 0.0},
+                {"trial_speedup", simulateWallS > 0 ? simulatedS / simulateWallS : 0.0},
                 {"interrupted", interrupted},
                 {"session", simulated.databaseLink()
                                 ? QJsonValue(double(simulated.databaseLink()->sessionId()))
@@ -338,17 +339,20 @@ int runTrialRun(const QStringList &args)
                                ? QJsonValue(trialWorkerJson(*plan, done.back().controllerSettings))
                                : QJsonValue()}});
         } else {
+            // The speed is the whole trial's simulated time (relaxation, baselines, rests) over
+            // the wall time; the recorded runs are a part of it.
             printText(trialResultTable(result) +
                       (done.size() == 1
-                           ? QStringLiteral("1 subject, %2 suit runs: %3 s of suit simulated in "
-                                            "%4 s (%5x), %6 s in all; results in %7")
-                           : QStringLiteral("%1 subjects, %2 suit runs: %3 s of suit simulated in "
-                                            "%4 s (%5x), %6 s in all; results in %7")
+                           ? QStringLiteral("1 subject, %2 suit runs: %3 s of the trial simulated (%4 s "
+                                            "recorded) in %5 s (%6x), %7 s in all; results in %8")
+                           : QStringLiteral("%1 subjects, %2 suit runs: %3 s of the trial simulated (%4 s "
+                                            "recorded) in %5 s (%6x), %7 s in all; results in %8")
                                  .arg(done.size()))
                           .arg(runs.size())
+                          .arg(simulatedS, 0, 'f', 1)
                           .arg(suitS, 0, 'f', 1)
                           .arg(simulateWallS, 0, 'f', 2)
-                          .arg(simulateWallS > 0 ? suitS / simulateWallS : 0.0, 0, 'f', 0)
+                          .arg(simulateWallS > 0 ? simulatedS / simulateWallS : 0.0, 0, 'f', 0)
                           .arg(totalWallS, 0, 'f', 2)
                           .arg(options.outDir));
         }

@@ -52,6 +52,9 @@ private slots:
         QCOMPARE(o["subjects"].toInt(), 2);
         QCOMPARE(o["runs"].toArray().size(), 10); // a baseline and four scenarios each
         QVERIFY(o["suit_speedup"].toDouble() > 1.0);
+        // The trial's own time (baselines, rests between runs) holds the recorded runs' and more.
+        QVERIFY(o["trial_simulated_s"].toDouble() > o["suit_simulated_s"].toDouble());
+        QVERIFY(o["trial_speedup"].toDouble() > o["suit_speedup"].toDouble());
         QVERIFY(r.err.contains("S02 loaded-assisted: completed, 3 valid lifts"));
 
         const QStringList edf = QDir(out).entryList({"*.edf"});
