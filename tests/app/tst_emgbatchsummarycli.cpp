@@ -2,6 +2,7 @@
 // --input, a directory, a list on stdin; rows that do not depend on --jobs; a bad file reported
 // and skipped; progress on stderr; one --input printing what it always did; bad --jobs values.
 
+#include "tests/SeededNoise.h"
 #include "tests/app/SareCli.h"
 #include "tests/storage/EdfBytes.h"
 
@@ -27,11 +28,8 @@ constexpr double kFs = 2000.0;
 // Two EMG channels of noise bursts (mV), one seed per file so every file's numbers differ.
 QByteArray csvText(std::uint64_t seed, double seconds)
 {
-    std::uint64_t state = seed;
-    auto noise = [&state] {
-        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-        return 2.0 * double(state >> 11) * 0x1.0p-53 - 1.0;
-    };
+    sare::test::SeededNoise generator(seed);
+    auto noise = [&generator] { return generator.next(); };
     QByteArray text = "time_s,EMG A (mV),EMG B (mV)\n";
     for (int i = 0; i < int(seconds * kFs); ++i) {
         const double t = double(i) / kFs;
@@ -227,9 +225,9 @@ private Q_SLOTS:
         QStringList args{"emg", "summary"};
         for (int k = 0; k < 3; ++k) {
             std::vector<qint16> a, b;
-            std::uint64_t state = std::uint64_t(100 + k);
+            sare::test::SeededNoise noise(std::uint64_t(100 + k));
             for (int i = 0; i < 6 * 2000; ++i) {
-                state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+                const std::uint64_t state = noise.nextBits();
                 const double burst = (i / 2000) % 2 == 0 ? 1.0 : 0.02;
                 a.push_back(qint16(burst * double(qint16(state >> 48))));
                 b.push_back(qint16(burst * double(qint16(state >> 32))));

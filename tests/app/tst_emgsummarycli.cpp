@@ -1,5 +1,6 @@
 // `sare emg summary` end to end through the built binary, on a CSV written here.
 
+#include "tests/SeededNoise.h"
 #include "tests/app/SareCli.h"
 #include <QFile>
 #include <QJsonArray>
@@ -30,18 +31,7 @@ struct Burst {
 const std::vector<Burst> kBurstsA{{1.0, 2.0}, {3.5, 4.5}, {6.0, 7.0}};
 const std::vector<Burst> kBurstsB{{0.8, 1.4}, {2.5, 3.1}, {4.2, 4.8}, {5.9, 6.5}};
 
-class Noise {
-public:
-    explicit Noise(std::uint64_t seed) : m_state(seed) {}
-    double next() // uniform in [-1, 1)
-    {
-        m_state = m_state * 6364136223846793005ULL + 1442695040888963407ULL;
-        return 2.0 * double(m_state >> 11) * 0x1.0p-53 - 1.0;
-    }
-
-private:
-    std::uint64_t m_state;
-};
+using Noise = sare::test::SeededNoise;
 
 double amplitude(double t, const std::vector<Burst> &bursts)
 {

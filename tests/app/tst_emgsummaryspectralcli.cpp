@@ -6,6 +6,7 @@
 
 #include "core/emg/FastEmgPipeline.h"
 #include "core/emg/SpectralFatigue.h"
+#include "tests/SeededNoise.h"
 #include "tests/app/SareCli.h"
 
 #include <QFile>
@@ -26,18 +27,7 @@ namespace {
 using Run = sare::test::CliRun;
 using sare::test::runSare;
 
-class Noise {
-public:
-    explicit Noise(std::uint64_t seed) : m_state(seed) {}
-    double next() // uniform in [-1, 1)
-    {
-        m_state = m_state * 6364136223846793005ULL + 1442695040888963407ULL;
-        return 2.0 * double(m_state >> 11) * 0x1.0p-53 - 1.0;
-    }
-
-private:
-    std::uint64_t m_state;
-};
+using Noise = sare::test::SeededNoise;
 
 struct Burst {
     double startS;
