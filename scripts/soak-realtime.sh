@@ -5,22 +5,26 @@
 # and report what a healthy run must show — no latched fault (any fault here is spurious: nothing
 # is injected) and no rejected frame.
 #
-#   scripts/soak-realtime.sh [SECONDS] [BUILD_DIR]      default: 600 s, build/release
+#   scripts/soak-realtime.sh [SECONDS] [BUILD_DIR] [LOADS]   default: 600 s, build/release, 2
+#
+# LOADS busy loops instead of 2 make a 2-core machine as contended as a busier CI host (8 gave
+# this machine the host stalls a CI run showed with 2).
 #
 # Exit 0 on PASS, 1 on FAIL, 2 on a usage or setup error.
 set -eu
 
 seconds=${1:-600}
 build=${2:-build/release}
+loads=${3:-2}
 
-case $seconds in
+case $seconds$loads in
 '' | *[!0-9]*)
-    echo "usage: $0 [SECONDS] [BUILD_DIR]  (SECONDS a whole number > 0)" >&2
+    echo "usage: $0 [SECONDS] [BUILD_DIR] [LOADS]  (whole numbers, SECONDS > 0)" >&2
     exit 2
     ;;
 esac
 if [ "$seconds" -le 0 ]; then
-    echo "usage: $0 [SECONDS] [BUILD_DIR]  (SECONDS a whole number > 0)" >&2
+    echo "usage: $0 [SECONDS] [BUILD_DIR] [LOADS]  (whole numbers, SECONDS > 0)" >&2
     exit 2
 fi
 sare=$build/app/sare
@@ -48,14 +52,16 @@ trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
-# The load: two busy loops, one per core of the 2-core machines the issue was seen on.
-for _ in 1 2; do
+# The load: busy loops, by default one per core of the 2-core machines the issue was seen on.
+i=0
+while [ "$i" -lt "$loads" ]; do
     sh -c 'while :; do :; done' &
     load_pids="$load_pids $!"
+    i=$((i + 1))
 done
 
 echo "soak: sare simulate --realtime --scenario loaded-assisted --duration $seconds" \
-    "with 2 CPU-bound load processes ($(nproc 2>/dev/null || echo '?') cores)"
+    "with $loads CPU-bound load processes ($(nproc 2>/dev/null || echo '?') cores)"
 status=0
 "$sare" simulate --realtime --scenario loaded-assisted --duration "$seconds" \
     --out "$work/soak.edf" --json >"$work/run.json" 2>"$work/run.err" || status=$?
