@@ -265,7 +265,7 @@ FastRunResult SimulatedSuit::runFast(double durationS, const std::function<bool(
     }
     m_endUs = m_nextStepUs + TimeUs(std::llround(durationS * 1e6));
     const TimeUs chunkUs = std::max(m_stepUs, TimeUs(std::llround(chunkMs * 1000.0)));
-    QElapsedTimer eventsRun; // since this thread's last round of events
+    QElapsedTimer eventsRun; // since this call's last round of events (none yet: the first runs)
     constexpr qint64 kEventRoundNs = 1'000'000;
     TimeUs chunkEndUs = m_nextStepUs + chunkUs;
     while (m_nextStepUs <= m_endUs) {
@@ -287,7 +287,10 @@ FastRunResult SimulatedSuit::runFast(double durationS, const std::function<bool(
         const auto *inProcess = qobject_cast<devices::InProcessCanDevice *>(m_device);
         for (;;) {
             // On this process's bus the host's link usually reads on this thread too: its frames
-            // and its answers pass at once, and one round of events still runs the timers.
+            // and its answers pass at once. A round of events (timers, other threads' posts)
+            // runs at each advance's first barrier, so what the caller queued between advances
+            // applies at the same simulated time whatever the wall clock, and after that at most
+            // once per wall millisecond (docs/architecture.md, "Rings").
             if (inProcess) {
                 devices::InProcessCanBus::drainOnThisThread(inProcess->busName());
                 if (delivered() && eventsRun.isValid() && eventsRun.nsecsElapsed() < kEventRoundNs)
