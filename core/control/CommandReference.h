@@ -41,9 +41,10 @@ private:
     void apply(const Pending &pending);
     void advanceTo(TimeUs timeUs);
 
-    // Commands written but not yet seen by any status. A host works through a backlog far
-    // shorter than this; were it ever full, the oldest takes force at once.
-    static constexpr int kCapacity = 64;
+    // Commands written but not yet seen by any status: half a second of them at the SKS's
+    // 500 Hz (a 150 ms host stall leaves about 75). Were it ever full, the oldest takes force
+    // at once, at the time it went out.
+    static constexpr int kCapacity = 256;
     std::array<Pending, kCapacity> m_pending{};
     int m_first = 0;
     int m_count = 0;
