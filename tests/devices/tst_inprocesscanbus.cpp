@@ -6,6 +6,7 @@
 #include <QElapsedTimer>
 #include <QThread>
 #include <QtTest>
+#include <atomic>
 #include <memory>
 
 using namespace sare::devices;
@@ -92,6 +93,59 @@ private Q_SLOTS:
         thread.quit();
         thread.wait();
         QCOMPARE(InProcessCanBus::deviceCount(bus), 1);
+    }
+
+    void testDrainOnThisThreadPassesFramesAndAnswersWithoutTheEventLoop()
+    {
+        // A lockstep barrier: a frame, the answer it causes, and the answer to that pass between
+        // two devices of this thread at once; a device read on another thread is left alone.
+        const QString bus = InProcessCanBus::uniqueName();
+        InProcessCanDevice a(bus), b(bus);
+        QVERIFY(a.connectDevice());
+        QVERIFY(b.connectDevice());
+        QThread thread;
+        auto *remote = new InProcessCanDevice(bus);
+        remote->moveToThread(&thread);
+        std::atomic<bool> remoteOnItsThread{true};
+        std::atomic<int> heardByRemote{0};
+        connect(remote, &QCanBusDevice::framesReceived, remote, [&, remote] {
+            remoteOnItsThread = remoteOnItsThread && QThread::currentThread() == remote->thread();
+            while (remote->framesAvailable()) {
+                remote->readFrame();
+                ++heardByRemote;
+            }
+        });
+        thread.start();
+        bool connected = false;
+        QMetaObject::invokeMethod(
+            remote, [&] { connected = remote->connectDevice(); }, Qt::BlockingQueuedConnection);
+        QVERIFY(connected);
+        int heardByA = 0, heardByB = 0;
+        connect(&b, &QCanBusDevice::framesReceived, &b, [&] {
+            while (b.framesAvailable()) {
+                if (b.readFrame().frameId() != 0x110u)
+                    continue;
+                ++heardByB;
+                QVERIFY(b.writeFrame(frameWith(0x100, heardByB))); // b answers a
+            }
+        });
+        connect(&a, &QCanBusDevice::framesReceived, &a, [&] {
+            while (a.framesAvailable())
+                if (a.readFrame().frameId() == 0x100u)
+                    ++heardByA;
+        });
+        QVERIFY(a.writeFrame(frameWith(0x110, 1)));
+        QVERIFY(a.writeFrame(frameWith(0x110, 2)));
+        QCOMPARE(InProcessCanBus::drainOnThisThread(bus), 2); // b, then a with b's answers
+        QCOMPARE(heardByB, 2);
+        QCOMPARE(heardByA, 2);
+        QCOMPARE(InProcessCanBus::drainOnThisThread(bus), 0);          // nothing left
+        QVERIFY(pumpUntil([&] { return heardByRemote.load() == 4; })); // its own thread took them
+        QVERIFY(remoteOnItsThread.load());
+        QMetaObject::invokeMethod(
+            remote, [remote] { delete remote; }, Qt::BlockingQueuedConnection);
+        thread.quit();
+        thread.wait();
     }
 
     void testClosedDeviceNeitherSendsNorHears()
